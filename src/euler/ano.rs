@@ -1,0 +1,162 @@
+//! Order 2, the 匿名 (ANO) flight controller's `to_euler`, formula for formula.
+
+use super::safe_asin::safe_asin_with;
+use crate::error::AttitudeError;
+use crate::math::Math;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+use crate::ZyxEuler;
+
+/// Roll, pitch and yaw as ANO's `Quaternion::to_euler` computes them, in radians.
+///
+/// ANO's body frame is forward-left-up (x nose, y left, z up) and its navigation frame has z up.
+/// With ANO's q1..q4 written q0..q3:
+///
+/// - roll  = atan2(2(q0q1 + q2q3), 1 − 2(q1² + q2²)), the Z-Y-X roll (atan2(T32, T33));
+/// - pitch = safe_asin(2(q0q2 − q1q3)), the Z-Y-X pitch (asin(−T31));
+/// - yaw   = atan2(2(q1q2 − q0q3), 2(q0² + q1²) − 1) = atan2(T12, T11).
+///
+/// The yaw reads T12 where Z-Y-X reads T21: it is exactly the Z-Y-X yaw of the conjugate
+/// quaternion (of C_n^b), equal to −ψ only when level, and off by up to 1.7° at 10° of tilt,
+/// 16° at 30°. So the three angles are not one rotation sequence: no product of three axis
+/// rotations by these angles rebuilds the attitude. They do still determine it whenever
+/// cos(roll)·cos(pitch) ≠ 0, which is what [`AnoEuler::to_quaternion`] inverts.
+///
+/// ```
+/// use attitude::Quaternion;
+/// // A pure yaw of +30° about z reads as ANO yaw −30°, as in ANO's code.
+/// let q = Quaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 30f32.to_radians());
+/// assert!((q.to_ano_euler().yaw_deg() + 30.0).abs() < 1e-4);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct AnoEuler<F: Real = f32> {
+    /// Roll about the body x (nose) axis, radians, in [−π, π].
+    pub roll_rad: F,
+    /// Pitch, radians, in [−π/2, π/2] (positive nose down in ANO's z-up frames).
+    pub pitch_rad: F,
+    /// ANO's yaw, radians, in [−π, π].
+    pub yaw_rad: F,
+}
+
+impl<F: Real> AnoEuler<F> {
+    /// Builds the angles from degrees.
+    pub fn from_degrees(roll_deg: F, pitch_deg: F, yaw_deg: F) -> Self {
+        Self {
+            roll_rad: roll_deg * F::RAD_PER_DEG,
+            pitch_rad: pitch_deg * F::RAD_PER_DEG,
+            yaw_rad: yaw_deg * F::RAD_PER_DEG,
+        }
+    }
+
+    /// Roll in degrees (what ANO's `to_euler` writes).
+    pub fn roll_deg(&self) -> F {
+        self.roll_rad * F::DEG_PER_RAD
+    }
+
+    /// Pitch in degrees.
+    pub fn pitch_deg(&self) -> F {
+        self.pitch_rad * F::DEG_PER_RAD
+    }
+
+    /// Yaw in degrees.
+    pub fn yaw_deg(&self) -> F {
+        self.yaw_rad * F::DEG_PER_RAD
+    }
+
+    /// The unit quaternion whose ANO angles these are; [`Quaternion::IDENTITY`] for a NaN or
+    /// infinite angle (see [`AnoEuler::try_to_quaternion`]).
+    pub fn to_quaternion(&self) -> Quaternion<F> {
+        self.to_quaternion_with::<F::DefaultMath>()
+    }
+
+    /// [`AnoEuler::to_quaternion`] with the math backend `M`.
+    pub fn to_quaternion_with<M: Math<F>>(&self) -> Quaternion<F> {
+        self.try_to_quaternion_with::<M>()
+            .unwrap_or(Quaternion::IDENTITY)
+    }
+
+    /// The unit quaternion whose ANO angles these are, or [`AttitudeError::NonFinite`].
+    ///
+    /// Roll and pitch fix the third row of C_b^n; the Z-Y-X yaw ψ is then the one solution of
+    /// atan2(T12, T11) = ANO yaw, unique while cos(roll)·cos(pitch) ≠ 0 and increasingly
+    /// ill-conditioned towards roll or pitch ±90° (where ANO's yaw stops depending on ψ).
+    ///
+    /// ```
+    /// use attitude::AnoEuler;
+    /// let e = AnoEuler::<f64>::from_degrees(25.0, -40.0, 120.0);
+    /// let back = e.to_quaternion().to_ano_euler();
+    /// assert!((back.yaw_deg() - 120.0).abs() < 1e-10);
+    /// assert!((back.roll_deg() - 25.0).abs() < 1e-10);
+    /// ```
+    pub fn try_to_quaternion(&self) -> Result<Quaternion<F>, AttitudeError> {
+        self.try_to_quaternion_with::<F::DefaultMath>()
+    }
+
+    /// [`AnoEuler::try_to_quaternion`] with the math backend `M`.
+    pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
+        if !(self.roll_rad.is_finite() && self.pitch_rad.is_finite() && self.yaw_rad.is_finite()) {
+            return Err(AttitudeError::NonFinite);
+        }
+        let (sr, cr) = M::sin_cos(self.roll_rad);
+        let (sp, cp) = M::sin_cos(self.pitch_rad);
+        let (sy, cy) = M::sin_cos(self.yaw_rad);
+        // Of Rz(ψ)·Ry(θ)·Rx(φ): T11 = cθ·cψ and T12 = sθ·sφ·cψ − cφ·sψ, a linear map of
+        // (cψ, sψ) with determinant −cθ·cφ. Invert it for the direction (cos yaw, sin yaw).
+        let sign = if cr < F::ZERO { -F::ONE } else { F::ONE };
+        let cos_psi = cr.abs() * cy;
+        let sin_psi = -sign * (cp * sy - sp * sr * cy);
+        let psi = M::atan2(sin_psi, cos_psi);
+        ZyxEuler {
+            roll_rad: self.roll_rad,
+            pitch_rad: self.pitch_rad,
+            yaw_rad: psi,
+        }
+        .try_to_quaternion_with::<M>()
+    }
+}
+
+impl<F: Real> Quaternion<F> {
+    /// ANO's `to_euler`, formula for formula ([`AnoEuler`]), on q as it is (not normalized
+    /// first: a port must give what ANO gives).
+    ///
+    /// Bad input: a zero, NaN or infinite q yields all angles 0; an angle that the formulas
+    /// leave NaN (only when products overflow, |q| ≳ 1e19 in `f32`) is returned as 0, the
+    /// policy `safe_asin` already applies to pitch.
+    ///
+    /// ```
+    /// use attitude::Quaternion;
+    /// // About the body x axis: ANO calls it roll (the textbook calls it pitch).
+    /// let q = Quaternion::<f32>::from_axis_angle([1.0, 0.0, 0.0], 0.2);
+    /// assert!((q.to_ano_euler().roll_rad - 0.2).abs() < 1e-6);
+    /// ```
+    pub fn to_ano_euler(&self) -> AnoEuler<F> {
+        self.to_ano_euler_with::<F::DefaultMath>()
+    }
+
+    /// [`Quaternion::to_ano_euler`] with the math backend `M`.
+    #[inline]
+    pub fn to_ano_euler_with<M: Math<F>>(&self) -> AnoEuler<F> {
+        if self.check().is_err() {
+            return AnoEuler::default();
+        }
+        let Quaternion { q0, q1, q2, q3 } = *self;
+        let (one, two) = (F::ONE, F::TWO);
+        let roll = M::atan2(two * (q0 * q1 + q2 * q3), one - two * (q1 * q1 + q2 * q2));
+        let pitch = safe_asin_with::<F, M>(two * (q0 * q2 - q1 * q3));
+        let yaw = M::atan2(two * (q1 * q2 - q0 * q3), two * (q0 * q0 + q1 * q1) - one);
+        AnoEuler {
+            roll_rad: zero_if_nan(roll),
+            pitch_rad: pitch,
+            yaw_rad: zero_if_nan(yaw),
+        }
+    }
+}
+
+#[inline]
+fn zero_if_nan<F: Real>(x: F) -> F {
+    if x.is_nan() {
+        F::ZERO
+    } else {
+        x
+    }
+}

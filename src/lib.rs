@@ -1,0 +1,39 @@
+//! # attitude
+//!
+//! Quaternion attitude for flight-controller firmware: normalization, the direction cosine
+//! matrix C_b^n (秦永元《惯性导航》eq. 9.2.34), and Euler angles in three orders — the
+//! textbook's ENU heading/pitch/roll (eq. 9.2.41), the 匿名 (ANO) flight controller's
+//! `to_euler`, and aerospace Z-Y-X.
+//!
+//! `no_std`, no allocation, no `unsafe`, and no panic reachable from any public function.
+//! Generic over `f32` (firmware) and `f64` (host reference) through [`Real`]; every
+//! transcendental goes through a [`Math`] backend.
+//!
+//! ```
+//! use attitude::Quaternion;
+//! let q = Quaternion::new(0.9f32, 0.1, 0.3, -0.2).normalize_or_identity();
+//! let enu = q.to_textbook_euler(); // heading, pitch, roll: ENU / right-forward-up
+//! let zyx = q.to_zyx_euler();      // roll, pitch, yaw: Rz·Ry·Rx
+//! let ano = q.to_ano_euler();      // ANO's formulas as written
+//! assert!(enu.pitch_rad.is_finite() && zyx.yaw_rad.is_finite() && ano.roll_rad.is_finite());
+//! ```
+//!
+//! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`] and the README.
+#![no_std]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+mod dcm;
+mod error;
+pub mod euler;
+mod frames;
+mod math;
+mod quaternion;
+mod real;
+
+pub use dcm::Dcm;
+pub use error::AttitudeError;
+pub use euler::{safe_asin, safe_asin_with, AnoEuler, TextbookEuler, ZyxEuler};
+pub use math::{DefaultMath, Libm, Math};
+pub use quaternion::Quaternion;
+pub use real::Real;
