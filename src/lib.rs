@@ -23,6 +23,7 @@
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
 
+pub mod ahrs;
 mod dcm;
 mod error;
 pub mod euler;
