@@ -303,8 +303,10 @@ impl<F: Real> Quaternion<F> {
 
     /// [`Quaternion::angle_to`] with the math backend `M`.
     pub fn angle_to_with<M: Math<F>>(&self, other: &Self) -> F {
-        let (Ok(a), Ok(b)) = (self.try_normalize_with::<M>(), other.try_normalize_with::<M>())
-        else {
+        let (Ok(a), Ok(b)) = (
+            self.try_normalize_with::<M>(),
+            other.try_normalize_with::<M>(),
+        ) else {
             return F::PI;
         };
         let d = a.conjugate() * b;

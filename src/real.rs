@@ -245,7 +245,10 @@ mod tests {
         for &x in &[0.0f32, -0.0, 1.5, -2.5, f32::INFINITY, f32::NAN, f32::MAX] {
             assert_eq!(Real::is_finite(x), x.is_finite());
             assert_eq!(Real::abs(x).to_bits(), x.abs().to_bits());
-            assert_eq!(Real::copysign(2.0f32, x).to_bits(), 2.0f32.copysign(x).to_bits());
+            assert_eq!(
+                Real::copysign(2.0f32, x).to_bits(),
+                2.0f32.copysign(x).to_bits()
+            );
         }
     }
 }

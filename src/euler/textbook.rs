@@ -93,7 +93,9 @@ impl<F: Real> TextbookEuler<F> {
 
     /// [`TextbookEuler::try_to_quaternion`] with the math backend `M`.
     pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
-        if !(self.heading_rad.is_finite() && self.pitch_rad.is_finite() && self.roll_rad.is_finite())
+        if !(self.heading_rad.is_finite()
+            && self.pitch_rad.is_finite()
+            && self.roll_rad.is_finite())
         {
             return Err(AttitudeError::NonFinite);
         }

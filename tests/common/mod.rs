@@ -1,0 +1,75 @@
+//! Helpers shared by the integration tests: the scipy reference vectors and angle comparison.
+#![allow(dead_code)]
+
+use attitude::{Quaternion, Real};
+
+/// One row of tests/data/reference_vectors.csv (angles in radians, f64 from the f32 quaternion).
+#[derive(Clone, Debug)]
+pub struct Reference {
+    pub kind: String,
+    pub q: [f32; 4],
+    /// heading Ψ, pitch θ, roll γ
+    pub textbook: [f64; 3],
+    /// roll φ, pitch θ, yaw ψ
+    pub zyx: [f64; 3],
+    /// roll, pitch, yaw
+    pub ano: [f64; 3],
+}
+
+pub fn reference_vectors() -> Vec<Reference> {
+    let text = include_str!("../data/reference_vectors.csv");
+    let mut rows = Vec::new();
+    for line in text.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let f: Vec<&str> = line.split(',').collect();
+        assert_eq!(f.len(), 14, "bad reference row {line}");
+        let num = |i: usize| f[i].parse::<f64>().unwrap();
+        let q32 = |i: usize| f[i].parse::<f32>().unwrap();
+        rows.push(Reference {
+            kind: f[0].to_string(),
+            q: [q32(1), q32(2), q32(3), q32(4)],
+            textbook: [num(5), num(6), num(7)],
+            zyx: [num(8), num(9), num(10)],
+            ano: [num(11), num(12), num(13)],
+        });
+    }
+    assert!(rows.len() > 2000, "reference file truncated");
+    rows
+}
+
+/// |a − b| for angles, taken modulo 2π (so π and −π are 0 apart).
+pub fn angle_diff(a: f64, b: f64) -> f64 {
+    let d = (a - b).rem_euclid(std::f64::consts::TAU);
+    d.min(std::f64::consts::TAU - d)
+}
+
+/// The rotation angle between two quaternions, computed in f64.
+pub fn rotation_error<F: Real>(a: &Quaternion<F>, b: &Quaternion<F>) -> f64 {
+    let a = to_f64(a);
+    let b = to_f64(b);
+    a.angle_to(&b)
+}
+
+pub fn to_f64<F: Real>(q: &Quaternion<F>) -> Quaternion<f64> {
+    Quaternion::new(q.q0.to_f64(), q.q1.to_f64(), q.q2.to_f64(), q.q3.to_f64())
+}
+
+pub fn to_f32(q: &Quaternion<f64>) -> Quaternion<f32> {
+    Quaternion::new(q.q0 as f32, q.q1 as f32, q.q2 as f32, q.q3 as f32)
+}
+
+/// Tracks the worst error of a quantity and where it happened.
+#[derive(Default, Debug)]
+pub struct Worst {
+    pub err: f64,
+    pub at: String,
+}
+
+impl Worst {
+    pub fn add(&mut self, err: f64, at: impl FnOnce() -> String) {
+        assert!(!err.is_nan(), "NaN error at {}", at());
+        if err > self.err {
+            self.err = err;
+            self.at = at();
+        }
+    }
+}
