@@ -124,7 +124,7 @@ impl Real for f32 {
     }
     #[inline]
     fn is_nan(self) -> bool {
-        self != self
+        f32::is_nan(self)
     }
     #[inline]
     fn max(self, other: Self) -> Self {
@@ -187,7 +187,7 @@ impl Real for f64 {
     }
     #[inline]
     fn is_nan(self) -> bool {
-        self != self
+        f64::is_nan(self)
     }
     #[inline]
     fn max(self, other: Self) -> Self {

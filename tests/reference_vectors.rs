@@ -154,8 +154,8 @@ fn ano_order_matches_numpy_evaluation_of_its_formulas() {
             let got = [e.roll_rad, e.pitch_rad, e.yaw_rad].map(|a| a.to_f64());
             let at = || format!("{} {:?}", row.kind, row.q);
             if row.ano[1].abs() <= LEVEL_LIMIT_RAD {
-                for k in 0..3 {
-                    level.add(angle_diff(got[k], row.ano[k]), at);
+                for (g, w) in got.iter().zip(row.ano) {
+                    level.add(angle_diff(*g, w), at);
                 }
             } else {
                 near_lock_pitch.add((got[1] - row.ano[1]).abs(), at);
