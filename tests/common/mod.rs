@@ -73,3 +73,22 @@ impl Worst {
         }
     }
 }
+
+pub mod strategies {
+    use attitude::Quaternion;
+    use proptest::prelude::*;
+
+    /// A unit quaternion in f64, from a point in the 4-cube (rejected if too close to 0).
+    pub fn unit_quaternion() -> impl Strategy<Value = Quaternion<f64>> {
+        prop::array::uniform4(-1.0f64..1.0)
+            .prop_filter("not near zero", |c| {
+                c.iter().map(|x| x * x).sum::<f64>() > 0.01
+            })
+            .prop_map(|c| Quaternion::from_array(c).try_normalize().unwrap())
+    }
+
+    /// Degrees in [−lim, lim] converted to radians.
+    pub fn angle_deg(lim: f64) -> impl Strategy<Value = f64> {
+        (-lim..=lim).prop_map(f64::to_radians)
+    }
+}
