@@ -1,0 +1,67 @@
+//! Build script: picks the memory map for the target's QEMU machine and converts the committed
+//! scipy reference vectors into a compact binary table (the CSV text, 520 kB, would not fit the
+//! micro:bit's 256 kB of flash; the binary form is 89 bytes a row).
+
+use std::env;
+use std::fmt::Write as _;
+use std::fs;
+use std::path::PathBuf;
+
+/// Bytes per row: kind index, 4 × f32 quaternion, 9 × f64 angles.
+const ROW_BYTES: usize = 1 + 4 * 4 + 9 * 8;
+
+fn main() {
+    let out = PathBuf::from(env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
+    let target = env::var("TARGET").expect("cargo sets TARGET");
+
+    // One QEMU machine per target: mps2-an386 (Cortex-M4F) and microbit (nRF51, Cortex-M0).
+    let machine = if target.starts_with("thumbv7em") {
+        "mps2-an386"
+    } else if target.starts_with("thumbv6m") {
+        "microbit"
+    } else {
+        panic!("no QEMU machine for target {target}; build with --target thumbv7em-none-eabihf or thumbv6m-none-eabi")
+    };
+    let memory = format!("memory/{machine}.x");
+    fs::copy(&memory, out.join("memory.x")).expect("copy memory.x");
+    println!("cargo:rerun-if-changed={memory}");
+    println!("cargo:rustc-link-search={}", out.display());
+    println!("cargo:rustc-env=FIRMWARE_MACHINE={machine}");
+
+    let csv_path = "../tests/data/reference_vectors.csv";
+    println!("cargo:rerun-if-changed={csv_path}");
+    let csv = fs::read_to_string(csv_path).expect("read the reference vectors");
+    let mut kinds: Vec<String> = Vec::new();
+    let mut table = Vec::new();
+    for line in csv.lines().filter(|l| !l.starts_with('#')).skip(1) {
+        let fields: Vec<&str> = line.split(',').collect();
+        assert_eq!(fields.len(), 14, "bad reference row {line}");
+        let kind = match kinds.iter().position(|k| k == fields[0]) {
+            Some(i) => i,
+            None => {
+                kinds.push(fields[0].to_string());
+                kinds.len() - 1
+            }
+        };
+        table.push(u8::try_from(kind).expect("fewer than 256 kinds"));
+        // Parsed exactly as the host tests parse them (str::parse), so both see the same bits.
+        for field in &fields[1..5] {
+            let v: f32 = field.parse().expect("f32 quaternion component");
+            table.extend_from_slice(&v.to_le_bytes());
+        }
+        for field in &fields[5..14] {
+            let v: f64 = field.parse().expect("f64 angle");
+            table.extend_from_slice(&v.to_le_bytes());
+        }
+    }
+    assert_eq!(table.len() % ROW_BYTES, 0);
+    assert!(table.len() / ROW_BYTES > 2000, "reference file truncated");
+    fs::write(out.join("reference.bin"), &table).expect("write reference.bin");
+
+    let mut src = String::new();
+    writeln!(src, "/// Kind labels, indexed by each row's first byte.").unwrap();
+    writeln!(src, "pub const KINDS: &[&str] = &{kinds:?};").unwrap();
+    writeln!(src, "/// Bytes per row in `reference.bin`.").unwrap();
+    writeln!(src, "pub const ROW_BYTES: usize = {ROW_BYTES};").unwrap();
+    fs::write(out.join("reference_layout.rs"), src).expect("write reference_layout.rs");
+}

@@ -1,0 +1,155 @@
+//! Link-time proof that no panic is reachable from the crate's public functions that firmware
+//! calls: the panic handler calls a function that is declared but defined nowhere, so a release
+//! build links only if the optimizer removed every path to a panic. `cargo build --release
+//! --bin proof` succeeding is the proof; with `--features deliberate-panic` it must fail
+//! (run.sh checks both, so the proof cannot pass vacuously).
+//!
+//! Inputs go through `black_box`, so nothing is constant-folded away, and every result is kept.
+#![no_std]
+#![no_main]
+
+use attitude::{AnoEuler, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
+use attitude_firmware::{for_each_backend, hot};
+use core::hint::black_box;
+use cortex_m_rt::entry;
+use cortex_m_semihosting::debug;
+
+#[entry]
+fn main() -> ! {
+    macro_rules! exercise_f32 {
+        ($backend:ty, $name:expr) => {
+            exercise::<f32, $backend>();
+        };
+    }
+    for_each_backend!(exercise_f32);
+    // f64 too: a host-reference build on a target must be just as panic-free.
+    exercise::<f64, attitude::Libm>();
+
+    #[cfg(feature = "deliberate-panic")]
+    {
+        // Negative control: an index the optimizer cannot prove in range.
+        let table = [1u8, 2, 3];
+        keep(table[black_box(7usize)]);
+    }
+
+    debug::exit(debug::EXIT_SUCCESS);
+    #[allow(clippy::empty_loop)]
+    loop {}
+}
+
+/// Keeps a result alive (and its computation with it).
+fn keep<T>(x: T) {
+    let _ = black_box(x);
+}
+
+fn input<F: Real>(x: f64) -> F {
+    black_box(F::from_f64(x))
+}
+
+fn exercise<F: Real, M: Math<F>>() {
+    let q = Quaternion::new(input::<F>(0.7), input(-0.1), input(0.5), input(0.3));
+    let other = Quaternion::new(input::<F>(0.2), input(0.9), input(-0.3), input(0.1));
+
+    // The hot functions (the bench measures the same wrappers).
+    let unit = black_box(hot::normalize::<F, M>(&q));
+    keep(hot::normalize_or_identity(&q));
+    let dcm = black_box(hot::to_dcm(&q));
+    keep(hot::to_dcm_unit_form(&q));
+    keep(hot::dcm_to_quaternion::<F, M>(&dcm));
+    let tb = black_box(hot::to_textbook::<F, M>(&q));
+    let zyx = black_box(hot::to_zyx::<F, M>(&q));
+    let ano = black_box(hot::to_ano::<F, M>(&q));
+    keep(hot::from_textbook::<F, M>(&tb));
+    keep(hot::from_zyx::<F, M>(&zyx));
+    keep(hot::from_ano::<F, M>(&ano));
+
+    // The rest of the public surface firmware is likely to call.
+    keep(q.check());
+    keep(q.try_normalize());
+    keep(q.normalize_or(other));
+    keep(q.norm_squared());
+    keep(q.norm_with::<M>());
+    keep(q.dot(&other));
+    keep(q.conjugate());
+    keep(q.canonical());
+    keep(q * other);
+    keep(-q);
+    keep(q.angle_to_with::<M>(&other));
+    keep(q.rotate_body_to_nav([input(1.0), input(2.0), input(3.0)]));
+    keep(q.rotate_nav_to_body([input(1.0), input(2.0), input(3.0)]));
+    keep(Quaternion::from_axis_angle_with::<M>(
+        [input(0.0), input(0.6), input(0.8)],
+        input(1.2),
+    ));
+    keep(q.enu_rfu_to_nwu_flu());
+    keep(q.nwu_flu_to_enu_rfu());
+    keep(q.nwu_flu_to_ned_frd());
+    keep(q.enu_rfu_to_ned_frd());
+    keep(q.to_array());
+    keep(Quaternion::from_array([
+        input::<F>(1.0),
+        input(0.0),
+        input(0.0),
+        input(0.0),
+    ]));
+    if let Ok(u) = unit {
+        black_box(u.to_textbook_euler());
+        black_box(u.to_zyx_euler());
+        black_box(u.to_ano_euler());
+    }
+
+    keep(dcm.t(black_box(3), black_box(2)));
+    keep(dcm.t(black_box(0), black_box(99)));
+    keep(dcm.transpose());
+    keep(dcm.mul_vec([input(1.0), input(0.0), input(0.0)]));
+    keep(dcm.mul_dcm(&dcm));
+    keep(dcm.determinant());
+    keep(dcm.orthonormality_error());
+    keep(dcm.to_quaternion());
+    keep(dcm.try_to_quaternion());
+    keep(Dcm::from_rows(black_box(dcm.rows)).try_to_quaternion_with::<M>());
+
+    keep(tb.try_to_quaternion_with::<M>());
+    keep(tb.to_quaternion());
+    keep((
+        tb.heading_deg(),
+        tb.heading_0_360_deg(),
+        tb.pitch_deg(),
+        tb.roll_deg(),
+    ));
+    keep(TextbookEuler::from_degrees(
+        input::<F>(10.0),
+        input(20.0),
+        input(30.0),
+    ));
+    keep(zyx.try_to_quaternion_with::<M>());
+    keep(zyx.to_quaternion());
+    keep((zyx.roll_deg(), zyx.pitch_deg(), zyx.yaw_deg()));
+    keep(ZyxEuler::from_degrees(
+        input::<F>(10.0),
+        input(20.0),
+        input(30.0),
+    ));
+    keep(ano.try_to_quaternion_with::<M>());
+    keep(ano.to_quaternion());
+    keep((ano.roll_deg(), ano.pitch_deg(), ano.yaw_deg()));
+    keep(AnoEuler::from_degrees(
+        input::<F>(10.0),
+        input(20.0),
+        input(30.0),
+    ));
+
+    keep(attitude::safe_asin_with::<F, M>(input(1.5)));
+    keep(attitude::safe_asin(input::<F>(-0.3)));
+}
+
+#[panic_handler]
+fn panic(_: &core::panic::PanicInfo) -> ! {
+    extern "C" {
+        /// Defined nowhere, on purpose: referencing it makes the link fail.
+        fn attitude_panic_path_reachable() -> !;
+    }
+    // SAFETY: never executed in a binary that links, because the symbol does not exist; the
+    // linker rejects any build in which this handler is still reachable.
+    unsafe { attitude_panic_path_reachable() }
+}

@@ -1,0 +1,21 @@
+//! Firmware harness for the `attitude` crate on QEMU's Cortex-M4F (`mps2-an386`) and
+//! Cortex-M0 (`microbit`): the reference-vector self test, the link-time panic-freedom proof and
+//! the instruction-count bench are the binaries in `src/bin/`; this library is what they share.
+#![no_std]
+#![deny(missing_docs)]
+
+pub mod hot;
+pub mod reference;
+pub mod table;
+
+/// Calls `$mac!(Backend, "name")` once per `attitude` math backend for `f32`. Adding a
+/// backend to the self test, the panic proof and the bench is one line here.
+#[macro_export]
+macro_rules! for_each_backend {
+    ($mac:ident) => {
+        $mac!(attitude::Libm, "libm");
+    };
+}
+
+/// The QEMU machine this build is for (`mps2-an386` or `microbit`), chosen by build.rs.
+pub const MACHINE: &str = env!("FIRMWARE_MACHINE");

@@ -1,0 +1,49 @@
+//! The reference vectors as build.rs packed them (see build.rs for the layout).
+
+use crate::reference::Row;
+
+include!(concat!(env!("OUT_DIR"), "/reference_layout.rs"));
+
+static TABLE: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/reference.bin"));
+
+/// Every reference row, in file order.
+pub fn rows() -> impl Iterator<Item = Row<'static>> {
+    TABLE.chunks_exact(ROW_BYTES).map(decode)
+}
+
+/// Number of rows.
+pub fn len() -> usize {
+    TABLE.len() / ROW_BYTES
+}
+
+fn decode(bytes: &[u8]) -> Row<'static> {
+    // `chunks_exact` hands out exactly ROW_BYTES, so every read below is in range; the
+    // fallbacks (empty kind, zero) only keep the code free of panic paths.
+    let f32_at = |i: usize| {
+        let mut b = [0u8; 4];
+        if let Some(src) = bytes.get(i..i + 4) {
+            b.copy_from_slice(src);
+        }
+        f32::from_le_bytes(b)
+    };
+    let f64_at = |i: usize| {
+        let mut b = [0u8; 8];
+        if let Some(src) = bytes.get(i..i + 8) {
+            b.copy_from_slice(src);
+        }
+        f64::from_le_bytes(b)
+    };
+    let kind = bytes
+        .first()
+        .and_then(|&k| KINDS.get(usize::from(k)))
+        .copied()
+        .unwrap_or("");
+    let angle = |k: usize| f64_at(17 + 8 * k);
+    Row {
+        kind,
+        q: [f32_at(1), f32_at(5), f32_at(9), f32_at(13)],
+        textbook: [angle(0), angle(1), angle(2)],
+        zyx: [angle(3), angle(4), angle(5)],
+        ano: [angle(6), angle(7), angle(8)],
+    }
+}

@@ -1,0 +1,140 @@
+//! The firmware's reference check (firmware/src/reference.rs, included verbatim) run on the
+//! host, and the bit-for-bit comparison of its result checksums with the target's.
+//!
+//! Plain `cargo test` runs the check and prints the host checksums. firmware/run.sh then sets
+//! `ATTITUDE_TARGET_LOGS` to the QEMU transcripts (colon-separated paths) and runs this test
+//! again, which fails unless every `checksum <backend> <family> <hex>` line of every transcript
+//! equals the host's value.
+
+#[path = "../firmware/src/reference.rs"]
+#[allow(dead_code)]
+mod reference;
+
+use attitude::Math;
+use reference::{check_row, Checksums, Row, Tally};
+
+struct OwnedRow {
+    kind: String,
+    q: [f32; 4],
+    angles: [f64; 9],
+}
+
+fn rows() -> Vec<OwnedRow> {
+    let text = include_str!("data/reference_vectors.csv");
+    text.lines()
+        .filter(|l| !l.starts_with('#'))
+        .skip(1)
+        .map(|line| {
+            let f: Vec<&str> = line.split(',').collect();
+            assert_eq!(f.len(), 14, "bad reference row {line}");
+            // Parsed exactly as firmware/build.rs parses them, so both sides see the same bits.
+            let mut q = [0f32; 4];
+            for (dst, src) in q.iter_mut().zip(&f[1..5]) {
+                *dst = src.parse().unwrap();
+            }
+            let mut angles = [0f64; 9];
+            for (dst, src) in angles.iter_mut().zip(&f[5..14]) {
+                *dst = src.parse().unwrap();
+            }
+            OwnedRow {
+                kind: f[0].to_string(),
+                q,
+                angles,
+            }
+        })
+        .collect()
+}
+
+fn view(r: &OwnedRow) -> Row<'_> {
+    let a = r.angles;
+    Row {
+        kind: &r.kind,
+        q: r.q,
+        textbook: [a[0], a[1], a[2]],
+        zyx: [a[3], a[4], a[5]],
+        ano: [a[6], a[7], a[8]],
+    }
+}
+
+fn run<M: Math<f32>>(rows: &[OwnedRow]) -> (Tally, Checksums, Vec<String>) {
+    let mut sums = Checksums::default();
+    let mut tally = Tally::default();
+    let mut failures = Vec::new();
+    for r in rows {
+        let failed = check_row::<M>(&view(r), &mut sums);
+        tally.count(failed);
+        if failed != 0 {
+            failures.push(format!("{} {:?}: checks {failed:#06x}", r.kind, r.q));
+        }
+    }
+    (tally, sums, failures)
+}
+
+/// (backend, family, value) for every backend the firmware runs; keep in step with
+/// `for_each_backend!` in firmware/src/lib.rs.
+fn host_checksums(rows: &[OwnedRow]) -> Vec<(String, String, u64)> {
+    let mut out = Vec::new();
+    let mut add = |backend: &str, sums: Checksums| {
+        for (family, value) in sums.named() {
+            out.push((backend.to_string(), family.to_string(), value));
+        }
+    };
+    add("libm", run::<attitude::Libm>(rows).1);
+    out
+}
+
+#[test]
+fn firmware_reference_check_passes_on_the_host() {
+    let rows = rows();
+    assert!(rows.len() > 2000);
+    let (tally, sums, failures) = run::<attitude::Libm>(&rows);
+    for (family, value) in sums.named() {
+        println!("checksum libm {family} {value:016x}");
+    }
+    assert!(
+        failures.is_empty(),
+        "{} of {} rows failed:\n{}",
+        tally.failed,
+        rows.len(),
+        failures.join("\n")
+    );
+    // The check is deterministic: a second run folds the same bits.
+    assert_eq!(run::<attitude::Libm>(&rows).1, sums);
+}
+
+#[test]
+fn target_checksums_equal_the_host_bit_for_bit() {
+    let Ok(paths) = std::env::var("ATTITUDE_TARGET_LOGS") else {
+        println!("ATTITUDE_TARGET_LOGS not set: firmware/run.sh sets it to the QEMU transcripts");
+        return;
+    };
+    let host = host_checksums(&rows());
+    for path in paths.split(':').filter(|p| !p.is_empty()) {
+        let log = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+        let mut target = Vec::new();
+        for line in log.lines() {
+            let parts: Vec<&str> = line.split_whitespace().collect();
+            if let ["checksum", backend, family, hex] = parts[..] {
+                let value = u64::from_str_radix(hex, 16).unwrap();
+                target.push((backend.to_string(), family.to_string(), value));
+            }
+        }
+        for (backend, family, want) in &host {
+            let got = target
+                .iter()
+                .find(|(b, f, _)| b == backend && f == family)
+                .map(|t| t.2);
+            assert_eq!(
+                got,
+                Some(*want),
+                "{path}: {backend} {family}: target {got:x?}, host {want:016x}"
+            );
+        }
+        assert_eq!(
+            target.len(),
+            host.len(),
+            "{path}: unexpected checksum lines"
+        );
+        println!("{path}: {} checksums equal the host's", target.len());
+    }
+}
