@@ -38,3 +38,6 @@ pub trait AttitudeFilter<F: Real> {
     /// The current estimate (unit quaternion, sensor relative to ENU).
     fn quaternion(&self) -> Quaternion<F>;
 }
+
+pub mod decoupled;
+pub use decoupled::{DecoupledFilter, DecoupledParams};

@@ -1,0 +1,118 @@
+//! Command-line parsing for the `broad` example, kept free of I/O so tests can include it.
+
+use std::path::PathBuf;
+
+use crate::filters::{FilterSpec, RECOMMENDED};
+
+/// Arithmetic precision the filters run in.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Precision {
+    /// `f32`, what flight-controller firmware runs (the default).
+    F32,
+    /// `f64`.
+    F64,
+}
+
+/// Everything the command line asked for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Args {
+    /// The filter and its parameter overrides.
+    pub filter: FilterSpec,
+    /// The trial files.
+    pub files: Vec<PathBuf>,
+    /// `--write-quaternions DIR`.
+    pub quaternion_dir: Option<PathBuf>,
+    /// `--plot FILE.svg`.
+    pub plot: Option<PathBuf>,
+    /// `--time`: also report the host cost per update.
+    pub time: bool,
+    /// `--precision f32|f64`.
+    pub precision: Precision,
+}
+
+/// What the command line wants.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Command {
+    /// Run the filter over the files.
+    Run(Args),
+    /// Print the usage text.
+    Help,
+}
+
+/// The usage text.
+pub const USAGE: &str = "\
+usage: broad [--filter NAME] [--param KEY=VALUE]... [--write-quaternions DIR] [--plot FILE.svg]
+             [--precision f32|f64] [--time] FILE.csv[.gz]...
+
+Runs an orientation filter over BROAD trials (started from the first sample's accelerometer and
+magnetometer) and prints, per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in
+degrees over the movement samples with a reference), then the mean over the files.";
+
+/// Parses the arguments after the program name.
+pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> {
+    let mut name = None;
+    let mut params = Vec::new();
+    let mut files = Vec::new();
+    let mut quaternion_dir = None;
+    let mut plot = None;
+    let mut time = false;
+    let mut precision = Precision::F32;
+    let mut it = args.into_iter();
+    while let Some(arg) = it.next() {
+        let mut value = |flag: &str| it.next().ok_or_else(|| format!("{flag} needs a value"));
+        match arg.as_str() {
+            "-h" | "--help" => return Ok(Command::Help),
+            "--filter" => {
+                if name.replace(value("--filter")?).is_some() {
+                    return Err("--filter given twice".into());
+                }
+            }
+            "--param" => params.push(parse_param(&value("--param")?)?),
+            "--write-quaternions" => quaternion_dir = Some(PathBuf::from(value(&arg)?)),
+            "--plot" => plot = Some(PathBuf::from(value(&arg)?)),
+            "--time" => time = true,
+            "--precision" => {
+                precision = match value(&arg)?.as_str() {
+                    "f32" => Precision::F32,
+                    "f64" => Precision::F64,
+                    other => return Err(format!("--precision: `{other}` is not f32 or f64")),
+                }
+            }
+            flag if flag.starts_with("--") => return Err(format!("unknown option `{flag}`")),
+            file => files.push(PathBuf::from(file)),
+        }
+    }
+    if files.is_empty() {
+        return Err("no trial file given".into());
+    }
+    Ok(Command::Run(Args {
+        filter: FilterSpec {
+            name: name.unwrap_or_else(|| RECOMMENDED.to_string()),
+            params,
+        },
+        files,
+        quaternion_dir,
+        plot,
+        time,
+        precision,
+    }))
+}
+
+/// `KEY=VALUE` with a finite number as value.
+pub fn parse_param(s: &str) -> Result<(String, f64), String> {
+    let (key, value) = s
+        .split_once('=')
+        .ok_or_else(|| format!("--param `{s}`: expected KEY=VALUE"))?;
+    let key = key.trim();
+    if key.is_empty() {
+        return Err(format!("--param `{s}`: empty key"));
+    }
+    let v: f64 = value
+        .trim()
+        .parse()
+        .map_err(|_| format!("--param `{s}`: `{value}` is not a number"))?;
+    if !v.is_finite() {
+        return Err(format!("--param `{s}`: value must be finite"));
+    }
+    Ok((key.to_string(), v))
+}

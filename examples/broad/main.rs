@@ -1,0 +1,122 @@
+//! Judges the crate's orientation filters on recorded data: the BROAD benchmark (Laidig,
+//! Weygers, Bachhuber, Seel 2021, CC-BY-4.0).
+//!
+//! ```text
+//! cargo run --release --example broad -- [--filter NAME] [--param KEY=VALUE]... FILE.csv.gz...
+//! cargo run --release --example broad -- examples/data/broad_sample.csv.gz
+//! ```
+//!
+//! Prints one line per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in degrees,
+//! BROAD's metric, movement samples with a reference only), then the mean over the files.
+//! `--write-quaternions DIR` writes `DIR/NAME.csv` (`q0,q1,q2,q3` per sample, relative to ENU),
+//! `--plot FILE.svg` the heading, pitch, roll and error over time. Errors go to stderr with a
+//! non-zero exit status.
+
+mod args;
+mod filters;
+mod metric;
+mod plot;
+mod run;
+mod trial;
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+use args::{Args, Command, Precision};
+use metric::Rmse;
+
+fn main() -> ExitCode {
+    match args::parse(std::env::args().skip(1)) {
+        Ok(Command::Help) => {
+            println!("{}\n\nfilters:\n{}", args::USAGE, filters::HELP);
+            ExitCode::SUCCESS
+        }
+        Ok(Command::Run(a)) => match run_all(&a) {
+            Ok(()) => ExitCode::SUCCESS,
+            Err(e) => {
+                eprintln!("broad: {e}");
+                ExitCode::FAILURE
+            }
+        },
+        Err(e) => {
+            eprintln!("broad: {e}\n\n{}", args::USAGE);
+            ExitCode::from(2)
+        }
+    }
+}
+
+fn run_all(a: &Args) -> Result<(), String> {
+    // Build once up front so a bad name or parameter fails before any file is read.
+    filters::build::<f64>(&a.filter)?;
+    let name = &a.filter.name;
+    let mut results = Vec::new();
+    let mut ns = Vec::new();
+    let stdout = std::io::stdout();
+    for (i, path) in a.files.iter().enumerate() {
+        let trial = trial::load(path).map_err(|e| e.to_string())?;
+        let r = match a.precision {
+            Precision::F32 => run::run::<f32>(&a.filter, &trial)?,
+            Precision::F64 => run::run::<f64>(&a.filter, &trial)?,
+        };
+        let line = format!("{} {name} {}", trial.name, fmt_rmse(&r.rmse));
+        writeln!(stdout.lock(), "{line}").map_err(|e| e.to_string())?;
+        if let Some(dir) = &a.quaternion_dir {
+            write_quaternions(dir, &trial.name, &r.quaternions)?;
+        }
+        if let Some(svg) = &a.plot {
+            let target = plot_path(svg, &trial.name, a.files.len(), i);
+            let title = format!("{} — {name}: {}", trial.name, fmt_rmse(&r.rmse));
+            fs::write(&target, plot::svg(&trial, &r.quaternions, &title))
+                .map_err(|e| format!("{}: {e}", target.display()))?;
+        }
+        results.push(r.rmse);
+        ns.push(r.ns_per_update);
+    }
+    let n = results.len() as f64;
+    let mean = Rmse {
+        total_deg: results.iter().map(|r| r.total_deg).sum::<f64>() / n,
+        heading_deg: results.iter().map(|r| r.heading_deg).sum::<f64>() / n,
+        inclination_deg: results.iter().map(|r| r.inclination_deg).sum::<f64>() / n,
+    };
+    println!("mean {name} {}", fmt_rmse(&mean));
+    if a.time {
+        let precision = match a.precision {
+            Precision::F32 => "f32",
+            Precision::F64 => "f64",
+        };
+        let best = ns.iter().cloned().fold(f64::INFINITY, f64::min);
+        println!("cost {name} {precision} ns_per_update={best:.1} (host, fastest trial, including the loop)");
+    }
+    Ok(())
+}
+
+fn fmt_rmse(r: &Rmse) -> String {
+    format!(
+        "total={:.2} heading={:.2} inclination={:.2}",
+        r.total_deg, r.heading_deg, r.inclination_deg
+    )
+}
+
+/// With one trial the plot goes to `svg` itself; with several, to `STEM_NAME.svg` beside it.
+fn plot_path(svg: &Path, trial: &str, count: usize, _index: usize) -> PathBuf {
+    if count == 1 {
+        return svg.to_path_buf();
+    }
+    let stem = svg
+        .file_stem()
+        .map(|s| s.to_string_lossy())
+        .unwrap_or_default();
+    svg.with_file_name(format!("{stem}_{trial}.svg"))
+}
+
+fn write_quaternions(dir: &Path, name: &str, q: &[[f64; 4]]) -> Result<(), String> {
+    fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
+    let path = dir.join(format!("{name}.csv"));
+    let mut text = String::with_capacity(q.len() * 48);
+    for [a, b, c, d] in q {
+        text.push_str(&format!("{a:.9},{b:.9},{c:.9},{d:.9}\n"));
+    }
+    fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+}

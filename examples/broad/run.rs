@@ -1,0 +1,63 @@
+//! Running one filter over one trial, the way BROAD's own evaluation does: start from the
+//! accelerometer and magnetometer of the first sample, then update with every sample (the
+//! first one included) at the trial's fixed rate, and keep the estimate after each update.
+
+use std::time::Instant;
+
+use attitude::Real;
+
+use crate::filters::{build, FilterSpec};
+use crate::metric::{rmse, Rmse};
+use crate::trial::Trial;
+
+/// What one run produced.
+pub struct Run {
+    /// One estimate per sample, scalar first, sensor relative to ENU.
+    pub quaternions: Vec<[f64; 4]>,
+    /// BROAD's RMSE over the movement samples with a reference.
+    pub rmse: Rmse,
+    /// Host wall time per `update` call, nanoseconds.
+    pub ns_per_update: f64,
+}
+
+fn v3<F: Real>(v: [f64; 3]) -> [F; 3] {
+    v.map(F::from_f64)
+}
+
+/// Runs `spec` over `trial` in precision `F`.
+pub fn run<F: Real>(spec: &FilterSpec, trial: &Trial) -> Result<Run, String> {
+    let mut filter = build::<F>(spec)?;
+    let first = trial
+        .samples
+        .first()
+        .ok_or_else(|| format!("{}: no samples", trial.name))?;
+    filter
+        .initialize(v3(first.acc_m_s2), Some(v3(first.mag_ut)))
+        .map_err(|e| format!("{}: cannot start from the first sample: {e}", trial.name))?;
+    let dt = F::from_f64(1.0 / trial.rate_hz);
+    let mut out = Vec::with_capacity(trial.samples.len());
+    let start = Instant::now();
+    for s in &trial.samples {
+        filter.update(v3(s.gyro_rad_s), v3(s.acc_m_s2), Some(v3(s.mag_ut)), dt);
+        let q = filter.quaternion();
+        out.push([q.q0.to_f64(), q.q1.to_f64(), q.q2.to_f64(), q.q3.to_f64()]);
+    }
+    let elapsed = start.elapsed().as_secs_f64();
+    let scored = trial
+        .samples
+        .iter()
+        .zip(&out)
+        .filter(|(s, _)| s.movement)
+        .filter_map(|(s, q)| s.opt.map(|r| (*q, r)));
+    let rmse = rmse(scored).ok_or_else(|| {
+        format!(
+            "{}: no movement sample with a reference (or an invalid estimate): nothing to score",
+            trial.name
+        )
+    })?;
+    Ok(Run {
+        ns_per_update: elapsed * 1e9 / out.len() as f64,
+        quaternions: out,
+        rmse,
+    })
+}

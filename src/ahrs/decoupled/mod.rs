@@ -1,0 +1,244 @@
+//! A decoupled orientation filter: gyro strapdown integration, an inclination correction from
+//! the accelerometer low-pass filtered in an almost-inertial frame, a separate heading
+//! correction from the magnetometer with disturbance rejection, and gyro bias estimation at
+//! rest.
+//!
+//! The design follows the ideas that make VQF (Laidig & Seel, "VQF: Highly accurate IMU
+//! orientation estimation with bias estimation and magnetic disturbance rejection",
+//! Information Fusion 91, 2023) accurate; this is an independent, simpler implementation.
+//!
+//! The estimate is the product of three rotations, each owned by one sensor:
+//!
+//! q = Rz(δ) ⊗ q_inc ⊗ q_gyr
+//!
+//! - `q_gyr`: the gyro (minus the bias estimate) integrated with the exact exponential map. Its
+//!   reference frame, the *gyro frame*, is almost inertial: it drifts only with the bias error.
+//! - `q_inc`: the smallest rotation that turns the low-passed accelerometer, expressed in the
+//!   gyro frame, straight up. In that frame gravity is constant and the linear acceleration
+//!   is the derivative of a bounded velocity, so a low-pass (two first-order stages, together
+//!   `tau_acc_s`) removes it, while the attitude changes themselves never pass through the
+//!   filter: there is no lag from fast rotation, unlike a low-pass in the sensor frame.
+//! - `Rz(δ)`: a rotation about the vertical only. The magnetometer, rotated into the
+//!   inclination-corrected frame, gives the heading error; δ follows it with the time constant
+//!   `tau_mag_s`, so the magnetometer can never tilt the estimate.
+//!
+//! Bad samples: a non-finite gyro, or a dt that is not finite, ≤ 0 or above `max_dt_s`,
+//! rejects the whole sample (state unchanged, [`UpdateOutcome::Rejected`]). A non-finite or
+//! zero accelerometer is skipped (gyro integrated, inclination kept); a non-finite or zero
+//! magnetometer, or one the disturbance gate refuses, leaves the heading to the gyro. The
+//! state can never become NaN.
+
+mod mag_gate;
+mod params;
+mod rest;
+mod vec3;
+
+pub use params::{DecoupledParams, ParamError};
+
+use super::{AttitudeFilter, UpdateOutcome};
+use crate::error::AttitudeError;
+use crate::math::Math;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+use mag_gate::MagGate;
+use rest::RestBias;
+use vec3::{
+    dot, is_finite3, lowpass, lowpass_gain, norm, renormalize, rotation_vector_quat, sub,
+    tilt_to_up, wrap_pi, V3,
+};
+
+/// Below this norm (m/s², or the magnetometer's unit) a vector has no usable direction.
+const MIN_VECTOR_NORM: f64 = 1e-6;
+
+/// The decoupled inclination/heading filter (see the [module documentation](self)).
+///
+/// ```
+/// use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
+/// let mut f = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+/// f.initialize([0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0])).unwrap();
+/// for _ in 0..100 {
+///     f.update([0.0, 0.0, 0.0], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.01);
+/// }
+/// let q = f.quaternion(); // flat, facing north: the identity relative to ENU
+/// assert!((q.q0.abs() - 1.0).abs() < 1e-5);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
+    params: DecoupledParams<F>,
+    q_gyr: Quaternion<F>,
+    /// First and second low-pass stage of the accelerometer in the gyro frame.
+    acc_lp1_m_s2: V3<F>,
+    acc_lp2_m_s2: V3<F>,
+    acc_samples: u32,
+    q_inc: Quaternion<F>,
+    heading_rad: F,
+    mag_samples: u32,
+    rest: RestBias<F>,
+    mag_gate: MagGate<F>,
+    estimate: Quaternion<F>,
+    _math: core::marker::PhantomData<M>,
+}
+
+impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
+    /// A filter with the given parameters, or the first invalid one.
+    pub fn new(params: DecoupledParams<F>) -> Result<Self, ParamError> {
+        params.validate()?;
+        Ok(Self {
+            params,
+            q_gyr: Quaternion::IDENTITY,
+            acc_lp1_m_s2: [F::ZERO; 3],
+            acc_lp2_m_s2: [F::ZERO; 3],
+            acc_samples: 0,
+            q_inc: Quaternion::IDENTITY,
+            heading_rad: F::ZERO,
+            mag_samples: 0,
+            rest: RestBias::new(),
+            mag_gate: MagGate::new(),
+            estimate: Quaternion::IDENTITY,
+            _math: core::marker::PhantomData,
+        })
+    }
+
+    /// The parameters in use.
+    pub fn params(&self) -> &DecoupledParams<F> {
+        &self.params
+    }
+
+    /// The current gyro bias estimate (sensor frame, rad/s), subtracted before integration.
+    pub fn gyro_bias_rad_s(&self) -> [F; 3] {
+        self.rest.bias_rad_s
+    }
+
+    /// `true` while the rest detector holds the sensor still (the bias is being learned).
+    pub fn at_rest(&self) -> bool {
+        self.rest.at_rest(&self.params)
+    }
+
+    /// A usable direction vector: finite and not (almost) zero.
+    fn usable(v: V3<F>) -> bool {
+        is_finite3(v) && norm::<F, M>(v) > F::from_f64(MIN_VECTOR_NORM)
+    }
+
+    /// The gain of a first-order filter, raised to 1/(n+1) for the first samples so that the
+    /// filter starts as a running mean of what it has seen and needs no separate
+    /// initialisation phase.
+    fn startup_gain(tau_s: F, dt_s: F, samples: u32) -> F {
+        let n = F::from_f64(f64::from(samples) + 1.0);
+        lowpass_gain(tau_s, dt_s).max(F::ONE / n)
+    }
+
+    fn feed_accelerometer(&mut self, acc_m_s2: V3<F>, dt_s: F) {
+        let acc_gyr = self.q_gyr.rotate_body_to_nav(acc_m_s2);
+        // Two equal stages of half the time constant: critically damped, no overshoot, and
+        // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
+        let k = Self::startup_gain(self.params.tau_acc_s * F::HALF, dt_s, self.acc_samples);
+        lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k);
+        let stage1 = self.acc_lp1_m_s2;
+        lowpass(&mut self.acc_lp2_m_s2, stage1, k);
+        self.acc_samples = self.acc_samples.saturating_add(1);
+
+        let n = norm::<F, M>(self.acc_lp2_m_s2);
+        if n > F::from_f64(MIN_VECTOR_NORM) && n.is_finite() {
+            let r = F::ONE / n;
+            let v = self.acc_lp2_m_s2;
+            self.q_inc = tilt_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
+        }
+    }
+
+    /// The heading the magnetometer asks for: the angle by which the horizontal field, seen
+    /// in the inclination-corrected frame, must turn about the vertical to point north (+y).
+    fn feed_magnetometer(&mut self, mag: V3<F>, rate_rad_s: F, dt_s: F) -> bool {
+        let mag_nav = (self.q_inc * self.q_gyr).rotate_body_to_nav(mag);
+        if !self
+            .mag_gate
+            .accept::<M>(mag_nav, rate_rad_s, dt_s, &self.params)
+        {
+            return false;
+        }
+        if !(mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1] > F::ZERO) {
+            return false;
+        }
+        let target = M::atan2(mag_nav[0], mag_nav[1]);
+        let k = Self::startup_gain(self.params.tau_mag_s, dt_s, self.mag_samples);
+        self.heading_rad = wrap_pi(self.heading_rad + k * wrap_pi(target - self.heading_rad));
+        self.mag_samples = self.mag_samples.saturating_add(1);
+        true
+    }
+
+    fn refresh_estimate(&mut self) {
+        let (s, c) = M::sin_cos(self.heading_rad * F::HALF);
+        let heading = Quaternion::new(c, F::ZERO, F::ZERO, s);
+        let q = heading * self.q_inc * self.q_gyr;
+        self.estimate = renormalize::<F, M>(q, self.estimate);
+    }
+}
+
+impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
+    /// Restarts the filter (bias estimate and magnetic reference included) with tilt from
+    /// `accel_m_s2` and heading from `mag`. A non-finite or zero vector is an error, and the
+    /// filter is then left as it was.
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), AttitudeError> {
+        for v in core::iter::once(accel_m_s2).chain(mag) {
+            if !is_finite3(v) {
+                return Err(AttitudeError::NonFinite);
+            }
+            if !Self::usable(v) {
+                return Err(AttitudeError::Zero);
+            }
+        }
+        let params = self.params;
+        *self = match Self::new(params) {
+            Ok(f) => f,
+            Err(_) => return Err(AttitudeError::NonFinite),
+        };
+        // With no samples seen, the start gain is 1: the filters take these values exactly.
+        self.feed_accelerometer(accel_m_s2, F::ONE);
+        if let Some(m) = mag {
+            self.feed_magnetometer(m, F::ZERO, F::ONE);
+        }
+        self.refresh_estimate();
+        Ok(())
+    }
+
+    fn update(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateOutcome {
+        if !is_finite3(gyro_rad_s)
+            || !dt_s.is_finite()
+            || !(dt_s > F::ZERO)
+            || dt_s > self.params.max_dt_s
+        {
+            return UpdateOutcome::Rejected;
+        }
+        let acc = Some(accel_m_s2).filter(|a| Self::usable(*a));
+
+        self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
+        let omega = sub(gyro_rad_s, self.rest.bias_rad_s);
+        let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
+        let dq = rotation_vector_quat::<F, M>(theta);
+        self.q_gyr = renormalize::<F, M>(self.q_gyr * dq, self.q_gyr);
+
+        if let Some(a) = acc {
+            self.feed_accelerometer(a, dt_s);
+        }
+        let mag_used = match mag.filter(|m| Self::usable(*m)) {
+            Some(m) => self.feed_magnetometer(m, M::sqrt(dot(omega, omega)), dt_s),
+            None => false,
+        };
+        self.refresh_estimate();
+
+        if acc.is_some() && (mag.is_none() || mag_used) {
+            UpdateOutcome::Corrected
+        } else {
+            UpdateOutcome::GyroOnly
+        }
+    }
+
+    fn quaternion(&self) -> Quaternion<F> {
+        self.estimate
+    }
+}

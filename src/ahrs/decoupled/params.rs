@@ -1,0 +1,116 @@
+//! The parameters of [`DecoupledFilter`](super::DecoupledFilter), their physical meaning and the
+//! check that rejects values the filter cannot run with.
+
+use core::fmt;
+
+use crate::real::Real;
+
+/// Tuning of [`DecoupledFilter`](super::DecoupledFilter). Every time is in seconds, every rate
+/// in rad/s. The defaults are chosen from the physics of a hand-held or vehicle-mounted MEMS
+/// IMU, not fitted to any data set: see each field.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DecoupledParams<F: Real> {
+    /// Time constant of the inclination correction (default 3 s). The accelerometer is
+    /// low-pass filtered in an almost-inertial frame, where gravity is constant and the linear
+    /// acceleration is the derivative of a bounded velocity, so its filtered value shrinks like
+    /// Δv/τ: with τ = 3 s a 1 m/s swing leaves ≈ 2° before the second filter stage removes most
+    /// of that too, while gyro drift of 0.1 °/s costs only ≈ 0.3°.
+    pub tau_acc_s: F,
+    /// Time constant of the heading correction (default 9 s): slower than inclination because
+    /// indoor magnetic fields are less trustworthy than gravity.
+    pub tau_mag_s: F,
+    /// Rest detection: largest deviation of the gyro from its 0.5 s low-pass value, and largest
+    /// low-pass value itself, for the sensor to count as resting (default 2 °/s). A real MEMS
+    /// bias is well below this; a hand holding still is not.
+    pub rest_gyro_rad_s: F,
+    /// Rest detection: largest deviation of the accelerometer from its low-pass value
+    /// (default 0.5 m/s²).
+    pub rest_acc_m_s2: F,
+    /// Rest detection: how long both conditions must hold (default 1.5 s).
+    pub rest_min_s: F,
+    /// Time constant of the gyro bias estimate while at rest (default 3 s): long against the
+    /// 0.1 °/s per-sample noise, short against a rest phase of a few seconds.
+    pub tau_bias_s: F,
+    /// Largest credible gyro bias per axis (default 2 °/s): the estimate is clipped to it.
+    pub bias_max_rad_s: F,
+    /// Magnetic disturbance: largest relative deviation of the field norm from the reference
+    /// (default 0.1, i.e. 10 %; Earth's field varies far less than that within a room).
+    pub mag_norm_rel: F,
+    /// Magnetic disturbance: largest deviation of the dip angle from the reference
+    /// (default 10°).
+    pub mag_dip_rad: F,
+    /// Time a new, different but steady field must be seen during rotation before it becomes
+    /// the reference (default 20 s): a homogeneous field looks the same from every attitude, a
+    /// local disturbance does not stay consistent while the sensor turns and moves.
+    pub mag_new_s: F,
+    /// Rotation rate above which that new field counts as confirmed (default 20 °/s).
+    pub mag_new_gyro_rad_s: F,
+    /// Time constant with which the reference norm and dip follow an undisturbed field
+    /// (default 30 s).
+    pub tau_mag_ref_s: F,
+    /// Largest accepted sample interval (default 0.5 s); longer gaps are rejected rather than
+    /// integrated as one huge step.
+    pub max_dt_s: F,
+}
+
+impl<F: Real> Default for DecoupledParams<F> {
+    fn default() -> Self {
+        let deg = F::RAD_PER_DEG;
+        Self {
+            tau_acc_s: F::from_f64(3.0),
+            tau_mag_s: F::from_f64(9.0),
+            rest_gyro_rad_s: F::from_f64(2.0) * deg,
+            rest_acc_m_s2: F::from_f64(0.5),
+            rest_min_s: F::from_f64(1.5),
+            tau_bias_s: F::from_f64(3.0),
+            bias_max_rad_s: F::from_f64(2.0) * deg,
+            mag_norm_rel: F::from_f64(0.1),
+            mag_dip_rad: F::from_f64(10.0) * deg,
+            mag_new_s: F::from_f64(20.0),
+            mag_new_gyro_rad_s: F::from_f64(20.0) * deg,
+            tau_mag_ref_s: F::from_f64(30.0),
+            max_dt_s: F::from_f64(0.5),
+        }
+    }
+}
+
+/// A parameter that [`DecoupledFilter::new`](super::DecoupledFilter::new) refused: the field's
+/// name. Every parameter must be finite and strictly positive.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ParamError {
+    /// The name of the offending field of [`DecoupledParams`].
+    pub field: &'static str,
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "parameter `{}` must be finite and > 0", self.field)
+    }
+}
+
+impl<F: Real> DecoupledParams<F> {
+    /// Checks every field: finite and strictly positive.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let fields = [
+            ("tau_acc_s", self.tau_acc_s),
+            ("tau_mag_s", self.tau_mag_s),
+            ("rest_gyro_rad_s", self.rest_gyro_rad_s),
+            ("rest_acc_m_s2", self.rest_acc_m_s2),
+            ("rest_min_s", self.rest_min_s),
+            ("tau_bias_s", self.tau_bias_s),
+            ("bias_max_rad_s", self.bias_max_rad_s),
+            ("mag_norm_rel", self.mag_norm_rel),
+            ("mag_dip_rad", self.mag_dip_rad),
+            ("mag_new_s", self.mag_new_s),
+            ("mag_new_gyro_rad_s", self.mag_new_gyro_rad_s),
+            ("tau_mag_ref_s", self.tau_mag_ref_s),
+            ("max_dt_s", self.max_dt_s),
+        ];
+        for (field, v) in fields {
+            if !(v.is_finite() && v > F::ZERO) {
+                return Err(ParamError { field });
+            }
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,89 @@
+//! Rest detection and the gyro bias estimate it feeds.
+//!
+//! At rest the gyro reads its bias plus noise (Earth's rotation, 0.004 °/s, is far below the
+//! bias of a MEMS gyro), so a low-pass of the gyro during rest *is* the bias. Rest is declared
+//! when, for `rest_min_s` without a break, the gyro and the accelerometer both stay close to
+//! their own 0.5 s low-pass values and the gyro's low-pass is itself small (a slow steady turn
+//! is not rest).
+
+use super::params::DecoupledParams;
+use super::vec3::{dot, lowpass, lowpass_gain, sub, V3};
+use crate::real::Real;
+
+/// Time constant of the low-pass values the deviations are measured from.
+const REST_LOWPASS_TAU_S: f64 = 0.5;
+
+#[derive(Clone, Copy, Debug)]
+pub(super) struct RestBias<F: Real> {
+    gyro_lp_rad_s: V3<F>,
+    acc_lp_m_s2: V3<F>,
+    /// Time the rest conditions have held without a break.
+    still_s: F,
+    /// Whether the low-pass values have been seeded by a first sample.
+    seeded: bool,
+    /// The gyro bias estimate, sensor frame.
+    pub(super) bias_rad_s: V3<F>,
+}
+
+impl<F: Real> RestBias<F> {
+    pub(super) fn new() -> Self {
+        Self {
+            gyro_lp_rad_s: [F::ZERO; 3],
+            acc_lp_m_s2: [F::ZERO; 3],
+            still_s: F::ZERO,
+            seeded: false,
+            bias_rad_s: [F::ZERO; 3],
+        }
+    }
+
+    /// `true` while the sensor is considered at rest.
+    pub(super) fn at_rest(&self, p: &DecoupledParams<F>) -> bool {
+        self.still_s >= p.rest_min_s
+    }
+
+    /// One sample; `acc` is `None` when the accelerometer sample is unusable (then rest cannot
+    /// be confirmed and the timer restarts).
+    pub(super) fn update(
+        &mut self,
+        gyro_rad_s: V3<F>,
+        acc_m_s2: Option<V3<F>>,
+        dt_s: F,
+        p: &DecoupledParams<F>,
+    ) {
+        let Some(acc) = acc_m_s2 else {
+            self.still_s = F::ZERO;
+            return;
+        };
+        if !self.seeded {
+            self.gyro_lp_rad_s = gyro_rad_s;
+            self.acc_lp_m_s2 = acc;
+            self.seeded = true;
+        }
+        let k = lowpass_gain(F::from_f64(REST_LOWPASS_TAU_S), dt_s);
+        lowpass(&mut self.gyro_lp_rad_s, gyro_rad_s, k);
+        lowpass(&mut self.acc_lp_m_s2, acc, k);
+
+        let th_g2 = p.rest_gyro_rad_s * p.rest_gyro_rad_s;
+        let th_a2 = p.rest_acc_m_s2 * p.rest_acc_m_s2;
+        let dg = sub(gyro_rad_s, self.gyro_lp_rad_s);
+        let da = sub(acc, self.acc_lp_m_s2);
+        let still = dot(dg, dg) < th_g2
+            && dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s) < th_g2
+            && dot(da, da) < th_a2;
+        self.still_s = if still {
+            // Saturate so the timer cannot grow without bound (f32 would stop counting).
+            (self.still_s + dt_s).min(p.rest_min_s + p.rest_min_s)
+        } else {
+            F::ZERO
+        };
+
+        if self.at_rest(p) {
+            let kb = lowpass_gain(p.tau_bias_s, dt_s);
+            lowpass(&mut self.bias_rad_s, self.gyro_lp_rad_s, kb);
+            let max = p.bias_max_rad_s;
+            for b in self.bias_rad_s.iter_mut() {
+                *b = b.max(-max).min(max);
+            }
+        }
+    }
+}
