@@ -41,3 +41,17 @@ pub trait AttitudeFilter<F: Real> {
 
 pub mod decoupled;
 pub use decoupled::{DecoupledFilter, DecoupledParams};
+
+mod config_error;
+pub mod init;
+pub mod integrate;
+pub mod madgwick;
+pub mod mahony;
+pub mod sample_gate;
+mod vec3;
+
+pub use config_error::ConfigError;
+pub use init::{initial_attitude, initial_attitude_with};
+pub use madgwick::{Madgwick, MadgwickConfig};
+pub use mahony::{Mahony, MahonyConfig};
+pub use sample_gate::SampleGate;

@@ -1,0 +1,313 @@
+//! Attitude update from the gyroscope: one step q ← q ⊗ Δq.
+//!
+//! The attitude obeys q̇ = ½·q ⊗ (0, ω), ω the body (sensor-frame) rate in rad/s. Each method
+//! below takes the rate samples it needs, returns the *normalized* new attitude, and returns
+//! `Err` (never NaN) when an input is not finite or the result overflows; the caller then keeps
+//! the last good attitude.
+//!
+//! | method | rate samples per step | global error, ω varying | ω constant over the step | cost per step |
+//! |---|---|---|---|---|
+//! | [`first_order`] | ω(t) | O(dt) | O(dt²) (normalizing fixes the axis; the angle is 2·atan(θ/2) for θ) | 1 product, 1 sqrt |
+//! | [`rk2`] (Heun) | ω(t), ω(t+dt) | O(dt²) | O(dt²) | 2 products, 1 sqrt |
+//! | [`rk4`] | ω(t), ω(t+dt/2), ω(t+dt) | O(dt⁴) | O(dt⁴) | 4 products, 1 sqrt |
+//! | [`exponential`] | one ω (use the mid-step rate) | O(dt²) with ω(t+dt/2), O(dt) with ω(t) | exact (rounding only) | 1 product, 1 sqrt, 1 sin_cos |
+//! | [`delta_angle`] | Δθ = ∫ω dt | O(dt²) (the coning term is lost) | exact | 1 product, 1 sqrt, 1 sin_cos |
+//! | [`ConingIntegrator`] | Δθ per sample | O(dt³) (measured; see the tests) | exact | as `delta_angle` + 1 cross product |
+//!
+//! A "product" is one quaternion-by-pure-quaternion product, 12 multiplications and 12
+//! additions; every method ends with one normalization (1 sqrt, 1 division, 8 multiplications).
+//! "Global error" is the attitude error after a fixed time T as dt shrinks; the integration
+//! tests measure each order by halving dt.
+//!
+//! Δθ input: many gyros (and every gyro whose samples are averaged over the sample period)
+//! deliver the integral of ω over the period rather than its value at an instant. Composing the
+//! per-sample rotations loses the non-commutativity of rotations inside the period: under
+//! *coning* motion (the rate vector itself rotating) this is a systematic drift, not noise.
+//! [`two_sample_rotation_vector`] and [`ConingIntegrator`] add the classic correction
+//! (Bortz's rotation-vector equation, truncated: φ = Δθ₁ + Δθ₂ + ⅔·Δθ₁ × Δθ₂ over two samples,
+//! or φₖ = Δθₖ + 1/12·Δθₖ₋₁ × Δθₖ per sample).
+
+use crate::ahrs::vec3;
+use crate::error::AttitudeError;
+use crate::math::Math;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+
+/// ½·q ⊗ (0, ω): the quaternion rate for the body rate ω.
+#[inline]
+fn rate<F: Real>(q: &Quaternion<F>, w: [F; 3]) -> Quaternion<F> {
+    let h = F::HALF;
+    let (wx, wy, wz) = (w[0] * h, w[1] * h, w[2] * h);
+    Quaternion::new(
+        -q.q1 * wx - q.q2 * wy - q.q3 * wz,
+        q.q0 * wx + q.q2 * wz - q.q3 * wy,
+        q.q0 * wy - q.q1 * wz + q.q3 * wx,
+        q.q0 * wz + q.q1 * wy - q.q2 * wx,
+    )
+}
+
+/// q + s·d.
+#[inline]
+fn add_scaled<F: Real>(q: &Quaternion<F>, d: &Quaternion<F>, s: F) -> Quaternion<F> {
+    Quaternion::new(
+        q.q0 + d.q0 * s,
+        q.q1 + d.q1 * s,
+        q.q2 + d.q2 * s,
+        q.q3 + d.q3 * s,
+    )
+}
+
+/// First-order (Euler) step q + ½·q ⊗ (0, ω)·dt, normalized: what the x-io, ANO and Betaflight
+/// codes do. First order in dt for a varying rate; for a rate constant over the step the
+/// normalization makes the axis exact and the angle 2·atan(|ω|dt/2) instead of |ω|dt
+/// (error (|ω|dt)³/12 per step).
+///
+/// ```
+/// use attitude::{ahrs::integrate, Quaternion};
+/// let q = integrate::first_order(&Quaternion::<f64>::IDENTITY, [0.0, 0.0, 1.0], 0.001).unwrap();
+/// assert!((q.angle_to(&Quaternion::IDENTITY) - 0.001).abs() < 1e-12);
+/// ```
+pub fn first_order<F: Real>(
+    q: &Quaternion<F>,
+    gyro_rad_s: [F; 3],
+    dt_s: F,
+) -> Result<Quaternion<F>, AttitudeError> {
+    first_order_with::<F, F::DefaultMath>(q, gyro_rad_s, dt_s)
+}
+
+/// [`first_order`] with the math backend `M`.
+#[inline]
+pub fn first_order_with<F: Real, M: Math<F>>(
+    q: &Quaternion<F>,
+    gyro_rad_s: [F; 3],
+    dt_s: F,
+) -> Result<Quaternion<F>, AttitudeError> {
+    add_scaled(q, &rate(q, gyro_rad_s), dt_s).try_normalize_with::<M>()
+}
+
+/// Second-order Runge–Kutta (Heun) step with the rates at the start and at the end of the step,
+/// normalized. Pass the same rate twice when only one sample is known (then it is the
+/// second-order Taylor step).
+pub fn rk2<F: Real>(
+    q: &Quaternion<F>,
+    gyro_start_rad_s: [F; 3],
+    gyro_end_rad_s: [F; 3],
+    dt_s: F,
+) -> Result<Quaternion<F>, AttitudeError> {
+    rk2_with::<F, F::DefaultMath>(q, gyro_start_rad_s, gyro_end_rad_s, dt_s)
+}
+
+/// [`rk2`] with the math backend `M`.
+pub fn rk2_with<F: Real, M: Math<F>>(
+    q: &Quaternion<F>,
+    gyro_start_rad_s: [F; 3],
+    gyro_end_rad_s: [F; 3],
+    dt_s: F,
+) -> Result<Quaternion<F>, AttitudeError> {
+    let k1 = rate(q, gyro_start_rad_s);
+    let k2 = rate(&add_scaled(q, &k1, dt_s), gyro_end_rad_s);
+    let half_dt = dt_s * F::HALF;
+    add_scaled(&add_scaled(q, &k1, half_dt), &k2, half_dt).try_normalize_with::<M>()
+}
+
+/// Classic fourth-order Runge–Kutta step with the rates at the start, the middle and the end of
+/// the step, normalized. Fourth order only when the middle rate is really measured there
+/// (e.g. take steps over two gyro samples); interpolating it gives second order.
+pub fn rk4<F: Real>(
+    q: &Quaternion<F>,
+    gyro_start_rad_s: [F; 3],
+    gyro_mid_rad_s: [F; 3],
+    gyro_end_rad_s: [F; 3],
+    dt_s: F,
+) -> Result<Quaternion<F>, AttitudeError> {
+    rk4_with::<F, F::DefaultMath>(q, gyro_start_rad_s, gyro_mid_rad_s, gyro_end_rad_s, dt_s)
+}
+
+/// [`rk4`] with the math backend `M`.
+pub fn rk4_with<F: Real, M: Math<F>>(
+    q: &Quaternion<F>,
+    gyro_start_rad_s: [F; 3],
+    gyro_mid_rad_s: [F; 3],
+    gyro_end_rad_s: [F; 3],
+    dt_s: F,
+) -> Result<Quaternion<F>, AttitudeError> {
+    let half_dt = dt_s * F::HALF;
+    let k1 = rate(q, gyro_start_rad_s);
+    let k2 = rate(&add_scaled(q, &k1, half_dt), gyro_mid_rad_s);
+    let k3 = rate(&add_scaled(q, &k2, half_dt), gyro_mid_rad_s);
+    let k4 = rate(&add_scaled(q, &k3, dt_s), gyro_end_rad_s);
+    let sixth_dt = dt_s / F::from_f64(6.0);
+    let third_dt = dt_s / F::from_f64(3.0);
+    let q = add_scaled(q, &k1, sixth_dt);
+    let q = add_scaled(&q, &k2, third_dt);
+    let q = add_scaled(&q, &k3, third_dt);
+    add_scaled(&q, &k4, sixth_dt).try_normalize_with::<M>()
+}
+
+/// The exact step for a rate constant over the step: q ⊗ exp(ω·dt/2), normalized. With the
+/// rate at mid-step it is second order for a varying rate.
+///
+/// ```
+/// use attitude::{ahrs::integrate, Quaternion};
+/// // 90°/s about z for one second, in one step: exactly 90°.
+/// let w = core::f64::consts::FRAC_PI_2;
+/// let q = integrate::exponential(&Quaternion::<f64>::IDENTITY, [0.0, 0.0, w], 1.0).unwrap();
+/// let exact = Quaternion::from_axis_angle([0.0, 0.0, 1.0], w);
+/// assert!(q.angle_to(&exact) < 1e-15);
+/// ```
+pub fn exponential<F: Real>(
+    q: &Quaternion<F>,
+    gyro_rad_s: [F; 3],
+    dt_s: F,
+) -> Result<Quaternion<F>, AttitudeError> {
+    exponential_with::<F, F::DefaultMath>(q, gyro_rad_s, dt_s)
+}
+
+/// [`exponential`] with the math backend `M`.
+pub fn exponential_with<F: Real, M: Math<F>>(
+    q: &Quaternion<F>,
+    gyro_rad_s: [F; 3],
+    dt_s: F,
+) -> Result<Quaternion<F>, AttitudeError> {
+    delta_angle_with::<F, M>(q, vec3::scale(gyro_rad_s, dt_s))
+}
+
+/// The rotation by the rotation vector φ (axis φ/|φ|, angle |φ| in radians, body frame) as a unit
+/// quaternion: exp(φ/2) = (cos(|φ|/2), φ/|φ|·sin(|φ|/2)). Accurate for tiny φ (a series is used
+/// below 1 mrad, so φ = 0 gives the identity); `Err` when φ is not finite or |φ|² overflows.
+pub fn rotation_vector_to_quaternion<F: Real>(
+    phi_rad: [F; 3],
+) -> Result<Quaternion<F>, AttitudeError> {
+    rotation_vector_to_quaternion_with::<F, F::DefaultMath>(phi_rad)
+}
+
+/// [`rotation_vector_to_quaternion`] with the math backend `M`.
+pub fn rotation_vector_to_quaternion_with<F: Real, M: Math<F>>(
+    phi_rad: [F; 3],
+) -> Result<Quaternion<F>, AttitudeError> {
+    let theta2 = vec3::dot(phi_rad, phi_rad);
+    if !theta2.is_finite() {
+        return Err(AttitudeError::NonFinite);
+    }
+    let (c, sinc_half) = if theta2 < F::from_f64(1e-6) {
+        // cos(θ/2) and sin(θ/2)/θ by their series: no division by a tiny θ, and exact at 0.
+        // Truncation: θ⁶/46080 and θ⁴/3840 relative, below f64 rounding at θ < 1e-3.
+        let c = F::ONE - theta2 / F::from_f64(8.0) + theta2 * theta2 / F::from_f64(384.0);
+        (c, F::HALF - theta2 / F::from_f64(48.0))
+    } else {
+        let theta = M::sqrt(theta2);
+        let (s, c) = M::sin_cos(theta * F::HALF);
+        (c, s / theta)
+    };
+    Ok(Quaternion::new(
+        c,
+        phi_rad[0] * sinc_half,
+        phi_rad[1] * sinc_half,
+        phi_rad[2] * sinc_half,
+    ))
+}
+
+/// One step from an incremental angle Δθ = ∫ω dt over the sample (rad, sensor frame):
+/// q ⊗ exp(Δθ/2), normalized. Exact when the rate axis is fixed during the sample; under
+/// coning use [`ConingIntegrator`].
+pub fn delta_angle<F: Real>(
+    q: &Quaternion<F>,
+    delta_theta_rad: [F; 3],
+) -> Result<Quaternion<F>, AttitudeError> {
+    delta_angle_with::<F, F::DefaultMath>(q, delta_theta_rad)
+}
+
+/// [`delta_angle`] with the math backend `M`.
+pub fn delta_angle_with<F: Real, M: Math<F>>(
+    q: &Quaternion<F>,
+    delta_theta_rad: [F; 3],
+) -> Result<Quaternion<F>, AttitudeError> {
+    if !vec3::is_finite(delta_theta_rad) {
+        return Err(AttitudeError::NonFinite);
+    }
+    let dq = rotation_vector_to_quaternion_with::<F, M>(delta_theta_rad)?;
+    (*q * dq).try_normalize_with::<M>()
+}
+
+/// The rotation vector over two consecutive samples with the two-sample coning correction:
+/// φ = Δθ₁ + Δθ₂ + ⅔·Δθ₁ × Δθ₂ (Δθ₁ the earlier). Exact to third order in the sample
+/// period for a rate that varies linearly, and the classic cure for coning drift.
+pub fn two_sample_rotation_vector<F: Real>(
+    delta_theta_1_rad: [F; 3],
+    delta_theta_2_rad: [F; 3],
+) -> [F; 3] {
+    let coning = vec3::cross(delta_theta_1_rad, delta_theta_2_rad);
+    let two_thirds = F::TWO / F::from_f64(3.0);
+    vec3::add(
+        vec3::add(delta_theta_1_rad, delta_theta_2_rad),
+        vec3::scale(coning, two_thirds),
+    )
+}
+
+/// Integrates incremental angles one sample at a time with the previous-sample coning
+/// correction φₖ = Δθₖ + 1/12·Δθₖ₋₁ × Δθₖ (the first sample, and the one after a rejected
+/// sample, is taken uncorrected).
+///
+/// ```
+/// use attitude::{ahrs::integrate::ConingIntegrator, Quaternion};
+/// let mut coning = ConingIntegrator::<f64>::new();
+/// let mut q = Quaternion::IDENTITY;
+/// for _ in 0..100 {
+///     q = coning.step(&q, [0.0, 0.0, 0.01]).unwrap(); // a fixed axis: no correction
+/// }
+/// assert!((q.angle_to(&Quaternion::IDENTITY) - 1.0).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ConingIntegrator<F: Real> {
+    previous_rad: Option<[F; 3]>,
+}
+
+impl<F: Real> ConingIntegrator<F> {
+    /// No previous sample yet.
+    pub const fn new() -> Self {
+        Self { previous_rad: None }
+    }
+
+    /// Forgets the previous sample (after a gap in the data).
+    pub fn reset(&mut self) {
+        self.previous_rad = None;
+    }
+
+    /// q ⊗ exp(φₖ/2) for this sample's Δθ, normalized. On `Err` (non-finite Δθ or q) the
+    /// previous sample is forgotten and the caller keeps its q.
+    pub fn step(
+        &mut self,
+        q: &Quaternion<F>,
+        delta_theta_rad: [F; 3],
+    ) -> Result<Quaternion<F>, AttitudeError> {
+        self.step_with::<F::DefaultMath>(q, delta_theta_rad)
+    }
+
+    /// [`ConingIntegrator::step`] with the math backend `M`.
+    pub fn step_with<M: Math<F>>(
+        &mut self,
+        q: &Quaternion<F>,
+        delta_theta_rad: [F; 3],
+    ) -> Result<Quaternion<F>, AttitudeError> {
+        let phi = match self.previous_rad {
+            Some(prev) => vec3::add(
+                delta_theta_rad,
+                vec3::scale(
+                    vec3::cross(prev, delta_theta_rad),
+                    F::ONE / F::from_f64(12.0),
+                ),
+            ),
+            None => delta_theta_rad,
+        };
+        match delta_angle_with::<F, M>(q, phi) {
+            Ok(next) => {
+                self.previous_rad = Some(delta_theta_rad);
+                Ok(next)
+            }
+            Err(e) => {
+                self.previous_rad = None;
+                Err(e)
+            }
+        }
+    }
+}

@@ -1,0 +1,273 @@
+//! Madgwick's gradient-descent orientation filter, IMU and MARG forms, written from his report
+//! (S. O. H. Madgwick, "An efficient orientation filter for inertial and inertial/magnetic
+//! sensor arrays", 2010), including the factor 2 on the reference field components.
+//!
+//! Each step takes one normalized gradient-descent step on the misalignment of the predicted
+//! and measured reference directions and blends it with the gyro rate:
+//!
+//! ```text
+//! f_g(q) = C_n^b(q)·(0, 0, 1) − â                 gravity: predicted up − measured up
+//! h = C_b^n·m̂,  b = (0, √(hx² + hy²), hz)           the measured field in ENU, turned to north (+y)
+//! f_b(q) = C_n^b(q)·b − m̂                          magnetometer (MARG form only)
+//! ∇ = J_gᵀ f_g + J_bᵀ f_b                          gradient of ½|f|² with respect to q
+//! q̇ = ½·q ⊗ (0, ω) − β·∇/|∇|
+//! q ← normalize(q + q̇·dt)
+//! ```
+//!
+//! Written out, f_b's rows contain 2·b_north and 2·b_up (the report's "2b_x", "2b_z": the
+//! factor comes from the rotation matrix, e.g. T22 = 1 − 2(q1² + q3²) = 2(½ − q1² − q3²)). The
+//! widely copied x-io C code, and BROAD's copy of it, assign √(hx² + hy²) itself to the
+//! variable named `_2bx` (and hz to `_2bz`): its reference field has half the length of the
+//! unit measurement, so the magnetometer terms of its gradient weigh half as much (the minimum
+//! is the same, the balance between heading and tilt correction is not).
+//! [`MadgwickConfig::halve_mag_reference`] reproduces that variant for comparison.
+//!
+//! β (rad/s) is the gyro error the correction can absorb: the correction turns the estimate
+//! at a rate of at most β about the gradient direction.
+//!
+//! Madgwick's earth frame puts north on x (north-west-up); here north is +y, so the estimate
+//! is relative to ENU directly. The gradient step is the same up to that relabelling of the
+//! navigation frame (left-multiplying q by a fixed rotation about the vertical maps the
+//! objective and its gradient onto each other), so the results equal BROAD's Rz(90°)-rotated
+//! output.
+
+use core::marker::PhantomData;
+
+use crate::ahrs::config_error::{check_gain, ConfigError};
+use crate::ahrs::init::initial_attitude_with;
+use crate::ahrs::sample_gate::SampleGate;
+use crate::ahrs::vec3;
+use crate::ahrs::{AttitudeFilter, UpdateOutcome};
+use crate::error::AttitudeError;
+use crate::math::Math;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+
+/// Gain and options of a [`Madgwick`] filter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MadgwickConfig<F: Real> {
+    /// β, rad/s: the rate of the gradient correction. Madgwick suggests √(3/4)·(gyro error).
+    pub beta: F,
+    /// `false` (the default): the report's f_b with 2·b. `true`: the x-io C / BROAD variant with
+    /// the reference field halved (see the module docs). Only for reproducing that code.
+    pub halve_mag_reference: bool,
+    /// Which samples are used (accelerometer band, longest dt).
+    pub gate: SampleGate<F>,
+}
+
+impl<F: Real> MadgwickConfig<F> {
+    /// The report's filter with gain `beta`, every finite nonzero accelerometer sample used (as in
+    /// the classic code), dt ≤ 1 s.
+    pub fn new(beta: F) -> Self {
+        Self {
+            beta,
+            halve_mag_reference: false,
+            gate: SampleGate::default(),
+        }
+    }
+
+    /// `Ok` when the filter can run with this config: β finite and ≥ 0, the gate valid.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        check_gain("beta", self.beta)?;
+        self.gate.validate()
+    }
+}
+
+impl<F: Real> Default for MadgwickConfig<F> {
+    /// β = 0.1 (the x-io default), no accelerometer band.
+    fn default() -> Self {
+        Self::new(F::from_f64(0.1))
+    }
+}
+
+/// Madgwick's filter: the attitude plus its [`MadgwickConfig`]; `M` is the math backend.
+///
+/// ```
+/// use attitude::ahrs::{AttitudeFilter, Madgwick, MadgwickConfig};
+/// let mut f = Madgwick::<f64>::new(MadgwickConfig::new(0.12)).unwrap();
+/// // Start 90° off in heading and let the magnetometer pull it to north.
+/// f.set_quaternion(attitude::Quaternion::from_axis_angle([0.0, 0.0, 1.0], 1.5)).unwrap();
+/// for _ in 0..20_000 {
+///     f.update([0.0; 3], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.0035);
+/// }
+/// assert!(f.quaternion().angle_to(&attitude::Quaternion::IDENTITY) < 1e-3);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Madgwick<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
+    config: MadgwickConfig<F>,
+    q: Quaternion<F>,
+    _math: PhantomData<fn() -> M>,
+}
+
+impl<F: Real, M: Math<F>> Madgwick<F, M> {
+    /// A filter at the identity attitude, or why `config` cannot work.
+    pub fn new(config: MadgwickConfig<F>) -> Result<Self, ConfigError> {
+        config.validate()?;
+        Ok(Self {
+            config,
+            q: Quaternion::IDENTITY,
+            _math: PhantomData,
+        })
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &MadgwickConfig<F> {
+        &self.config
+    }
+
+    /// Sets the attitude (normalized); refuses a zero or non-finite q.
+    pub fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
+        self.q = q.try_normalize_with::<M>()?;
+        Ok(())
+    }
+
+    /// IMU form (gyro and accelerometer); bad input answered as in
+    /// [`sample_gate`](crate::ahrs::sample_gate).
+    pub fn update_imu(&mut self, gyro_rad_s: [F; 3], accel: [F; 3], dt_s: F) -> UpdateOutcome {
+        self.step(gyro_rad_s, accel, None, dt_s)
+    }
+
+    /// MARG form (gyro, accelerometer, magnetometer in any unit).
+    pub fn update_marg(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel: [F; 3],
+        mag: [F; 3],
+        dt_s: F,
+    ) -> UpdateOutcome {
+        self.step(gyro_rad_s, accel, Some(mag), dt_s)
+    }
+
+    fn step(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateOutcome {
+        let c = &self.config;
+        if !c.gate.dt_ok(dt_s) || !vec3::is_finite(gyro_rad_s) {
+            return UpdateOutcome::Rejected;
+        }
+        let q = self.q;
+        let h = F::HALF;
+        let (wx, wy, wz) = (gyro_rad_s[0] * h, gyro_rad_s[1] * h, gyro_rad_s[2] * h);
+        let mut q_dot = Quaternion::new(
+            -q.q1 * wx - q.q2 * wy - q.q3 * wz,
+            q.q0 * wx + q.q2 * wz - q.q3 * wy,
+            q.q0 * wy - q.q1 * wz + q.q3 * wx,
+            q.q0 * wz + q.q1 * wy - q.q2 * wx,
+        );
+        let outcome = match c.gate.accel_direction::<M>(accel) {
+            None => UpdateOutcome::GyroOnly,
+            Some(a_b) => {
+                let mut grad = gravity_gradient(&q, a_b);
+                if let Some(m_b) = c.gate.mag_direction::<M>(mag) {
+                    let g = field_gradient::<F, M>(&q, m_b, c.halve_mag_reference);
+                    grad = Quaternion::new(
+                        grad.q0 + g.q0,
+                        grad.q1 + g.q1,
+                        grad.q2 + g.q2,
+                        grad.q3 + g.q3,
+                    );
+                }
+                // A zero gradient means the estimate already fits the measurement: no step.
+                if let Ok(step) = grad.try_normalize_with::<M>() {
+                    q_dot = Quaternion::new(
+                        q_dot.q0 - c.beta * step.q0,
+                        q_dot.q1 - c.beta * step.q1,
+                        q_dot.q2 - c.beta * step.q2,
+                        q_dot.q3 - c.beta * step.q3,
+                    );
+                }
+                UpdateOutcome::Corrected
+            }
+        };
+        let next = Quaternion::new(
+            q.q0 + q_dot.q0 * dt_s,
+            q.q1 + q_dot.q1 * dt_s,
+            q.q2 + q_dot.q2 * dt_s,
+            q.q3 + q_dot.q3 * dt_s,
+        );
+        match next.try_normalize_with::<M>() {
+            Ok(n) => {
+                self.q = n;
+                outcome
+            }
+            Err(_) => UpdateOutcome::Rejected,
+        }
+    }
+}
+
+/// J_gᵀ·f_g for the unit accelerometer direction `a` (sensor frame), as a quaternion.
+fn gravity_gradient<F: Real>(q: &Quaternion<F>, a: [F; 3]) -> Quaternion<F> {
+    let (q0, q1, q2, q3) = (q.q0, q.q1, q.q2, q.q3);
+    let two = F::TWO;
+    // Predicted up in the sensor frame (third row of C_b^n) minus the measurement.
+    let f1 = two * (q1 * q3 - q0 * q2) - a[0];
+    let f2 = two * (q0 * q1 + q2 * q3) - a[1];
+    let f3 = two * (F::HALF - q1 * q1 - q2 * q2) - a[2];
+    // Jacobian rows: ∂f1/∂q = 2(−q2, q3, −q0, q1), ∂f2/∂q = 2(q1, q0, q3, q2),
+    // ∂f3/∂q = 4(0, −q1, −q2, 0).
+    let four = two * two;
+    Quaternion::new(
+        two * (-q2 * f1 + q1 * f2),
+        two * (q3 * f1 + q0 * f2) - four * q1 * f3,
+        two * (-q0 * f1 + q3 * f2) - four * q2 * f3,
+        two * (q1 * f1 + q2 * f2),
+    )
+}
+
+/// J_bᵀ·f_b for the unit magnetometer direction `m` (sensor frame), as a quaternion.
+fn field_gradient<F: Real, M: Math<F>>(q: &Quaternion<F>, m: [F; 3], halve: bool) -> Quaternion<F> {
+    let (q0, q1, q2, q3) = (q.q0, q.q1, q.q2, q.q3);
+    let two = F::TWO;
+    let h_n = q.rotate_body_to_nav(m);
+    let b_north = M::sqrt(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
+    let b_up = h_n[2];
+    // The report's 2·b_x, 2·b_z (north and up here); the x-io code's variables of that name hold
+    // b itself.
+    let (n2, u2) = if halve {
+        (b_north, b_up)
+    } else {
+        (two * b_north, two * b_up)
+    };
+    let (n4, u4) = (two * n2, two * u2);
+    // f_b = C_n^b·(0, b_n, b_u) − m: b_n·(row 2 of C_b^n) + b_u·(row 3) − m.
+    let f1 = n2 * (q1 * q2 + q0 * q3) + u2 * (q1 * q3 - q0 * q2) - m[0];
+    let f2 = n2 * (F::HALF - q1 * q1 - q3 * q3) + u2 * (q0 * q1 + q2 * q3) - m[1];
+    let f3 = n2 * (q2 * q3 - q0 * q1) + u2 * (F::HALF - q1 * q1 - q2 * q2) - m[2];
+    // Jacobian (columns q0..q3):
+    // ∂f1: (2bn q3 − 2bu q2, 2bn q2 + 2bu q3, 2bn q1 − 2bu q0, 2bn q0 + 2bu q1)
+    // ∂f2: (2bu q1, −4bn q1 + 2bu q0, 2bu q3, −4bn q3 + 2bu q2)
+    // ∂f3: (−2bn q1, −2bn q0 − 4bu q1, 2bn q3 − 4bu q2, 2bn q2)
+    Quaternion::new(
+        (n2 * q3 - u2 * q2) * f1 + u2 * q1 * f2 - n2 * q1 * f3,
+        (n2 * q2 + u2 * q3) * f1 + (u2 * q0 - n4 * q1) * f2 - (n2 * q0 + u4 * q1) * f3,
+        (n2 * q1 - u2 * q0) * f1 + u2 * q3 * f2 + (n2 * q3 - u4 * q2) * f3,
+        (n2 * q0 + u2 * q1) * f1 + (u2 * q2 - n4 * q3) * f2 + n2 * q2 * f3,
+    )
+}
+
+impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
+    /// Tilt and heading from the sample ([`initial_attitude`](crate::ahrs::initial_attitude)).
+    /// On error the state is unchanged.
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), AttitudeError> {
+        self.q = initial_attitude_with::<F, M>(accel_m_s2, mag)?;
+        Ok(())
+    }
+
+    fn update(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateOutcome {
+        self.step(gyro_rad_s, accel_m_s2, mag, dt_s)
+    }
+
+    fn quaternion(&self) -> Quaternion<F> {
+        self.q
+    }
+}

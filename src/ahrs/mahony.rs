@@ -1,0 +1,266 @@
+//! The Mahony complementary filter (explicit complementary filter on SO(3)), the estimator of
+//! the ANO and Betaflight family and of the x-io `MahonyAHRS` code.
+//!
+//! The gyro rate is corrected by a proportional-integral feedback of the misalignment between
+//! measured and predicted reference directions, then integrated:
+//!
+//! ```text
+//! v = C_n^b·(0, 0, 1)                  predicted "up" in the sensor frame (accelerometer direction)
+//! h = C_b^n·m̂,  b = (0, √(hx² + hy²), hz)   the measured field in ENU, turned to magnetic north (+y)
+//! w = C_n^b·b                          predicted field direction in the sensor frame
+//! e = â × v + m̂ × w                    error (rad-like: |â × v| = sin of the tilt error)
+//! I ← I + ki·e·dt                      integral: minus the gyro bias, rad/s (clamped)
+//! ω' = ω + kp·e + I
+//! q ← normalize(q + ½·q ⊗ (0, ω')·dt)
+//! ```
+//!
+//! `kp` and `ki` are exactly Mahony's k_P and k_I with the full cross product above. The x-io C
+//! code stores `twoKp = 2·Kp` but multiplies it by the *half* error, so its `Kp` is this `kp`
+//! (BROAD's Kp = 0.74, Ki = 0.0012 are `kp = 0.74`, `ki = 0.0012` here).
+//!
+//! Mahony's paper and the x-io code write the reference field as (bx, 0, bz), north along
+//! the earth x axis (a north-west-up frame). Here north is +y, so the estimate is relative to
+//! ENU directly; the filter is the same up to that relabelling of the navigation frame (the
+//! sensor-frame errors are identical, so results agree with BROAD's after its Rz(90°) fix-up).
+
+use core::marker::PhantomData;
+
+use crate::ahrs::config_error::{check_gain, check_positive, ConfigError};
+use crate::ahrs::init::initial_attitude_with;
+use crate::ahrs::integrate::first_order_with;
+use crate::ahrs::sample_gate::SampleGate;
+use crate::ahrs::vec3;
+use crate::ahrs::{AttitudeFilter, UpdateOutcome};
+use crate::error::AttitudeError;
+use crate::math::Math;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+
+/// Gains and limits of a [`Mahony`] filter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MahonyConfig<F: Real> {
+    /// Proportional gain k_P, rad/s per unit error (the error is ≈ the sine of the misalignment,
+    /// summed over accelerometer and magnetometer). Larger: faster correction, more noise.
+    pub kp: F,
+    /// Integral gain k_I, rad/s² per unit error: learns the gyro bias. 0 disables the integral
+    /// (and keeps it at zero, as the classic code does).
+    pub ki: F,
+    /// Anti-windup: each axis of the integral term is clamped to ±this, rad/s. `None`: no clamp.
+    pub integral_limit_rad_s: Option<F>,
+    /// Anti-windup as in Betaflight: the integral is frozen while the measured rotation rate
+    /// exceeds this, rad/s (fast rotation makes the error a poor bias signal). `None`: always
+    /// integrate.
+    pub integral_spin_limit_rad_s: Option<F>,
+    /// Which samples are used (accelerometer band, longest dt).
+    pub gate: SampleGate<F>,
+}
+
+impl<F: Real> MahonyConfig<F> {
+    /// The x-io / BROAD behaviour with these gains: no accelerometer band, no clamp, no spin
+    /// limit. `MahonyConfig::classic(0.74, 0.0012)` reproduces BROAD's Mahony.
+    pub fn classic(kp: F, ki: F) -> Self {
+        Self {
+            kp,
+            ki,
+            integral_limit_rad_s: None,
+            integral_spin_limit_rad_s: None,
+            gate: SampleGate::default(),
+        }
+    }
+
+    /// `Ok` when the filter can run with this config: gains finite and ≥ 0, limits finite and
+    /// > 0, and the [`SampleGate`] valid.
+    pub fn validate(&self) -> Result<(), ConfigError> {
+        check_gain("kp", self.kp)?;
+        check_gain("ki", self.ki)?;
+        if let Some(l) = self.integral_limit_rad_s {
+            check_positive("integral_limit_rad_s", l)?;
+        }
+        if let Some(l) = self.integral_spin_limit_rad_s {
+            check_positive("integral_spin_limit_rad_s", l)?;
+        }
+        self.gate.validate()
+    }
+}
+
+impl<F: Real> Default for MahonyConfig<F> {
+    /// kp = 0.5, ki = 0.005 rad/s², integral clamped to ±0.1 rad/s and frozen above 20°/s
+    /// (Betaflight's spin limit), accelerometer used between 0.85 g and 1.15 g, dt ≤ 1 s.
+    fn default() -> Self {
+        Self {
+            kp: F::HALF,
+            ki: F::from_f64(0.005),
+            integral_limit_rad_s: Some(F::from_f64(0.1)),
+            integral_spin_limit_rad_s: Some(F::from_f64(20.0) * F::RAD_PER_DEG),
+            gate: SampleGate {
+                accel_tolerance: Some(F::from_f64(0.15)),
+                ..SampleGate::default()
+            },
+        }
+    }
+}
+
+/// The Mahony filter: state (attitude and integral term) plus its [`MahonyConfig`].
+///
+/// `M` is the math backend (default: the crate's default). 6-axis: [`Mahony::update_imu`];
+/// 9-axis: [`Mahony::update_marg`]; or the [`AttitudeFilter`] trait.
+///
+/// ```
+/// use attitude::ahrs::{AttitudeFilter, Mahony, MahonyConfig, UpdateOutcome};
+/// let mut f = Mahony::<f32>::new(MahonyConfig::classic(0.74, 0.0012)).unwrap();
+/// f.initialize([0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0])).unwrap();
+/// let out = f.update([0.0, 0.0, 0.01], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.0035);
+/// assert_eq!(out, UpdateOutcome::Corrected);
+/// assert!(f.quaternion().angle_to(&attitude::Quaternion::IDENTITY) < 1e-3);
+/// // Negative gains are refused when configuring.
+/// assert!(Mahony::<f32>::new(MahonyConfig::classic(-1.0, 0.0)).is_err());
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Mahony<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
+    config: MahonyConfig<F>,
+    q: Quaternion<F>,
+    integral_rad_s: [F; 3],
+    _math: PhantomData<fn() -> M>,
+}
+
+impl<F: Real, M: Math<F>> Mahony<F, M> {
+    /// A filter at the identity attitude with a zero integral, or why `config` cannot work.
+    pub fn new(config: MahonyConfig<F>) -> Result<Self, ConfigError> {
+        config.validate()?;
+        Ok(Self {
+            config,
+            q: Quaternion::IDENTITY,
+            integral_rad_s: [F::ZERO; 3],
+            _math: PhantomData,
+        })
+    }
+
+    /// The configuration in use.
+    pub fn config(&self) -> &MahonyConfig<F> {
+        &self.config
+    }
+
+    /// The integral feedback term I, rad/s: the filter's estimate of minus the gyro bias.
+    pub fn integral_rad_s(&self) -> [F; 3] {
+        self.integral_rad_s
+    }
+
+    /// Sets the attitude (normalized) and clears the integral; refuses a zero or non-finite q.
+    pub fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
+        self.q = q.try_normalize_with::<M>()?;
+        self.integral_rad_s = [F::ZERO; 3];
+        Ok(())
+    }
+
+    /// 6-axis update (gyro and accelerometer): see the module docs for the answer to bad input.
+    pub fn update_imu(&mut self, gyro_rad_s: [F; 3], accel: [F; 3], dt_s: F) -> UpdateOutcome {
+        self.step(gyro_rad_s, accel, None, dt_s)
+    }
+
+    /// 9-axis update (gyro, accelerometer, magnetometer in any unit).
+    pub fn update_marg(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel: [F; 3],
+        mag: [F; 3],
+        dt_s: F,
+    ) -> UpdateOutcome {
+        self.step(gyro_rad_s, accel, Some(mag), dt_s)
+    }
+
+    fn step(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateOutcome {
+        let c = &self.config;
+        if !c.gate.dt_ok(dt_s) || !vec3::is_finite(gyro_rad_s) {
+            return UpdateOutcome::Rejected;
+        }
+        let mut integral = self.integral_rad_s;
+        let (proportional, outcome) = match c.gate.accel_direction::<M>(accel) {
+            None => ([F::ZERO; 3], UpdateOutcome::GyroOnly),
+            Some(a_b) => {
+                let e = error_vector::<F, M>(&self.q, a_b, c.gate.mag_direction::<M>(mag));
+                if c.ki > F::ZERO {
+                    let spinning = match c.integral_spin_limit_rad_s {
+                        Some(limit) => vec3::dot(gyro_rad_s, gyro_rad_s) > limit * limit,
+                        None => false,
+                    };
+                    if !spinning {
+                        integral = vec3::add(integral, vec3::scale(e, c.ki * dt_s));
+                        if let Some(l) = c.integral_limit_rad_s {
+                            integral = integral.map(|i| i.max(-l).min(l));
+                        }
+                    }
+                } else {
+                    integral = [F::ZERO; 3];
+                }
+                (vec3::scale(e, c.kp), UpdateOutcome::Corrected)
+            }
+        };
+        // The integral (the bias estimate) keeps compensating the gyro while the accelerometer
+        // is rejected; the classic code drops it then, which lets the bias back in.
+        let omega = vec3::add(vec3::add(gyro_rad_s, integral), proportional);
+        match first_order_with::<F, M>(&self.q, omega, dt_s) {
+            Ok(q) if vec3::is_finite(integral) => {
+                self.q = q;
+                self.integral_rad_s = integral;
+                outcome
+            }
+            _ => UpdateOutcome::Rejected,
+        }
+    }
+}
+
+/// e = â × v + m̂ × w (see the module docs), sensor frame.
+fn error_vector<F: Real, M: Math<F>>(
+    q: &Quaternion<F>,
+    accel_b: [F; 3],
+    mag_b: Option<[F; 3]>,
+) -> [F; 3] {
+    let (q0, q1, q2, q3) = (q.q0, q.q1, q.q2, q.q3);
+    // Third row of C_b^n: ENU up seen from the sensor.
+    let up_b = [
+        F::TWO * (q1 * q3 - q0 * q2),
+        F::TWO * (q2 * q3 + q0 * q1),
+        q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3,
+    ];
+    let mut e = vec3::cross(accel_b, up_b);
+    if let Some(m_b) = mag_b {
+        let h_n = q.rotate_body_to_nav(m_b);
+        // The measured field turned about the vertical onto magnetic north (+y in ENU): only
+        // its horizontal direction carries heading, its dip is taken as measured.
+        let north = M::sqrt(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
+        let w_b = q.rotate_nav_to_body([F::ZERO, north, h_n[2]]);
+        e = vec3::add(e, vec3::cross(m_b, w_b));
+    }
+    e
+}
+
+impl<F: Real, M: Math<F>> AttitudeFilter<F> for Mahony<F, M> {
+    /// Tilt and heading from the sample ([`initial_attitude`](crate::ahrs::initial_attitude));
+    /// clears the integral. On error the state is unchanged.
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), AttitudeError> {
+        let q = initial_attitude_with::<F, M>(accel_m_s2, mag)?;
+        self.q = q;
+        self.integral_rad_s = [F::ZERO; 3];
+        Ok(())
+    }
+
+    fn update(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateOutcome {
+        self.step(gyro_rad_s, accel_m_s2, mag, dt_s)
+    }
+
+    fn quaternion(&self) -> Quaternion<F> {
+        self.q
+    }
+}
