@@ -12,7 +12,8 @@
 //! | [`rk4`] | ω(t), ω(t+dt/2), ω(t+dt) | O(dt⁴) | O(dt⁴) | 4 products, 1 sqrt |
 //! | [`exponential`] | one ω (use the mid-step rate) | O(dt²) with ω(t+dt/2), O(dt) with ω(t) | exact (rounding only) | 1 product, 1 sqrt, 1 sin_cos |
 //! | [`delta_angle`] | Δθ = ∫ω dt | O(dt²) (the coning term is lost) | exact | 1 product, 1 sqrt, 1 sin_cos |
-//! | [`ConingIntegrator`] | Δθ per sample | O(dt³) (measured; see the tests) | exact | as `delta_angle` + 1 cross product |
+//! | [`ConingIntegrator`] | Δθ per sample | O(dt³) | exact | as `delta_angle` + 1 cross product |
+//! | [`two_sample_rotation_vector`] + [`delta_angle`] | Δθ₁, Δθ₂ per step of two samples | O(dt⁴) | exact | as `delta_angle` + 1 cross product per two samples |
 //!
 //! A "product" is one quaternion-by-pure-quaternion product, 12 multiplications and 12
 //! additions; every method ends with one normalization (1 sqrt, 1 division, 8 multiplications).
@@ -230,8 +231,10 @@ pub fn delta_angle_with<F: Real, M: Math<F>>(
 }
 
 /// The rotation vector over two consecutive samples with the two-sample coning correction:
-/// φ = Δθ₁ + Δθ₂ + ⅔·Δθ₁ × Δθ₂ (Δθ₁ the earlier). Exact to third order in the sample
-/// period for a rate that varies linearly, and the classic cure for coning drift.
+/// φ = Δθ₁ + Δθ₂ + ⅔·Δθ₁ × Δθ₂ (Δθ₁ the earlier), the classic cure for coning drift. The
+/// cross term is the rotation-vector (Bortz) correction for a rate varying linearly across
+/// the pair; for a smooth rate the attitude error is fourth order in the sample period
+/// (measured in the tests: halving dt divides it by 16).
 pub fn two_sample_rotation_vector<F: Real>(
     delta_theta_1_rad: [F; 3],
     delta_theta_2_rad: [F; 3],
@@ -246,7 +249,8 @@ pub fn two_sample_rotation_vector<F: Real>(
 
 /// Integrates incremental angles one sample at a time with the previous-sample coning
 /// correction φₖ = Δθₖ + 1/12·Δθₖ₋₁ × Δθₖ (the first sample, and the one after a rejected
-/// sample, is taken uncorrected).
+/// sample, is taken uncorrected). Third order in the sample period for a smooth rate (halving
+/// dt divides the error by 8), against second order without the correction.
 ///
 /// ```
 /// use attitude::{ahrs::integrate::ConingIntegrator, Quaternion};
