@@ -35,6 +35,6 @@ mod real;
 pub use dcm::Dcm;
 pub use error::AttitudeError;
 pub use euler::{safe_asin, safe_asin_with, AnoEuler, TextbookEuler, ZyxEuler};
-pub use math::{DefaultMath, Libm, Math};
+pub use math::{DefaultMath, Fast, Libm, Math, Micromath};
 pub use quaternion::Quaternion;
 pub use real::Real;

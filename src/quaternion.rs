@@ -235,7 +235,7 @@ impl<F: Real> Quaternion<F> {
     #[inline]
     pub fn try_normalize_with<M: Math<F>>(&self) -> Result<Self, AttitudeError> {
         let (q, _) = self.scaled_into_safe_range()?;
-        Ok(q.scale(F::ONE / M::sqrt(q.norm_squared())))
+        Ok(q.scale(M::inv_sqrt(q.norm_squared())))
     }
 
     /// q/|q|, falling back to `fallback` (returned as given) when q is zero or not finite.

@@ -6,12 +6,33 @@
 //! [`Quaternion::to_zyx_euler`](crate::Quaternion::to_zyx_euler). Each method that computes a
 //! transcendental also has a `_with::<M>()` twin that takes the backend as a type parameter.
 
+mod fast;
+mod fast_atan2;
+mod fast_sincos;
+mod fast_sqrt;
 mod libm_backend;
+mod micromath_backend;
 
+pub use fast::Fast;
 pub use libm_backend::Libm;
+pub use micromath_backend::Micromath;
 
-/// The backend behind the plain methods, picked by cargo feature (`default-libm`, the default).
+#[cfg(all(feature = "default-micromath", feature = "default-fast"))]
+compile_error!(
+    "features `default-micromath` and `default-fast` are mutually exclusive: enable at most one"
+);
+
+/// The backend behind the plain methods, picked by cargo feature: [`Libm`] (`default-libm`, on
+/// by default), [`Micromath`] (`default-micromath`) or [`Fast`] (`default-fast`). Either of the
+/// last two takes priority over `default-libm`; both at once is a compile error.
+#[cfg(not(any(feature = "default-micromath", feature = "default-fast")))]
 pub type DefaultMath = Libm;
+/// The backend behind the plain methods, picked by cargo feature: here `default-micromath`.
+#[cfg(all(feature = "default-micromath", not(feature = "default-fast")))]
+pub type DefaultMath = Micromath;
+/// The backend behind the plain methods, picked by cargo feature: here `default-fast`.
+#[cfg(all(feature = "default-fast", not(feature = "default-micromath")))]
+pub type DefaultMath = Fast;
 
 /// The transcendental functions the crate needs, for one scalar type `F`.
 ///
@@ -31,4 +52,13 @@ pub trait Math<F> {
     fn asin(x: F) -> F;
     /// `(sin x, cos x)`.
     fn sin_cos(x: F) -> (F, F);
+    /// 1/√x, used by normalization. The default is `1 / sqrt(x)` (two roundings); a backend
+    /// may override it with a cheaper approximation and must state its error.
+    #[inline]
+    fn inv_sqrt(x: F) -> F
+    where
+        F: crate::real::Real,
+    {
+        F::ONE / Self::sqrt(x)
+    }
 }

@@ -1,0 +1,77 @@
+//! The crate's own fast backend: f32-only polynomial kernels with a proven (swept) error.
+
+use super::{fast_atan2, fast_sincos, fast_sqrt, Libm, Math};
+
+/// Fast f32 kernels written for the Cortex-M4F: only f32 multiplies, adds, one division per
+/// atan2 and integer bit operations, so nothing in them needs double precision (which the
+/// M4F emulates in software).
+///
+/// Maximum errors, measured against `f64` evaluations of the same `f32` inputs by the sweeps
+/// in `tests/backend_fast.rs` (every f32 in the stated ranges where feasible):
+///
+/// | function | method | max error |
+/// |---|---|---|
+/// | `atan2` | octant reduction + degree-15 minimax polynomial | < 1e-6 rad (≈ 2.4e-7 measured) |
+/// | `asin` | `atan2(x, sqrt((1 − x)(1 + x)))` as in [`Libm`] | as atan2 + the input's conditioning |
+/// | `sqrt` | bit-trick guess, two Newton steps, one correction | ≤ 1 ulp |
+/// | `inv_sqrt` | bit-trick guess, three Newton steps | a few ulp |
+/// | `sin_cos` | Cody–Waite reduction by π/2 + minimax polynomials | ≈ 1e-7 for \|x\| ≤ 6433 rad |
+///
+/// The Euler extractions built on it stay within 2e-6 rad of the `f64` reference in every order
+/// (the ANO pitch where |pitch| ≤ 85°), with the same gimbal-lock behaviour as [`Libm`].
+///
+/// `Math<f64>` delegates to [`Libm`]: the f64 path is for host-side reference work, where
+/// a fast approximation would only lose accuracy.
+///
+/// ```
+/// use attitude::{Fast, Quaternion};
+/// let q = Quaternion::new(0.9f32, 0.1, 0.3, -0.2).normalize_or_identity();
+/// let fast = q.to_zyx_euler_with::<Fast>();
+/// let libm = q.to_zyx_euler();
+/// assert!((fast.yaw_rad - libm.yaw_rad).abs() < 1e-6);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Fast;
+
+impl Math<f32> for Fast {
+    #[inline]
+    fn sqrt(x: f32) -> f32 {
+        fast_sqrt::sqrt(x)
+    }
+    #[inline]
+    fn atan2(y: f32, x: f32) -> f32 {
+        fast_atan2::atan2(y, x)
+    }
+    #[inline]
+    fn asin(x: f32) -> f32 {
+        // As in Libm: 1 − x is exact near ±1, so this is as well conditioned as asin itself.
+        fast_atan2::atan2(x, fast_sqrt::sqrt((1.0 - x) * (1.0 + x)))
+    }
+    #[inline]
+    fn sin_cos(x: f32) -> (f32, f32) {
+        fast_sincos::sin_cos(x)
+    }
+    #[inline]
+    fn inv_sqrt(x: f32) -> f32 {
+        fast_sqrt::inv_sqrt(x)
+    }
+}
+
+impl Math<f64> for Fast {
+    #[inline]
+    fn sqrt(x: f64) -> f64 {
+        <Libm as Math<f64>>::sqrt(x)
+    }
+    #[inline]
+    fn atan2(y: f64, x: f64) -> f64 {
+        <Libm as Math<f64>>::atan2(y, x)
+    }
+    #[inline]
+    fn asin(x: f64) -> f64 {
+        <Libm as Math<f64>>::asin(x)
+    }
+    #[inline]
+    fn sin_cos(x: f64) -> (f64, f64) {
+        <Libm as Math<f64>>::sin_cos(x)
+    }
+}

@@ -1,0 +1,62 @@
+//! The `micromath` crate's approximations, as they are.
+
+use super::{Libm, Math};
+use micromath::F32Ext;
+
+/// The `micromath` crate's `F32Ext` approximations, unchanged: small and fast, but far from
+/// `f32` accuracy (its documentation: atan2 within 0.002 rad, sqrt and inverse sqrt within
+/// about 5 %; its asin has been measured 1° off). The accuracy table in the README shows what
+/// that does to each Euler order.
+///
+/// `Math<f64>` delegates to [`Libm`]: micromath has no `f64` functions.
+///
+/// ```
+/// use attitude::{Micromath, Quaternion};
+/// let q = Quaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 0.5);
+/// let yaw = q.to_zyx_euler_with::<Micromath>().yaw_rad;
+/// assert!((yaw - 0.5).abs() < 0.05);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Micromath;
+
+impl Math<f32> for Micromath {
+    #[inline]
+    fn sqrt(x: f32) -> f32 {
+        F32Ext::sqrt(x)
+    }
+    #[inline]
+    fn atan2(y: f32, x: f32) -> f32 {
+        F32Ext::atan2(y, x)
+    }
+    #[inline]
+    fn asin(x: f32) -> f32 {
+        F32Ext::asin(x)
+    }
+    #[inline]
+    fn sin_cos(x: f32) -> (f32, f32) {
+        F32Ext::sin_cos(x)
+    }
+    #[inline]
+    fn inv_sqrt(x: f32) -> f32 {
+        F32Ext::invsqrt(x)
+    }
+}
+
+impl Math<f64> for Micromath {
+    #[inline]
+    fn sqrt(x: f64) -> f64 {
+        <Libm as Math<f64>>::sqrt(x)
+    }
+    #[inline]
+    fn atan2(y: f64, x: f64) -> f64 {
+        <Libm as Math<f64>>::atan2(y, x)
+    }
+    #[inline]
+    fn asin(x: f64) -> f64 {
+        <Libm as Math<f64>>::asin(x)
+    }
+    #[inline]
+    fn sin_cos(x: f64) -> (f64, f64) {
+        <Libm as Math<f64>>::sin_cos(x)
+    }
+}
