@@ -1,6 +1,9 @@
 //! The filters the example can run, by name, with `--param KEY=VALUE` overrides.
 
-use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
+use attitude::ahrs::{
+    AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick, MadgwickConfig, Mahony,
+    MahonyConfig,
+};
 use attitude::Real;
 
 /// The filter run when `--filter` is not given: the one this crate recommends.
@@ -12,7 +15,11 @@ pub const HELP: &str = "\
              frame, heading from the magnetometer with disturbance rejection, gyro bias at rest.
              params: tau_acc_s=3 tau_mag_s=9 rest_gyro_deg_s=2 rest_acc_m_s2=0.5 rest_min_s=1.5
                      tau_bias_s=3 bias_max_deg_s=2 mag_norm_rel=0.1 mag_dip_deg=10 mag_new_s=20
-                     mag_new_gyro_deg_s=20 tau_mag_ref_s=30 max_dt_s=0.5";
+                     mag_new_gyro_deg_s=20 tau_mag_ref_s=30 max_dt_s=0.5
+  mahony     the x-io Mahony complementary filter as BROAD ran it (no accelerometer gate, no
+             integral clamp). params: kp=0.74 ki=0.0012 (BROAD's reference parameters)
+  madgwick   Madgwick's gradient-descent filter with the paper's reference field (2·bx, 2·bz).
+             params: beta=0.12 (BROAD's reference), halve_mag_reference=0 (1: BROAD's copy)";
 
 /// A filter name and its parameter overrides, checked when the filter is built.
 #[derive(Clone, Debug, PartialEq)]
@@ -27,6 +34,8 @@ pub struct FilterSpec {
 pub fn build<F: Real>(spec: &FilterSpec) -> Result<Box<dyn AttitudeFilter<F>>, String> {
     match spec.name.as_str() {
         "decoupled" => build_decoupled(&spec.params),
+        "mahony" => build_mahony(&spec.params),
+        "madgwick" => build_madgwick(&spec.params),
         other => Err(format!(
             "unknown filter `{other}` (known: {})",
             names().join(", ")
@@ -36,7 +45,7 @@ pub fn build<F: Real>(spec: &FilterSpec) -> Result<Box<dyn AttitudeFilter<F>>, S
 
 /// The known filter names.
 pub fn names() -> Vec<&'static str> {
-    vec!["decoupled"]
+    vec!["decoupled", "mahony", "madgwick"]
 }
 
 fn build_decoupled<F: Real>(
@@ -64,6 +73,39 @@ fn build_decoupled<F: Real>(
         }
     }
     let f = DecoupledFilter::<F>::new(p).map_err(|e| format!("decoupled: {e}"))?;
+    Ok(Box::new(f))
+}
+
+fn build_mahony<F: Real>(params: &[(String, f64)]) -> Result<Box<dyn AttitudeFilter<F>>, String> {
+    let (mut kp, mut ki) = (0.74, 0.0012);
+    for (key, value) in params {
+        match key.as_str() {
+            "kp" => kp = *value,
+            "ki" => ki = *value,
+            _ => return Err(unknown_param("mahony", key)),
+        }
+    }
+    let config = MahonyConfig::classic(F::from_f64(kp), F::from_f64(ki));
+    let f = Mahony::<F>::new(config).map_err(|e| format!("mahony: {e}"))?;
+    Ok(Box::new(f))
+}
+
+fn build_madgwick<F: Real>(params: &[(String, f64)]) -> Result<Box<dyn AttitudeFilter<F>>, String> {
+    let mut config = MadgwickConfig::new(F::from_f64(0.12));
+    for (key, value) in params {
+        match key.as_str() {
+            "beta" => config.beta = F::from_f64(*value),
+            "halve_mag_reference" => {
+                config.halve_mag_reference = match *value {
+                    v if v == 0.0 => false,
+                    v if v == 1.0 => true,
+                    _ => return Err("madgwick: halve_mag_reference must be 0 or 1".into()),
+                }
+            }
+            _ => return Err(unknown_param("madgwick", key)),
+        }
+    }
+    let f = Madgwick::<F>::new(config).map_err(|e| format!("madgwick: {e}"))?;
     Ok(Box::new(f))
 }
 

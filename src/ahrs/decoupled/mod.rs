@@ -33,9 +33,9 @@ mod params;
 mod rest;
 mod vec3;
 
-pub use params::{DecoupledParams, ParamError};
+pub use params::DecoupledParams;
 
-use super::{AttitudeFilter, UpdateOutcome};
+use super::{AttitudeFilter, ConfigError, UpdateOutcome};
 use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
@@ -81,7 +81,7 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
 
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// A filter with the given parameters, or the first invalid one.
-    pub fn new(params: DecoupledParams<F>) -> Result<Self, ParamError> {
+    pub fn new(params: DecoupledParams<F>) -> Result<Self, ConfigError> {
         params.validate()?;
         Ok(Self {
             params,

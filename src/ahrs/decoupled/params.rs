@@ -1,8 +1,7 @@
 //! The parameters of [`DecoupledFilter`](super::DecoupledFilter), their physical meaning and the
 //! check that rejects values the filter cannot run with.
 
-use core::fmt;
-
+use crate::ahrs::config_error::{check_positive, ConfigError};
 use crate::real::Real;
 
 /// Tuning of [`DecoupledFilter`](super::DecoupledFilter). Every time is in seconds, every rate
@@ -74,23 +73,9 @@ impl<F: Real> Default for DecoupledParams<F> {
     }
 }
 
-/// A parameter that [`DecoupledFilter::new`](super::DecoupledFilter::new) refused: the field's
-/// name. Every parameter must be finite and strictly positive.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct ParamError {
-    /// The name of the offending field of [`DecoupledParams`].
-    pub field: &'static str,
-}
-
-impl fmt::Display for ParamError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "parameter `{}` must be finite and > 0", self.field)
-    }
-}
-
 impl<F: Real> DecoupledParams<F> {
-    /// Checks every field: finite and strictly positive.
-    pub fn validate(&self) -> Result<(), ParamError> {
+    /// Checks every field: finite and strictly positive, else the first offending field.
+    pub fn validate(&self) -> Result<(), ConfigError> {
         let fields = [
             ("tau_acc_s", self.tau_acc_s),
             ("tau_mag_s", self.tau_mag_s),
@@ -107,9 +92,7 @@ impl<F: Real> DecoupledParams<F> {
             ("max_dt_s", self.max_dt_s),
         ];
         for (field, v) in fields {
-            if !(v.is_finite() && v > F::ZERO) {
-                return Err(ParamError { field });
-            }
+            check_positive(field, v)?;
         }
         Ok(())
     }
