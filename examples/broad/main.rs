@@ -30,11 +30,14 @@ use metric::Rmse;
 fn main() -> ExitCode {
     match args::parse(std::env::args().skip(1)) {
         Ok(Command::Help) => {
-            println!("{}\n\nfilters:\n{}", args::USAGE, filters::HELP);
+            let mut out = std::io::stdout().lock();
+            // A closed pipe (`| head`) is not worth a message; nothing is lost.
+            let _ = writeln!(out, "{}\n\nfilters:\n{}", args::USAGE, filters::HELP);
             ExitCode::SUCCESS
         }
         Ok(Command::Run(a)) => match run_all(&a) {
             Ok(()) => ExitCode::SUCCESS,
+            Err(e) if e == BROKEN_PIPE => ExitCode::SUCCESS,
             Err(e) => {
                 eprintln!("broad: {e}");
                 ExitCode::FAILURE
@@ -47,21 +50,31 @@ fn main() -> ExitCode {
     }
 }
 
+/// The error `say` reports when stdout was closed by the reader: the run stops quietly.
+const BROKEN_PIPE: &str = "stdout closed";
+
+/// Writes one line to stdout; a closed pipe ends the run without a panic.
+fn say(line: &str) -> Result<(), String> {
+    let mut out = std::io::stdout().lock();
+    writeln!(out, "{line}").map_err(|e| match e.kind() {
+        std::io::ErrorKind::BrokenPipe => BROKEN_PIPE.to_string(),
+        _ => format!("writing to stdout: {e}"),
+    })
+}
+
 fn run_all(a: &Args) -> Result<(), String> {
     // Build once up front so a bad name or parameter fails before any file is read.
     filters::build::<f64>(&a.filter)?;
     let name = &a.filter.name;
     let mut results = Vec::new();
     let mut ns = Vec::new();
-    let stdout = std::io::stdout();
     for (i, path) in a.files.iter().enumerate() {
         let trial = trial::load(path).map_err(|e| e.to_string())?;
         let r = match a.precision {
             Precision::F32 => run::run::<f32>(&a.filter, &trial)?,
             Precision::F64 => run::run::<f64>(&a.filter, &trial)?,
         };
-        let line = format!("{} {name} {}", trial.name, fmt_rmse(&r.rmse));
-        writeln!(stdout.lock(), "{line}").map_err(|e| e.to_string())?;
+        say(&format!("{} {name} {}", trial.name, fmt_rmse(&r.rmse)))?;
         if let Some(dir) = &a.quaternion_dir {
             write_quaternions(dir, &trial.name, &r.quaternions)?;
         }
@@ -80,14 +93,16 @@ fn run_all(a: &Args) -> Result<(), String> {
         heading_deg: results.iter().map(|r| r.heading_deg).sum::<f64>() / n,
         inclination_deg: results.iter().map(|r| r.inclination_deg).sum::<f64>() / n,
     };
-    println!("mean {name} {}", fmt_rmse(&mean));
+    say(&format!("mean {name} {}", fmt_rmse(&mean)))?;
     if a.time {
         let precision = match a.precision {
             Precision::F32 => "f32",
             Precision::F64 => "f64",
         };
         let best = ns.iter().cloned().fold(f64::INFINITY, f64::min);
-        println!("cost {name} {precision} ns_per_update={best:.1} (host, fastest trial, including the loop)");
+        say(&format!(
+            "cost {name} {precision} ns_per_update={best:.1} (host, fastest trial, loop included)"
+        ))?;
     }
     Ok(())
 }
