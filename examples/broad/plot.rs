@@ -53,14 +53,14 @@ pub fn svg(trial: &Trial, est: &[[f64; 4]], title: &str) -> String {
             name.to_string(),
             vec![
                 Series {
+                    label: "estimate",
+                    colour: "#7fb2e5",
+                    values: est_deg.iter().map(|a| Some(a[k])).collect(),
+                },
+                Series {
                     label: "reference",
                     colour: "#222222",
                     values: ref_deg.iter().map(|r| r.map(|a| a[k])).collect(),
-                },
-                Series {
-                    label: "estimate",
-                    colour: "#1f77b4",
-                    values: est_deg.iter().map(|a| Some(a[k])).collect(),
                 },
             ],
             if k == 1 {
@@ -112,8 +112,10 @@ pub fn svg(trial: &Trial, est: &[[f64; 4]], title: &str) -> String {
         };
         panel.frame(&mut s, name, trial);
         let wraps = p == 0 || p == 2;
+        // In order: the estimate (light) under the reference (dark), so both stay visible.
         for (j, ser) in series.iter().enumerate() {
-            panel.line(&mut s, ser, stride, trial.rate_hz, wraps);
+            let width = if p < 3 && j == 0 { 2.4 } else { 1.0 };
+            panel.line(&mut s, ser, stride, trial.rate_hz, wraps, width);
             let lx = panel.x1 - 150.0 * (series.len() - j) as f64;
             let _ = writeln!(
                 s,
@@ -253,14 +255,22 @@ impl Panel {
 
     /// A polyline per unbroken stretch; a jump of more than 180° (an angle wrapping at ±180°)
     /// or a missing value starts a new stretch.
-    fn line(&self, s: &mut String, ser: &Series, stride: usize, rate_hz: f64, wraps: bool) {
+    fn line(
+        &self,
+        s: &mut String,
+        ser: &Series,
+        stride: usize,
+        rate_hz: f64,
+        wraps: bool,
+        width: f64,
+    ) {
         let mut pts = String::new();
         let mut prev: Option<f64> = None;
         let flush = |s: &mut String, pts: &mut String| {
             if pts.contains(' ') {
                 let _ = writeln!(
                     s,
-                    r#"<polyline fill="none" stroke="{}" stroke-width="1.2" points="{}"/>"#,
+                    r#"<polyline fill="none" stroke="{}" stroke-width="{width}" points="{}"/>"#,
                     ser.colour,
                     pts.trim_end()
                 );
@@ -292,6 +302,6 @@ fn fmt_tick(v: f64) -> String {
     if (v - v.round()).abs() < 1e-9 {
         format!("{}", v.round())
     } else {
-        format!("{v:.1}")
+        format!("{v:.2}")
     }
 }
