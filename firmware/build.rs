@@ -1,14 +1,18 @@
 //! Build script: picks the memory map for the target's QEMU machine and converts the committed
 //! scipy reference vectors into a compact binary table (the CSV text, 520 kB, would not fit the
-//! micro:bit's 256 kB of flash; the binary form is 89 bytes a row).
+//! micro:bit's 256 kB of flash; the binary form is 53 bytes a row, 122 kB in all).
 
 use std::env;
 use std::fmt::Write as _;
 use std::fs;
 use std::path::PathBuf;
 
-/// Bytes per row: kind index, 4 × f32 quaternion, 9 × f64 angles.
-const ROW_BYTES: usize = 1 + 4 * 4 + 9 * 8;
+/// Bytes per row: kind index, 4 × f32 quaternion, 9 × i32 angles.
+const ROW_BYTES: usize = 1 + 4 * 4 + 9 * 4;
+/// Angles are stored as round(angle · 2^29) in an i32 (|angle| ≤ π < 4): a quantization error
+/// of at most 2^-30 ≈ 9.3e-10 rad, under 0.05 % of the tightest bound checked (2e-6 rad).
+/// Must equal `reference::ANGLE_UNITS_PER_RAD`; the host parity test quantizes the same way.
+const ANGLE_UNITS_PER_RAD: f64 = (1u64 << 29) as f64;
 
 fn main() {
     let out = PathBuf::from(env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
@@ -51,7 +55,9 @@ fn main() {
         }
         for field in &fields[5..14] {
             let v: f64 = field.parse().expect("f64 angle");
-            table.extend_from_slice(&v.to_le_bytes());
+            let units = (v * ANGLE_UNITS_PER_RAD).round();
+            assert!(units.abs() < i32::MAX as f64, "angle out of range: {v}");
+            table.extend_from_slice(&(units as i32).to_le_bytes());
         }
     }
     assert_eq!(table.len() % ROW_BYTES, 0);

@@ -11,7 +11,7 @@
 mod reference;
 
 use attitude::Math;
-use reference::{check_row, Checksums, Row, Tally};
+use reference::{check_row, dequantize_angle, Checksums, Row, Tally, ANGLE_UNITS_PER_RAD};
 
 struct OwnedRow {
     kind: String,
@@ -32,9 +32,11 @@ fn rows() -> Vec<OwnedRow> {
             for (dst, src) in q.iter_mut().zip(&f[1..5]) {
                 *dst = src.parse().unwrap();
             }
+            // Quantized as build.rs stores them for the target (see ANGLE_UNITS_PER_RAD).
             let mut angles = [0f64; 9];
             for (dst, src) in angles.iter_mut().zip(&f[5..14]) {
-                *dst = src.parse().unwrap();
+                let v: f64 = src.parse().unwrap();
+                *dst = dequantize_angle((v * ANGLE_UNITS_PER_RAD).round() as i32);
             }
             OwnedRow {
                 kind: f[0].to_string(),

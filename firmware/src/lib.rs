@@ -5,6 +5,7 @@
 #![deny(missing_docs)]
 
 pub mod hot;
+pub mod naive;
 pub mod reference;
 pub mod table;
 

@@ -21,6 +21,16 @@ pub const ANO_INVERSE_MIN_COND: f64 = 0.087_155_742_747_658_17;
 /// Unit input only: ANO's `1 − 2(…)` terms are not homogeneous, so a scaled q has other angles.
 pub const ANO_ROUND_TRIP_TOL_TIMES_COND: f64 = 1e-6;
 
+/// The firmware stores reference angles as round(angle · 2^29) in an i32 (build.rs), a
+/// quantization error of at most 2^-30 rad; the host test quantizes the same way, so both sides
+/// check exactly the same numbers.
+pub const ANGLE_UNITS_PER_RAD: f64 = (1u64 << 29) as f64;
+
+/// An angle from its stored i32 form.
+pub fn dequantize_angle(units: i32) -> f64 {
+    f64::from(units) / ANGLE_UNITS_PER_RAD
+}
+
 /// One reference row: an f32 quaternion and the scipy angles (f64, radians) for it.
 #[derive(Clone, Copy, Debug)]
 pub struct Row<'a> {

@@ -1,6 +1,6 @@
 //! The reference vectors as build.rs packed them (see build.rs for the layout).
 
-use crate::reference::Row;
+use crate::reference::{dequantize_angle, Row};
 
 include!(concat!(env!("OUT_DIR"), "/reference_layout.rs"));
 
@@ -26,19 +26,19 @@ fn decode(bytes: &[u8]) -> Row<'static> {
         }
         f32::from_le_bytes(b)
     };
-    let f64_at = |i: usize| {
-        let mut b = [0u8; 8];
-        if let Some(src) = bytes.get(i..i + 8) {
+    let i32_at = |i: usize| {
+        let mut b = [0u8; 4];
+        if let Some(src) = bytes.get(i..i + 4) {
             b.copy_from_slice(src);
         }
-        f64::from_le_bytes(b)
+        i32::from_le_bytes(b)
     };
     let kind = bytes
         .first()
         .and_then(|&k| KINDS.get(usize::from(k)))
         .copied()
         .unwrap_or("");
-    let angle = |k: usize| f64_at(17 + 8 * k);
+    let angle = |k: usize| dequantize_angle(i32_at(17 + 4 * k));
     Row {
         kind,
         q: [f32_at(1), f32_at(5), f32_at(9), f32_at(13)],

@@ -1,0 +1,215 @@
+//! Instructions per call of the crate's hot functions, deterministic under QEMU `-icount
+//! shift=0` (one instruction per nanosecond of virtual time): SysTick around N calls, minus N
+//! calls of an empty function of the same signature through the same loop. Prints
+//! `bench <backend> <function> <instructions per call>` lines for bench.sh.
+//!
+//! SysTick ticks at the machine's CPU clock (25 MHz on mps2-an386, 16 MHz on microbit), so one
+//! tick is tens of instructions; a calibration loop of known length measures that ratio
+//! instead of assuming it, and the bench reports it.
+#![no_std]
+#![no_main]
+
+use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, ZyxEuler};
+use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
+use core::hint::black_box;
+use cortex_m::peripheral::syst::SystClkSource;
+use cortex_m::peripheral::SYST;
+use cortex_m_rt::entry;
+use cortex_m_semihosting::{debug, hprintln};
+
+/// Distinct inputs (unit quaternions from the reference file, kind `uniform`).
+const INPUTS: usize = 32;
+/// SysTick is a 24-bit down counter.
+const SYST_MASK: u32 = 0x00FF_FFFF;
+
+/// A value for the empty function to return, of each result type measured.
+trait Blank {
+    fn blank() -> Self;
+}
+macro_rules! blank_default {
+    ($($t:ty),*) => { $(impl Blank for $t { fn blank() -> Self { Self::default() } })* };
+}
+blank_default!(
+    Quaternion<f32>,
+    TextbookEuler<f32>,
+    ZyxEuler<f32>,
+    AnoEuler<f32>,
+    [f32; 3]
+);
+impl Blank for Dcm<f32> {
+    fn blank() -> Self {
+        Dcm::IDENTITY
+    }
+}
+impl Blank for Result<Quaternion<f32>, AttitudeError> {
+    fn blank() -> Self {
+        Err(AttitudeError::Zero)
+    }
+}
+
+/// The loop body's baseline: same signature, no work beyond returning a constant.
+#[inline(never)]
+fn empty<I, O: Blank>(_: &I) -> O {
+    O::blank()
+}
+
+struct Bench {
+    reps: u32,
+    /// Instructions per SysTick tick, times 1000 (measured).
+    milli_instr_per_tick: u64,
+}
+
+impl Bench {
+    fn ticks<I, O>(&mut self, inputs: &[I], f: fn(&I) -> O) -> u32 {
+        // Through black_box, so both the measured and the empty call are indirect calls.
+        let f = black_box(f);
+        let start = SYST::get_current();
+        for _ in 0..self.reps {
+            for x in inputs {
+                black_box(f(black_box(x)));
+            }
+        }
+        let end = SYST::get_current();
+        // One wrap of the 24-bit counter is handled by the mask; every measurement here is far
+        // shorter than a full period (2^24 ticks, over 6·10^8 instructions).
+        start.wrapping_sub(end) & SYST_MASK
+    }
+
+    /// Instructions per call of `f` net of the loop and call overhead, in tenths.
+    fn tenths<I, O: Blank>(&mut self, inputs: &[I], f: fn(&I) -> O) -> u64 {
+        let work = self.ticks(inputs, f);
+        let base = self.ticks(inputs, empty::<I, O>);
+        let net_ticks = u64::from(work.saturating_sub(base));
+        let calls = u64::from(self.reps) * inputs.len() as u64;
+        (net_ticks * self.milli_instr_per_tick / 100 + calls / 2) / calls.max(1)
+    }
+
+    fn report<I, O: Blank>(&mut self, backend: &str, function: &str, inputs: &[I], f: fn(&I) -> O) {
+        let t = self.tenths(inputs, f);
+        hprintln!("bench {} {} {}.{}", backend, function, t / 10, t % 10);
+    }
+}
+
+/// Runs `n` iterations of a two-instruction loop (`subs`, `bne`): exactly 2n instructions.
+#[inline(never)]
+fn known_loop(n: u32) {
+    // SAFETY: touches only the register it declares; no memory, no stack.
+    unsafe {
+        core::arch::asm!(
+            "2:",
+            "subs {n}, #1",
+            "bne 2b",
+            n = inout(reg) n => _,
+            options(nomem, nostack),
+        );
+    }
+}
+
+/// Instructions per SysTick tick, times 1000, from two runs of [`known_loop`].
+fn calibrate() -> u64 {
+    const SHORT: u32 = 1_000;
+    const LONG: u32 = 201_000;
+    let run = |n: u32| {
+        let start = SYST::get_current();
+        known_loop(black_box(n));
+        let end = SYST::get_current();
+        u64::from(start.wrapping_sub(end) & SYST_MASK)
+    };
+    let short = run(SHORT);
+    let long = run(LONG);
+    let instructions = 2 * u64::from(LONG - SHORT);
+    (instructions * 1000 + (long - short) / 2) / (long - short).max(1)
+}
+
+#[entry]
+fn main() -> ! {
+    let Some(mut peripherals) = cortex_m::Peripherals::take() else {
+        hprintln!("bench: peripherals already taken");
+        debug::exit(debug::EXIT_FAILURE);
+        #[allow(clippy::empty_loop)]
+        loop {}
+    };
+    let syst = &mut peripherals.SYST;
+    syst.set_clock_source(SystClkSource::Core);
+    syst.set_reload(SYST_MASK);
+    syst.clear_current();
+    syst.enable_counter();
+
+    let milli = calibrate();
+    hprintln!(
+        "calibration {} {}.{:03} instructions per SysTick tick",
+        MACHINE,
+        milli / 1000,
+        milli % 1000
+    );
+    let mut bench = Bench {
+        // Enough calls that the tick granularity is below a tenth of an instruction per call.
+        reps: if MACHINE == "microbit" { 8 } else { 32 },
+        milli_instr_per_tick: milli,
+    };
+
+    let mut quats = [Quaternion::<f32>::IDENTITY; INPUTS];
+    let mut uniform = table::rows().filter(|r| r.kind == "uniform");
+    for slot in quats.iter_mut() {
+        if let Some(r) = uniform.next() {
+            let [a, b, c, d] = r.q;
+            *slot = Quaternion::new(a, b, c, d);
+        }
+    }
+    // Drifted by 0.1 %, as an integrator leaves them between normalizations.
+    let drifted =
+        quats.map(|q| Quaternion::new(q.q0 * 1.001, q.q1 * 1.001, q.q2 * 1.001, q.q3 * 1.001));
+    let dcms = quats.map(|q| q.to_dcm());
+
+    bench.report("-", "to_dcm", &quats, hot::to_dcm::<f32>);
+    bench.report("-", "naive_ano_asinf", &quats, naive::ano_with_asinf);
+
+    macro_rules! bench_backend {
+        ($backend:ty, $name:expr) => {{
+            bench.report(
+                $name,
+                "normalize",
+                &drifted,
+                hot::normalize::<f32, $backend>,
+            );
+            bench.report(
+                $name,
+                "dcm_to_quaternion",
+                &dcms,
+                hot::dcm_to_quaternion::<f32, $backend>,
+            );
+            bench.report(
+                $name,
+                "to_textbook",
+                &quats,
+                hot::to_textbook::<f32, $backend>,
+            );
+            bench.report($name, "to_zyx", &quats, hot::to_zyx::<f32, $backend>);
+            bench.report($name, "to_ano", &quats, hot::to_ano::<f32, $backend>);
+            let tb = quats.map(|q| q.to_textbook_euler_with::<$backend>());
+            let zyx = quats.map(|q| q.to_zyx_euler_with::<$backend>());
+            let ano = quats.map(|q| q.to_ano_euler_with::<$backend>());
+            bench.report(
+                $name,
+                "from_textbook",
+                &tb,
+                hot::from_textbook::<f32, $backend>,
+            );
+            bench.report($name, "from_zyx", &zyx, hot::from_zyx::<f32, $backend>);
+            bench.report($name, "from_ano", &ano, hot::from_ano::<f32, $backend>);
+        }};
+    }
+    for_each_backend!(bench_backend);
+    hprintln!("bench done");
+    debug::exit(debug::EXIT_SUCCESS);
+    #[allow(clippy::empty_loop)]
+    loop {}
+}
+
+#[panic_handler]
+fn panic(info: &core::panic::PanicInfo) -> ! {
+    hprintln!("PANIC: {}", info);
+    debug::exit(debug::EXIT_FAILURE);
+    #[allow(clippy::empty_loop)]
+    loop {}
+}
