@@ -66,7 +66,8 @@ fn add_scaled<F: Real>(q: &Quaternion<F>, d: &Quaternion<F>, s: F) -> Quaternion
 /// ```
 /// use attitude::{ahrs::integrate, Quaternion};
 /// let q = integrate::first_order(&Quaternion::<f64>::IDENTITY, [0.0, 0.0, 1.0], 0.001).unwrap();
-/// assert!((q.angle_to(&Quaternion::IDENTITY) - 0.001).abs() < 1e-12);
+/// // 2·atan(0.0005) instead of 0.001: (0.001)³/12 short.
+/// assert!((q.angle_to(&Quaternion::IDENTITY) - 0.001).abs() < 1e-10);
 /// ```
 pub fn first_order<F: Real>(
     q: &Quaternion<F>,

@@ -36,7 +36,6 @@ use core::marker::PhantomData;
 use crate::ahrs::config_error::{check_gain, ConfigError};
 use crate::ahrs::init::initial_attitude_with;
 use crate::ahrs::sample_gate::SampleGate;
-use crate::ahrs::vec3;
 use crate::ahrs::{AttitudeFilter, UpdateOutcome};
 use crate::error::AttitudeError;
 use crate::math::Math;
@@ -146,7 +145,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         dt_s: F,
     ) -> UpdateOutcome {
         let c = &self.config;
-        if !c.gate.dt_ok(dt_s) || !vec3::is_finite(gyro_rad_s) {
+        if !c.gate.dt_ok(dt_s) || !c.gate.gyro_ok(gyro_rad_s) {
             return UpdateOutcome::Rejected;
         }
         let q = self.q;

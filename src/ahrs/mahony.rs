@@ -176,7 +176,7 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         dt_s: F,
     ) -> UpdateOutcome {
         let c = &self.config;
-        if !c.gate.dt_ok(dt_s) || !vec3::is_finite(gyro_rad_s) {
+        if !c.gate.dt_ok(dt_s) || !c.gate.gyro_ok(gyro_rad_s) {
             return UpdateOutcome::Rejected;
         }
         let mut integral = self.integral_rad_s;

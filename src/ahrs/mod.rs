@@ -47,6 +47,7 @@ pub mod init;
 pub mod integrate;
 pub mod madgwick;
 pub mod mahony;
+pub mod nav_frame;
 pub mod sample_gate;
 mod vec3;
 

@@ -5,7 +5,7 @@
 //! | input | answer |
 //! |---|---|
 //! | dt NaN, ±∞, ≤ 0, or > [`SampleGate::max_dt_s`] | [`Rejected`](crate::ahrs::UpdateOutcome::Rejected): state unchanged |
-//! | any gyro component NaN or ±∞ | `Rejected`: state unchanged |
+//! | any gyro component NaN or ±∞, or above [`SampleGate::max_rate_rad_s`] | `Rejected`: state unchanged |
 //! | a step whose result would not be finite (e.g. a finite gyro so large the quaternion overflows) | `Rejected`: state unchanged |
 //! | accelerometer zero, NaN or ±∞, or its norm outside the band | [`GyroOnly`](crate::ahrs::UpdateOutcome::GyroOnly): gyro integrated, no correction (the magnetometer is not used either) |
 //! | magnetometer `None`, zero, NaN or ±∞ | 6-axis correction (accelerometer only), `Corrected` |
@@ -33,6 +33,9 @@ pub struct SampleGate<F: Real> {
     pub accel_tolerance: Option<F>,
     /// The longest time step integrated, seconds (default 1 s).
     pub max_dt_s: F,
+    /// The largest believable rate on any gyro axis, rad/s (default 200 rad/s ≈ 11 500°/s,
+    /// far above any MEMS gyro's range): larger readings are garbage, not motion.
+    pub max_rate_rad_s: F,
 }
 
 impl<F: Real> Default for SampleGate<F> {
@@ -42,16 +45,18 @@ impl<F: Real> Default for SampleGate<F> {
             gravity: F::from_f64(STANDARD_GRAVITY_M_S2),
             accel_tolerance: None,
             max_dt_s: F::ONE,
+            max_rate_rad_s: F::from_f64(200.0),
         }
     }
 }
 
 impl<F: Real> SampleGate<F> {
-    /// `Ok` when every field can work: `gravity`, `max_dt_s` and the tolerance (if any) finite
-    /// and > 0.
+    /// `Ok` when every field can work: `gravity`, `max_dt_s`, `max_rate_rad_s` and the
+    /// tolerance (if any) finite and > 0.
     pub fn validate(&self) -> Result<(), ConfigError> {
         check_positive("gravity", self.gravity)?;
         check_positive("max_dt_s", self.max_dt_s)?;
+        check_positive("max_rate_rad_s", self.max_rate_rad_s)?;
         if let Some(t) = self.accel_tolerance {
             check_positive("accel_tolerance", t)?;
         }
@@ -63,6 +68,14 @@ impl<F: Real> SampleGate<F> {
     pub fn dt_ok(&self, dt_s: F) -> bool {
         // NaN fails both comparisons.
         dt_s > F::ZERO && dt_s <= self.max_dt_s
+    }
+
+    /// `true` for a gyro sample the filters integrate: every axis finite and within
+    /// ±`max_rate_rad_s`.
+    #[inline]
+    pub fn gyro_ok(&self, gyro_rad_s: [F; 3]) -> bool {
+        // NaN fails the comparison, ±∞ exceeds any finite limit.
+        gyro_rad_s.iter().all(|w| w.abs() <= self.max_rate_rad_s)
     }
 
     /// The accelerometer direction (unit vector, sensor frame) when the sample may correct the

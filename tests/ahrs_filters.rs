@@ -1,0 +1,413 @@
+//! Mahony and Madgwick: ENU frames, initialization, convergence, bias learning, bad samples.
+
+use attitude::ahrs::{
+    initial_attitude, integrate, nav_frame, AttitudeFilter, ConfigError, Madgwick, MadgwickConfig,
+    Mahony, MahonyConfig, SampleGate, UpdateOutcome,
+};
+use attitude::{Quaternion, TextbookEuler};
+
+const G: f64 = 9.80665;
+/// Berlin-like field in ENU, µT: north and down (dip ≈ 68°).
+const MAG_ENU: [f64; 3] = [0.0, 18.0, -45.0];
+const DT: f64 = 1.0 / 285.714;
+
+/// What a still sensor at attitude `q` (sensor relative to ENU) measures.
+fn measure(q: &Quaternion<f64>) -> ([f64; 3], [f64; 3]) {
+    (
+        q.rotate_nav_to_body([0.0, 0.0, G]),
+        q.rotate_nav_to_body(MAG_ENU),
+    )
+}
+
+fn mahony() -> Mahony<f64> {
+    Mahony::new(MahonyConfig::classic(0.74, 0.0012)).unwrap()
+}
+
+fn madgwick() -> Madgwick<f64> {
+    Madgwick::new(MadgwickConfig::new(0.12)).unwrap()
+}
+
+fn attitudes() -> Vec<Quaternion<f64>> {
+    let mut v = vec![Quaternion::IDENTITY];
+    for (h, p, r) in [
+        (90.0, 0.0, 0.0),
+        (-135.0, 0.0, 0.0),
+        (30.0, 20.0, -10.0),
+        (200.0, -45.0, 60.0),
+        (10.0, 80.0, 5.0),
+        (-60.0, 10.0, 170.0),
+    ] {
+        v.push(TextbookEuler::from_degrees(h, p, r).to_quaternion());
+    }
+    v
+}
+
+#[test]
+fn flat_sensor_with_field_along_y_is_identity_and_rotated_90_is_heading_90() {
+    // Flat, magnetometer's horizontal part along sensor +y: sensor axes = ENU axes.
+    let q = initial_attitude::<f64>([0.0, 0.0, G], Some([0.0, 20.0, -40.0])).unwrap();
+    assert!(q.angle_to(&Quaternion::IDENTITY) < 1e-12);
+    // Turned 90° clockwise (nose east): the field arrives along sensor −x... measured, not
+    // assumed: rotate the ENU field into the turned sensor.
+    let turned = TextbookEuler::<f64>::from_degrees(90.0, 0.0, 0.0).to_quaternion();
+    let (a, m) = measure(&turned);
+    assert!(m[0] < -10.0 && m[1].abs() < 1e-9); // north is to the sensor's left
+    let q = initial_attitude(a, Some(m)).unwrap();
+    assert!((q.to_textbook_euler().heading_deg() - 90.0).abs() < 1e-9);
+    // The filters hold those attitudes (no drift from a consistent, still sample).
+    for truth in [Quaternion::IDENTITY, turned] {
+        let (a, m) = measure(&truth);
+        let mut f1 = mahony();
+        let mut f2 = madgwick();
+        f1.initialize(a, Some(m)).unwrap();
+        f2.initialize(a, Some(m)).unwrap();
+        for _ in 0..2000 {
+            assert_eq!(
+                f1.update([0.0; 3], a, Some(m), DT),
+                UpdateOutcome::Corrected
+            );
+            assert_eq!(
+                f2.update([0.0; 3], a, Some(m), DT),
+                UpdateOutcome::Corrected
+            );
+        }
+        assert!(f1.quaternion().angle_to(&truth) < 1e-9);
+        // Madgwick's normalized step chatters at the β·dt level around the optimum.
+        assert!(f2.quaternion().angle_to(&truth) < 2.0 * 0.12 * DT);
+    }
+}
+
+#[test]
+fn initialization_recovers_any_attitude_and_tilt_only_keeps_heading_free() {
+    for truth in attitudes() {
+        let (a, m) = measure(&truth);
+        let q = initial_attitude(a, Some(m)).unwrap();
+        assert!(q.angle_to(&truth) < 1e-9, "{truth:?} -> {q:?}");
+        // Without magnetometer: same up direction, heading unconstrained.
+        let q = initial_attitude::<f64>(a, None).unwrap();
+        let up = q.rotate_body_to_nav([a[0] / G, a[1] / G, a[2] / G]);
+        assert!((up[2] - 1.0).abs() < 1e-12, "{up:?}");
+    }
+    // Upside down, exactly: still a valid attitude.
+    let q = initial_attitude::<f32>([0.0, 0.0, -9.81], None).unwrap();
+    assert!((q.rotate_body_to_nav([0.0, 0.0, -1.0])[2] - 1.0).abs() < 1e-6);
+    // f32 too.
+    let q = initial_attitude::<f32>([0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0])).unwrap();
+    assert!(q.angle_to(&Quaternion::IDENTITY) < 1e-6);
+}
+
+#[test]
+fn both_filters_converge_from_a_wrong_start_in_9_and_6_axes() {
+    for truth in attitudes() {
+        let (a, m) = measure(&truth);
+        let start = truth * Quaternion::from_axis_angle([0.6, -0.8, 0.0], 0.5);
+        // No integral here: it would wind up during the transient and then decay with its own,
+        // much slower time constant (ki/kp); this test is about the proportional correction.
+        let mut f1 = Mahony::<f64>::new(MahonyConfig::classic(0.74, 0.0)).unwrap();
+        let mut f2 = madgwick();
+        f1.set_quaternion(start).unwrap();
+        f2.set_quaternion(start).unwrap();
+        for _ in 0..(120.0 / DT) as usize {
+            f1.update_marg([0.0; 3], a, m, DT);
+            f2.update_marg([0.0; 3], a, m, DT);
+        }
+        // Heading is pulled in only through the horizontal field: about a 19 s time constant
+        // at kp = 0.74 and this dip (measured), so 120 s leave ~1e-4 rad of a 0.5 rad start.
+        assert!(f1.quaternion().angle_to(&truth) < 1e-3, "mahony {truth:?}");
+        assert!(
+            f2.quaternion().angle_to(&truth) < 1e-3,
+            "madgwick {truth:?}"
+        );
+        // 6-axis: the tilt converges, the heading is whatever the start had.
+        let mut f1 = mahony();
+        let mut f2 = madgwick();
+        f1.set_quaternion(start).unwrap();
+        f2.set_quaternion(start).unwrap();
+        for _ in 0..(60.0 / DT) as usize {
+            f1.update_imu([0.0; 3], a, DT);
+            f2.update_imu([0.0; 3], a, DT);
+        }
+        for q in [f1.quaternion(), f2.quaternion()] {
+            let up = q.rotate_body_to_nav([a[0] / G, a[1] / G, a[2] / G]);
+            assert!(up[2] > 1.0 - 1e-6, "{truth:?}: {up:?}");
+        }
+    }
+}
+
+#[test]
+fn mahony_integral_learns_a_constant_gyro_bias() {
+    let truth = TextbookEuler::<f64>::from_degrees(40.0, 10.0, -20.0).to_quaternion();
+    let (a, m) = measure(&truth);
+    let bias = [0.01, -0.02, 0.015];
+    // Heading is corrected only through the horizontal field (cos² of the dip ≈ 0.14 of the
+    // gain), so the z bias is learnt slowest: gains chosen for a ≈ 7 s time constant there.
+    let mut f = Mahony::<f64>::new(MahonyConfig::classic(2.0, 0.2)).unwrap();
+    f.initialize(a, Some(m)).unwrap();
+    for _ in 0..(200.0 / DT) as usize {
+        f.update(bias, a, Some(m), DT);
+    }
+    let i = f.integral_rad_s();
+    for k in 0..3 {
+        assert!((i[k] + bias[k]).abs() < 1e-5, "{i:?} vs {bias:?}");
+    }
+    assert!(f.quaternion().angle_to(&truth) < 1e-5);
+    // Clamp: with a limit below the bias, the integral stops at the limit.
+    let mut cfg = MahonyConfig::classic(1.0, 0.05);
+    cfg.integral_limit_rad_s = Some(0.005);
+    let mut f = Mahony::<f64>::new(cfg).unwrap();
+    f.initialize(a, Some(m)).unwrap();
+    for _ in 0..(100.0 / DT) as usize {
+        f.update(bias, a, Some(m), DT);
+        assert!(f.integral_rad_s().iter().all(|v| v.abs() <= 0.005));
+    }
+    // Spin limit: while rotating faster than the limit, the integral does not move.
+    let mut cfg = MahonyConfig::classic(1.0, 0.05);
+    cfg.integral_spin_limit_rad_s = Some(0.5);
+    let mut f = Mahony::<f64>::new(cfg).unwrap();
+    f.initialize(a, Some(m)).unwrap();
+    for _ in 0..100 {
+        f.update([0.0, 0.0, 1.0], a, Some(m), DT);
+    }
+    assert_eq!(f.integral_rad_s(), [0.0; 3]);
+}
+
+/// xorshift64: plain numbers mixed with NaN, ±∞, huge, tiny and subnormal values.
+struct Rng(u64);
+
+impl Rng {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+    fn pick(&mut self) -> f64 {
+        const SPECIALS: [f64; 8] = [
+            0.0,
+            -0.0,
+            f64::NAN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            1e300,
+            -1e-300,
+            5e-324,
+        ];
+        let r = self.next();
+        if r % 4 == 0 {
+            SPECIALS[(r >> 8) as usize % SPECIALS.len()]
+        } else {
+            ((r >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 40.0
+        }
+    }
+}
+
+/// Runs `f` through one bad sample and checks the documented answer.
+fn check_bad_samples<F: AttitudeFilter<f64> + Clone>(make: impl Fn() -> F) {
+    let truth = TextbookEuler::<f64>::from_degrees(30.0, 20.0, -10.0).to_quaternion();
+    let (a, m) = measure(&truth);
+    let mut base = make();
+    base.initialize(a, Some(m)).unwrap();
+    let gyro = [0.1, -0.2, 0.3];
+    let nan = f64::NAN;
+    let inf = f64::INFINITY;
+
+    // Rejected, state unchanged.
+    for (g, dt) in [
+        ([nan, 0.0, 0.0], DT),
+        ([0.0, inf, 0.0], DT),
+        ([0.0, 0.0, -inf], DT),
+        (gyro, 0.0),
+        (gyro, -DT),
+        (gyro, nan),
+        (gyro, inf),
+        (gyro, 2.0),
+        ([250.0, 0.0, 0.0], DT), // faster than SampleGate::max_rate_rad_s (200 rad/s)
+    ] {
+        let mut f = base.clone();
+        assert_eq!(
+            f.update(g, a, Some(m), dt),
+            UpdateOutcome::Rejected,
+            "{g:?} {dt}"
+        );
+        assert_eq!(f.quaternion(), base.quaternion());
+    }
+    // GyroOnly: a useless accelerometer, the gyro step still taken (and the magnetometer not
+    // used either).
+    let gyro_only = integrate::first_order(&base.quaternion(), gyro, DT).unwrap();
+    for acc in [[0.0; 3], [nan, 0.0, 9.8], [0.0, inf, 9.8]] {
+        let mut f = base.clone();
+        assert_eq!(
+            f.update(gyro, acc, Some(m), DT),
+            UpdateOutcome::GyroOnly,
+            "{acc:?}"
+        );
+        assert!(f.quaternion().angle_to(&gyro_only) < 1e-12);
+    }
+    // A useless magnetometer: the 6-axis correction.
+    let mut six = base.clone();
+    six.update(gyro, a, None, DT);
+    for mag in [[0.0; 3], [nan, 1.0, 1.0], [inf, 0.0, 0.0]] {
+        let mut f = base.clone();
+        assert_eq!(f.update(gyro, a, Some(mag), DT), UpdateOutcome::Corrected);
+        assert_eq!(f.quaternion(), six.quaternion(), "{mag:?}");
+    }
+    // Initialization with bad samples fails and leaves the state alone.
+    let mut f = base.clone();
+    assert!(f.initialize([0.0; 3], Some(m)).is_err());
+    assert!(f.initialize([nan, 0.0, 1.0], None).is_err());
+    assert!(f.initialize(a, Some([0.0; 3])).is_err());
+    assert!(f.initialize(a, Some(a)).is_err()); // field parallel to gravity: no heading
+    assert_eq!(f.quaternion(), base.quaternion());
+
+    // A stream of garbage never produces NaN or a non-unit state.
+    let mut f = base.clone();
+    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
+    for _ in 0..20_000 {
+        let g = [rng.pick() * 0.2, rng.pick() * 0.2, rng.pick() * 0.2];
+        let acc = [rng.pick(), rng.pick(), rng.pick()];
+        let mag = [rng.pick(), rng.pick(), rng.pick()];
+        let dt = match rng.next() % 5 {
+            0 => rng.pick(),
+            _ => DT,
+        };
+        f.update(g, acc, Some(mag), dt);
+        let q = f.quaternion();
+        assert!(q.to_array().iter().all(|c| c.is_finite()));
+        assert!((q.norm() - 1.0).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn bad_samples_get_the_documented_answer_and_never_nan() {
+    check_bad_samples(mahony);
+    check_bad_samples(madgwick);
+    // With Mahony's default config: accelerometer band and integral limits active too.
+    check_bad_samples(|| Mahony::<f64>::new(MahonyConfig::default()).unwrap());
+}
+
+#[test]
+fn accelerometer_outside_the_band_is_not_used() {
+    let gate = SampleGate {
+        accel_tolerance: Some(0.1),
+        ..SampleGate::default()
+    };
+    let mut cfg = MahonyConfig::classic(0.74, 0.0);
+    cfg.gate = gate;
+    let mut m1 = Mahony::<f32>::new(cfg).unwrap();
+    let mut cfg = MadgwickConfig::new(0.12f32);
+    cfg.gate = gate;
+    let mut m2 = Madgwick::<f32>::new(cfg).unwrap();
+    for (acc, expected) in [
+        ([0.0, 0.0, 9.80665], UpdateOutcome::Corrected),
+        ([0.0, 0.0, 10.7], UpdateOutcome::Corrected),
+        ([0.0, 0.0, 10.9], UpdateOutcome::GyroOnly), // 1.11 g
+        ([0.0, 5.0, 6.0], UpdateOutcome::GyroOnly),  // 0.80 g
+        ([0.0, 0.0, 0.0], UpdateOutcome::GyroOnly),
+    ] {
+        assert_eq!(m1.update([0.0; 3], acc, None, 0.01), expected, "{acc:?}");
+        assert_eq!(m2.update([0.0; 3], acc, None, 0.01), expected, "{acc:?}");
+    }
+}
+
+#[test]
+fn invalid_gains_are_rejected_when_configuring() {
+    for (kp, ki, name) in [
+        (-0.1, 0.0, "kp"),
+        (f64::NAN, 0.0, "kp"),
+        (0.5, -1e-9, "ki"),
+        (0.5, f64::INFINITY, "ki"),
+    ] {
+        let e = Mahony::<f64>::new(MahonyConfig::classic(kp, ki)).unwrap_err();
+        assert_eq!(e.parameter(), name);
+    }
+    let mut c = MahonyConfig::<f32>::default();
+    c.integral_limit_rad_s = Some(0.0);
+    assert_eq!(
+        Mahony::<f32>::new(c).unwrap_err(),
+        ConfigError::NotPositive("integral_limit_rad_s")
+    );
+    let mut c = MahonyConfig::<f32>::default();
+    c.gate.max_dt_s = f32::NAN;
+    assert_eq!(
+        Mahony::<f32>::new(c).unwrap_err(),
+        ConfigError::NonFinite("max_dt_s")
+    );
+    for beta in [-0.01, f64::NAN, f64::NEG_INFINITY] {
+        assert!(Madgwick::<f64>::new(MadgwickConfig::new(beta)).is_err());
+    }
+    let mut c = MadgwickConfig::new(0.1f64);
+    c.gate.gravity = 0.0;
+    assert_eq!(
+        Madgwick::<f64>::new(c).unwrap_err(),
+        ConfigError::NotPositive("gravity")
+    );
+    // Zero gains are valid (pure gyro integration).
+    assert!(Madgwick::<f64>::new(MadgwickConfig::new(0.0)).is_ok());
+    assert!(Mahony::<f64>::new(MahonyConfig::classic(0.0, 0.0)).is_ok());
+}
+
+#[test]
+fn madgwick_reference_field_factor_two_changes_the_estimate() {
+    // Tilt and heading off at once, still sensor: with the report's 2·b the magnetometer's
+    // gradient has the accelerometer's weight; halved (x-io C, BROAD copy) it weighs less, so
+    // the two variants take different paths to the same optimum.
+    let truth = TextbookEuler::<f64>::from_degrees(20.0, 5.0, 0.0).to_quaternion();
+    let (a, m) = measure(&truth);
+    let start = truth * Quaternion::from_axis_angle([0.3, 0.2, 0.9], 0.4);
+    let mut paper = madgwick();
+    let mut cfg = MadgwickConfig::new(0.12);
+    cfg.halve_mag_reference = true;
+    let mut halved = Madgwick::<f64>::new(cfg).unwrap();
+    paper.set_quaternion(start).unwrap();
+    halved.set_quaternion(start).unwrap();
+    let mut max_gap = 0.0f64;
+    for _ in 0..(30.0 / DT) as usize {
+        paper.update_marg([0.0; 3], a, m, DT);
+        halved.update_marg([0.0; 3], a, m, DT);
+        max_gap = max_gap.max(paper.quaternion().angle_to(&halved.quaternion()));
+    }
+    assert!(max_gap > 0.01, "paths should differ: {max_gap}");
+    assert!(paper.quaternion().angle_to(&truth) < 1e-3);
+    assert!(halved.quaternion().angle_to(&truth) < 1e-3);
+}
+
+#[test]
+fn nav_frame_relabels_keep_the_sensor_frame() {
+    for q in attitudes() {
+        let v_b = [0.3, -0.7, 0.2];
+        let enu = q.rotate_body_to_nav(v_b);
+        let ned = nav_frame::enu_to_ned(&q).rotate_body_to_nav(v_b);
+        let nwu = nav_frame::enu_to_nwu(&q).rotate_body_to_nav(v_b);
+        for (x, y) in [
+            (ned[0], enu[1]),
+            (ned[1], enu[0]),
+            (ned[2], -enu[2]),
+            (nwu[0], enu[1]),
+            (nwu[1], -enu[0]),
+            (nwu[2], enu[2]),
+        ] {
+            assert!((x - y).abs() < 1e-12);
+        }
+        assert!(nav_frame::ned_to_enu(&nav_frame::enu_to_ned(&q)).angle_to(&q) < 1e-12);
+        assert!(nav_frame::nwu_to_enu(&nav_frame::enu_to_nwu(&q)).angle_to(&q) < 1e-12);
+    }
+}
+
+#[test]
+fn f32_filters_run_and_match_f64_closely() {
+    let truth = TextbookEuler::<f64>::from_degrees(-70.0, 15.0, 25.0).to_quaternion();
+    let (a, m) = measure(&truth);
+    let to32 = |v: [f64; 3]| v.map(|x| x as f32);
+    let mut f64f = mahony();
+    let mut f32f = Mahony::<f32>::new(MahonyConfig::classic(0.74, 0.0012)).unwrap();
+    f64f.initialize(a, Some(m)).unwrap();
+    f32f.initialize(to32(a), Some(to32(m))).unwrap();
+    for k in 0..10_000 {
+        let t = k as f64 * DT;
+        let g = [0.5 * (3.0 * t).sin(), 0.3 * (2.0 * t).cos(), 0.2];
+        f64f.update(g, a, Some(m), DT);
+        f32f.update(to32(g), to32(a), Some(to32(m)), DT as f32);
+    }
+    let q = f32f.quaternion().to_array().map(|x| x as f64);
+    assert!(Quaternion::from_array(q).angle_to(&f64f.quaternion()) < 1e-4);
+}
