@@ -270,3 +270,30 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
         self.q
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Libm;
+
+    /// At the true attitude the report's objective is exactly zero, so is its gradient; the
+    /// halved reference leaves a residual −½·m̂ whose gradient points along q itself (it only
+    /// asks to shrink |q|), which the gradient normalization then lets dilute the useful part.
+    #[test]
+    fn gradient_at_the_true_attitude() {
+        let truth = Quaternion::<f64>::new(0.9, 0.2, -0.3, 0.25)
+            .try_normalize()
+            .unwrap();
+        let m_n = [0.0, 0.37, -0.93];
+        let n = Libm::sqrt(m_n[1] * m_n[1] + m_n[2] * m_n[2]);
+        let m_b = truth.rotate_nav_to_body([0.0, m_n[1] / n, m_n[2] / n]);
+        let paper = field_gradient::<f64, Libm>(&truth, m_b, false);
+        assert!(paper.norm() < 1e-12, "{paper:?}");
+        let halved = field_gradient::<f64, Libm>(&truth, m_b, true);
+        let along_q = halved.dot(&truth);
+        assert!((along_q.abs() - halved.norm()).abs() < 1e-12, "{halved:?}");
+        assert!(halved.norm() > 0.01, "{}", halved.norm());
+        let up_b = truth.rotate_nav_to_body([0.0, 0.0, 1.0]);
+        assert!(gravity_gradient(&truth, up_b).norm() < 1e-12);
+    }
+}
