@@ -28,6 +28,8 @@ pub struct Args {
     pub time: bool,
     /// `--precision f32|f64`.
     pub precision: Precision,
+    /// `--stats`: also print how many updates were corrected, gyro-only or rejected.
+    pub stats: bool,
 }
 
 /// What the command line wants.
@@ -42,7 +44,7 @@ pub enum Command {
 /// The usage text.
 pub const USAGE: &str = "\
 usage: broad [--filter NAME] [--param KEY=VALUE]... [--write-quaternions DIR] [--plot FILE.svg]
-             [--precision f32|f64] [--time] FILE.csv[.gz]...
+             [--precision f32|f64] [--time] [--stats] FILE.csv[.gz]...
 
 Runs an orientation filter over BROAD trials (started from the first sample's accelerometer and
 magnetometer) and prints, per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in
@@ -56,6 +58,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
     let mut quaternion_dir = None;
     let mut plot = None;
     let mut time = false;
+    let mut stats = false;
     let mut precision = Precision::F32;
     let mut it = args.into_iter();
     while let Some(arg) = it.next() {
@@ -71,6 +74,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
             "--write-quaternions" => quaternion_dir = Some(PathBuf::from(value(&arg)?)),
             "--plot" => plot = Some(PathBuf::from(value(&arg)?)),
             "--time" => time = true,
+            "--stats" => stats = true,
             "--precision" => {
                 precision = match value(&arg)?.as_str() {
                     "f32" => Precision::F32,
@@ -95,6 +99,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
         plot,
         time,
         precision,
+        stats,
     }))
 }
 

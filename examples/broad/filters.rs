@@ -96,10 +96,12 @@ fn build_madgwick<F: Real>(params: &[(String, f64)]) -> Result<Box<dyn AttitudeF
         match key.as_str() {
             "beta" => config.beta = F::from_f64(*value),
             "halve_mag_reference" => {
-                config.halve_mag_reference = match *value {
-                    v if v == 0.0 => false,
-                    v if v == 1.0 => true,
-                    _ => return Err("madgwick: halve_mag_reference must be 0 or 1".into()),
+                config.halve_mag_reference = if *value == 0.0 {
+                    false
+                } else if *value == 1.0 {
+                    true
+                } else {
+                    return Err("madgwick: halve_mag_reference must be 0 or 1".into());
                 }
             }
             _ => return Err(unknown_param("madgwick", key)),

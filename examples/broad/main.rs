@@ -75,6 +75,13 @@ fn run_all(a: &Args) -> Result<(), String> {
             Precision::F64 => run::run::<f64>(&a.filter, &trial)?,
         };
         say(&format!("{} {name} {}", trial.name, fmt_rmse(&r.rmse)))?;
+        if a.stats {
+            let [c, g, x] = r.outcomes;
+            say(&format!(
+                "stats {} {name} corrected={c} gyro_only={g} rejected={x}",
+                trial.name
+            ))?;
+        }
         if let Some(dir) = &a.quaternion_dir {
             write_quaternions(dir, &trial.name, &r.quaternions)?;
         }

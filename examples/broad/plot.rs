@@ -18,6 +18,9 @@ const TOP: f64 = 50.0;
 /// At most this many points per line; the trials have ~53,000 samples.
 const MAX_POINTS: usize = 4000;
 
+/// A panel's title, curves and fixed value range (`None`: scaled to the data).
+type PanelData = (String, Vec<Series>, Option<(f64, f64)>);
+
 /// One curve: a label, a colour and per-sample values (`None` breaks the line).
 struct Series {
     label: &'static str,
@@ -47,7 +50,7 @@ pub fn svg(trial: &Trial, est: &[[f64; 4]], title: &str) -> String {
     let n = est.len().min(trial.samples.len());
     let duration_s = n as f64 / trial.rate_hz;
     let names = ["heading (°)", "pitch (°)", "roll (°)"];
-    let mut panels: Vec<(String, Vec<Series>, Option<(f64, f64)>)> = Vec::new();
+    let mut panels: Vec<PanelData> = Vec::new();
     for (k, name) in names.iter().enumerate() {
         panels.push((
             name.to_string(),

@@ -4,6 +4,7 @@
 
 use std::time::Instant;
 
+use attitude::ahrs::UpdateOutcome;
 use attitude::Real;
 
 use crate::filters::{build, FilterSpec};
@@ -18,6 +19,8 @@ pub struct Run {
     pub rmse: Rmse,
     /// Host wall time per `update` call, nanoseconds.
     pub ns_per_update: f64,
+    /// How many updates were [`UpdateOutcome::Corrected`], `GyroOnly` and `Rejected`.
+    pub outcomes: [usize; 3],
 }
 
 fn v3<F: Real>(v: [f64; 3]) -> [F; 3] {
@@ -36,9 +39,15 @@ pub fn run<F: Real>(spec: &FilterSpec, trial: &Trial) -> Result<Run, String> {
         .map_err(|e| format!("{}: cannot start from the first sample: {e}", trial.name))?;
     let dt = F::from_f64(1.0 / trial.rate_hz);
     let mut out = Vec::with_capacity(trial.samples.len());
+    let mut outcomes = [0usize; 3];
     let start = Instant::now();
     for s in &trial.samples {
-        filter.update(v3(s.gyro_rad_s), v3(s.acc_m_s2), Some(v3(s.mag_ut)), dt);
+        let o = filter.update(v3(s.gyro_rad_s), v3(s.acc_m_s2), Some(v3(s.mag_ut)), dt);
+        outcomes[match o {
+            UpdateOutcome::Corrected => 0,
+            UpdateOutcome::GyroOnly => 1,
+            UpdateOutcome::Rejected => 2,
+        }] += 1;
         let q = filter.quaternion();
         out.push([q.q0.to_f64(), q.q1.to_f64(), q.q2.to_f64(), q.q3.to_f64()]);
     }
@@ -59,5 +68,6 @@ pub fn run<F: Real>(spec: &FilterSpec, trial: &Trial) -> Result<Run, String> {
         ns_per_update: elapsed * 1e9 / out.len() as f64,
         quaternions: out,
         rmse,
+        outcomes,
     })
 }

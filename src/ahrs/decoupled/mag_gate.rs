@@ -91,7 +91,9 @@ impl<F: Real> MagGate<F> {
             return true;
         };
 
-        if current.close_to(reference, p) {
+        // Both the smoothed value and the sample itself must agree with the reference: the
+        // low-pass alone would let the first samples of a sudden disturbance through.
+        if current.close_to(reference, p) && sample.close_to(reference, p) {
             // Undisturbed: refine the reference, as a running mean at first, then with the
             // slow time constant so that a gradual change of the place is followed.
             let n = F::from_f64(f64::from(self.reference_samples) + 1.0);

@@ -22,11 +22,12 @@
 //!   inclination-corrected frame, gives the heading error; δ follows it with the time constant
 //!   `tau_mag_s`, so the magnetometer can never tilt the estimate.
 //!
-//! Bad samples: a non-finite gyro, or a dt that is not finite, ≤ 0 or above `max_dt_s`,
-//! rejects the whole sample (state unchanged, [`UpdateOutcome::Rejected`]). A non-finite or
-//! zero accelerometer is skipped (gyro integrated, inclination kept); a non-finite or zero
-//! magnetometer, or one the disturbance gate refuses, leaves the heading to the gyro. The
-//! state can never become NaN.
+//! Bad samples: a non-finite gyro or one above 100 rad/s, or a dt that is not finite, ≤ 0 or
+//! above `max_dt_s`, rejects the whole sample (state unchanged, [`UpdateOutcome::Rejected`]).
+//! A non-finite, zero or impossibly large (> 1000 m/s²) accelerometer is skipped (gyro
+//! integrated, inclination kept); a non-finite or zero magnetometer, or one the disturbance
+//! gate refuses, leaves the heading to the gyro ([`UpdateOutcome::GyroOnly`]). The state can
+//! never become NaN.
 
 mod mag_gate;
 mod params;
@@ -49,6 +50,14 @@ use vec3::{
 
 /// Below this norm (m/s², or the magnetometer's unit) a vector has no usable direction.
 const MIN_VECTOR_NORM: f64 = 1e-6;
+/// Gyro readings above this rate (≈ 5700 °/s, beyond the range of any MEMS gyro) are not a
+/// measurement: the sample is rejected rather than integrated.
+const MAX_GYRO_RAD_S: f64 = 100.0;
+/// Accelerometer readings above this (≈ 100 g, beyond any MEMS accelerometer's range) are
+/// skipped, so that one corrupt sample cannot dominate the low-pass state for minutes.
+const MAX_ACC_M_S2: f64 = 1000.0;
+/// 1 g, m/s².
+const STANDARD_GRAVITY_M_S2: f64 = 9.806_65;
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
 ///
@@ -114,9 +123,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.rest.at_rest(&self.params)
     }
 
-    /// A usable direction vector: finite and not (almost) zero.
+    /// A usable direction vector: finite, with a finite norm (no overflow in the squares)
+    /// that is not (almost) zero.
     fn usable(v: V3<F>) -> bool {
-        is_finite3(v) && norm::<F, M>(v) > F::from_f64(MIN_VECTOR_NORM)
+        let n = norm::<F, M>(v);
+        is_finite3(v) && n.is_finite() && n > F::from_f64(MIN_VECTOR_NORM)
     }
 
     /// The gain of a first-order filter, raised to 1/(n+1) for the first samples so that the
@@ -155,7 +166,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         {
             return false;
         }
-        if !(mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1] > F::ZERO) {
+        let horizontal2 = mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1];
+        if !horizontal2.is_finite() || horizontal2 <= F::ZERO {
             return false;
         }
         let target = M::atan2(mag_nav[0], mag_nav[1]);
@@ -192,7 +204,10 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
             Err(_) => return Err(AttitudeError::NonFinite),
         };
         // With no samples seen, the start gain is 1: the filters take these values exactly.
-        self.feed_accelerometer(accel_m_s2, F::ONE);
+        // Only the direction matters; scaling it to 1 g keeps an odd first magnitude out of
+        // the low-pass state.
+        let r = F::from_f64(STANDARD_GRAVITY_M_S2) / norm::<F, M>(accel_m_s2);
+        self.feed_accelerometer(accel_m_s2.map(|x| x * r), F::ONE);
         if let Some(m) = mag {
             self.feed_magnetometer(m, F::ZERO, F::ONE);
         }
@@ -207,14 +222,17 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         mag: Option<[F; 3]>,
         dt_s: F,
     ) -> UpdateOutcome {
+        let max_rate = F::from_f64(MAX_GYRO_RAD_S);
         if !is_finite3(gyro_rad_s)
+            || dot(gyro_rad_s, gyro_rad_s) > max_rate * max_rate
             || !dt_s.is_finite()
-            || !(dt_s > F::ZERO)
+            || dt_s <= F::ZERO
             || dt_s > self.params.max_dt_s
         {
             return UpdateOutcome::Rejected;
         }
-        let acc = Some(accel_m_s2).filter(|a| Self::usable(*a));
+        let max_acc = F::from_f64(MAX_ACC_M_S2);
+        let acc = Some(accel_m_s2).filter(|a| Self::usable(*a) && dot(*a, *a) <= max_acc * max_acc);
 
         self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
         let omega = sub(gyro_rad_s, self.rest.bias_rad_s);

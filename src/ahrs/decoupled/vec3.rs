@@ -51,7 +51,7 @@ pub(super) fn renormalize<F: Real, M: Math<F>>(
     fallback: Quaternion<F>,
 ) -> Quaternion<F> {
     let n2 = q.norm_squared();
-    if !(n2 > F::EPSILON) || !n2.is_finite() {
+    if !n2.is_finite() || n2 <= F::EPSILON {
         return fallback;
     }
     let r = F::ONE / M::sqrt(n2);
@@ -80,7 +80,7 @@ pub(super) fn rotation_vector_quat<F: Real, M: Math<F>>(theta_rad: V3<F>) -> Qua
 /// the half turn about x is taken.
 pub(super) fn tilt_to_up<F: Real, M: Math<F>>(v: V3<F>) -> Quaternion<F> {
     let one_plus_z = F::ONE + v[2];
-    if !(one_plus_z > F::from_f64(1e-6)) {
+    if !one_plus_z.is_finite() || one_plus_z <= F::from_f64(1e-6) {
         return Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO);
     }
     // q = (cos(α/2), sin(α/2)·axis) with cos α = v_z: cos(α/2) = sqrt((1+v_z)/2) and

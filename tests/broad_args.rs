@@ -1,0 +1,114 @@
+//! Command-line parsing and filter construction of the `broad` example: every wrong input is
+//! an error message, never a panic.
+
+#[path = "../examples/broad/args.rs"]
+#[allow(dead_code)]
+mod args;
+#[path = "../examples/broad/filters.rs"]
+#[allow(dead_code)]
+mod filters;
+
+use args::{parse, Command, Precision};
+use filters::{build, FilterSpec};
+
+fn p(args: &[&str]) -> Result<Command, String> {
+    parse(args.iter().map(|s| s.to_string()))
+}
+
+fn spec(name: &str, params: &[(&str, f64)]) -> FilterSpec {
+    FilterSpec {
+        name: name.into(),
+        params: params.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
+    }
+}
+
+#[test]
+fn defaults_run_the_recommended_filter() {
+    let Ok(Command::Run(a)) = p(&["a.csv.gz", "b.csv"]) else {
+        panic!()
+    };
+    assert_eq!(a.filter.name, filters::RECOMMENDED);
+    assert!(a.filter.params.is_empty());
+    assert_eq!(a.files.len(), 2);
+    assert_eq!(a.precision, Precision::F32);
+    assert!(a.plot.is_none() && a.quaternion_dir.is_none() && !a.time);
+}
+
+#[test]
+fn options_are_read() {
+    let Ok(Command::Run(a)) = p(&[
+        "--filter",
+        "mahony",
+        "--param",
+        "kp=0.5",
+        "--param",
+        " ki = 0.01 ",
+        "--plot",
+        "x.svg",
+        "--write-quaternions",
+        "out",
+        "--precision",
+        "f64",
+        "--time",
+        "t.csv.gz",
+    ]) else {
+        panic!()
+    };
+    assert_eq!(a.filter, spec("mahony", &[("kp", 0.5), ("ki", 0.01)]));
+    assert_eq!(a.plot.unwrap().to_str(), Some("x.svg"));
+    assert_eq!(a.quaternion_dir.unwrap().to_str(), Some("out"));
+    assert_eq!(a.precision, Precision::F64);
+    assert!(a.time);
+    assert_eq!(p(&["--help"]), Ok(Command::Help));
+}
+
+#[test]
+fn bad_command_lines_are_errors() {
+    for bad in [
+        &[][..],
+        &["--filter"],
+        &["--filter", "a", "--filter", "b", "x.csv"],
+        &["--param", "kp", "x.csv"],
+        &["--param", "=1", "x.csv"],
+        &["--param", "kp=fast", "x.csv"],
+        &["--param", "kp=inf", "x.csv"],
+        &["--param", "kp=NaN", "x.csv"],
+        &["--plot"],
+        &["--precision", "f16", "x.csv"],
+        &["--frobnicate", "x.csv"],
+        &["--filter", "mahony"],
+    ] {
+        let r = p(bad);
+        assert!(r.is_err(), "{bad:?} gave {r:?}");
+        assert!(!r.unwrap_err().is_empty());
+    }
+}
+
+#[test]
+fn every_filter_builds_with_its_defaults() {
+    for name in filters::names() {
+        assert!(build::<f32>(&spec(name, &[])).is_ok(), "{name}");
+        assert!(build::<f64>(&spec(name, &[])).is_ok(), "{name}");
+    }
+}
+
+#[test]
+fn unknown_filter_or_parameter_and_invalid_values_are_refused() {
+    let err = |s: FilterSpec| build::<f32>(&s).err().unwrap_or_default();
+    assert!(err(spec("kalman", &[])).contains("unknown filter"));
+    assert!(err(spec("mahony", &[("beta", 0.1)])).contains("no parameter"));
+    assert!(err(spec("madgwick", &[("kp", 0.1)])).contains("no parameter"));
+    assert!(err(spec("decoupled", &[("kp", 0.1)])).contains("no parameter"));
+    assert!(err(spec("mahony", &[("kp", -1.0)])).contains("kp"));
+    assert!(err(spec("madgwick", &[("beta", -0.1)])).contains("beta"));
+    assert!(err(spec("madgwick", &[("halve_mag_reference", 0.5)])).contains("0 or 1"));
+    assert!(err(spec("decoupled", &[("tau_acc_s", 0.0)])).contains("tau_acc_s"));
+    assert!(err(spec("decoupled", &[("mag_dip_deg", -3.0)])).contains("mag_dip_rad"));
+    // A value that overflows f32 is not finite there and must be refused too.
+    assert!(err(spec("decoupled", &[("tau_mag_s", 1e300)])).contains("tau_mag_s"));
+    assert!(build::<f32>(&spec(
+        "decoupled",
+        &[("tau_acc_s", 2.0), ("tau_mag_s", 20.0)]
+    ))
+    .is_ok());
+}

@@ -1,0 +1,331 @@
+//! `ahrs::DecoupledFilter` on synthetic motion: what each part is for (inclination through
+//! linear acceleration, bias at rest, magnetic disturbance rejection), bad samples, and the
+//! parameter check.
+
+use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams, UpdateOutcome};
+use attitude::{Quaternion, Real};
+
+const G: f64 = 9.81;
+/// Earth's field in ENU, µT: north and down (dip about 63°).
+const MAG_ENU: [f64; 3] = [0.0, 20.0, -40.0];
+const DT: f64 = 0.005;
+
+fn q(axis: [f64; 3], deg: f64) -> Quaternion<f64> {
+    Quaternion::from_axis_angle(axis, deg.to_radians())
+}
+
+fn cast<F: Real>(v: [f64; 3]) -> [F; 3] {
+    v.map(F::from_f64)
+}
+
+fn to_f64<F: Real>(q: Quaternion<F>) -> Quaternion<f64> {
+    Quaternion::new(q.q0.to_f64(), q.q1.to_f64(), q.q2.to_f64(), q.q3.to_f64())
+}
+
+/// Accelerometer and magnetometer of a sensor at `att` (sensor relative to ENU) with the
+/// linear acceleration `lin_enu` (m/s², ENU).
+fn sense(att: Quaternion<f64>, lin_enu: [f64; 3], mag_enu: [f64; 3]) -> ([f64; 3], [f64; 3]) {
+    let specific = [lin_enu[0], lin_enu[1], lin_enu[2] + G];
+    (
+        att.rotate_nav_to_body(specific),
+        att.rotate_nav_to_body(mag_enu),
+    )
+}
+
+fn filter<F: Real>() -> DecoupledFilter<F> {
+    DecoupledFilter::new(DecoupledParams::default()).unwrap()
+}
+
+/// (heading error, inclination error) in degrees, BROAD's split in the Earth frame.
+fn split_error(est: Quaternion<f64>, truth: Quaternion<f64>) -> (f64, f64) {
+    let e = (est * truth.conjugate()).normalize_or_identity();
+    let heading = 2.0 * (e.q3 / e.q0).abs().atan();
+    let incl = 2.0 * (e.q0 * e.q0 + e.q3 * e.q3).sqrt().min(1.0).acos();
+    (heading.to_degrees(), incl.to_degrees())
+}
+
+#[test]
+fn starts_at_the_attitude_the_first_sample_shows_and_stays_there() {
+    fn check<F: Real>() {
+        for truth in [
+            q([1.0, 0.0, 0.0], 0.0),
+            q([0.3, -1.0, 0.2], 50.0),
+            q([0.0, 0.0, 1.0], 170.0),
+        ] {
+            let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+            let mut f = filter::<F>();
+            f.initialize(cast(acc), Some(cast(mag))).unwrap();
+            assert!(
+                to_f64(f.quaternion()).angle_to(&truth) < 1e-3,
+                "init {truth:?}"
+            );
+            for _ in 0..2000 {
+                let out = f.update([F::ZERO; 3], cast(acc), Some(cast(mag)), F::from_f64(DT));
+                assert_eq!(out, UpdateOutcome::Corrected);
+            }
+            assert!(
+                to_f64(f.quaternion()).angle_to(&truth) < 1e-3,
+                "after {truth:?}"
+            );
+        }
+    }
+    check::<f32>();
+    check::<f64>();
+}
+
+#[test]
+fn update_without_initialize_starts_from_the_first_sample() {
+    let truth = q([1.0, 1.0, 0.0], 30.0);
+    let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+    let mut f = filter::<f64>();
+    f.update([0.0; 3], acc, Some(mag), DT);
+    assert!(f.quaternion().angle_to(&truth) < 1e-6);
+}
+
+#[test]
+fn tracks_a_fast_rotation() {
+    // 90 °/s about a tilted body axis for 8 s, all sensors consistent.
+    let rate = [0.6, -0.3, 1.2];
+    let omega = 90f64.to_radians();
+    let n: f64 = rate.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let w_body = rate.map(|x| x / n * omega);
+    let mut truth = q([1.0, 0.0, 0.0], 20.0);
+    let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+    let mut f = filter::<f32>();
+    f.initialize(cast(acc), Some(cast(mag))).unwrap();
+    let step = Quaternion::from_axis_angle(w_body, omega * DT);
+    let mut worst = 0.0f64;
+    for _ in 0..1600 {
+        truth = (truth * step).normalize_or_identity();
+        let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+        f.update(cast(w_body), cast(acc), Some(cast(mag)), DT as f32);
+        worst = worst.max(to_f64(f.quaternion()).angle_to(&truth).to_degrees());
+    }
+    assert!(worst < 0.1, "worst error {worst:.3}°");
+}
+
+#[test]
+fn horizontal_acceleration_barely_tilts_the_estimate() {
+    // A sensor shaken sideways, ±3 m/s² at 1 Hz (a hand or a vehicle), attitude constant.
+    let truth = q([0.2, 1.0, 0.0], 25.0);
+    let mut f = filter::<f32>();
+    let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+    f.initialize(cast(acc), Some(cast(mag))).unwrap();
+    let mut worst_incl = 0.0f64;
+    let mut naive_worst = 0.0f64;
+    for i in 0..6000 {
+        let t = i as f64 * DT;
+        let a = 3.0 * (std::f64::consts::TAU * t).sin();
+        let lin = [a, 0.5 * a, 0.0];
+        let (acc, mag) = sense(truth, lin, MAG_ENU);
+        f.update([0.0f32; 3], cast(acc), Some(cast(mag)), DT as f32);
+        if t > 10.0 {
+            worst_incl = worst_incl.max(split_error(to_f64(f.quaternion()), truth).1);
+            // What trusting each accelerometer sample would give: the tilt of the specific force.
+            let up = truth.rotate_body_to_nav(acc);
+            let n = (up[0] * up[0] + up[1] * up[1] + up[2] * up[2]).sqrt();
+            naive_worst = naive_worst.max((up[2] / n).acos().to_degrees());
+        }
+    }
+    assert!(
+        naive_worst > 15.0,
+        "the disturbance is real: {naive_worst:.1}°"
+    );
+    assert!(worst_incl < 0.5, "inclination error {worst_incl:.3}°");
+}
+
+#[test]
+fn learns_the_gyro_bias_at_rest() {
+    // No magnetometer: without a bias estimate the heading would drift 0.86 rad in 60 s.
+    let bias = [0.01, -0.02, 0.015];
+    let truth = q([1.0, 0.0, 0.0], 10.0);
+    let (acc, _) = sense(truth, [0.0; 3], MAG_ENU);
+    let mut f = filter::<f32>();
+    f.initialize(cast(acc), None).unwrap();
+    let mut noise = 12345u32;
+    for _ in 0..12_000 {
+        // Small deterministic noise so "rest" is judged on realistic data.
+        noise = noise.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        let n = (f64::from(noise >> 8) / f64::from(1u32 << 24) - 0.5) * 0.003;
+        let g = [bias[0] + n, bias[1] - n, bias[2] + 0.5 * n];
+        f.update(cast(g), cast(acc), None, DT as f32);
+    }
+    assert!(f.at_rest());
+    let b = f.gyro_bias_rad_s();
+    for k in 0..3 {
+        assert!((f64::from(b[k]) - bias[k]).abs() < 5e-4, "bias {b:?}");
+    }
+    let (heading, incl) = split_error(to_f64(f.quaternion()), truth);
+    assert!(
+        heading < 6.0,
+        "heading drifted {heading:.2}° (49° without the bias estimate)"
+    );
+    assert!(incl < 0.2, "{incl}");
+}
+
+#[test]
+fn rejects_a_magnetic_disturbance() {
+    let truth = q([0.0, 1.0, 0.0], 15.0);
+    let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+    let run = |params: DecoupledParams<f64>| {
+        let mut f = DecoupledFilter::<f64>::new(params).unwrap();
+        f.initialize(acc, Some(mag)).unwrap();
+        for _ in 0..6000 {
+            f.update([0.0; 3], acc, Some(mag), DT);
+        }
+        // A magnet nearby for 10 s: the field 60 % stronger and turned 40° about the vertical.
+        let disturbed_enu = q([0.0, 0.0, 1.0], 40.0)
+            .rotate_body_to_nav(MAG_ENU)
+            .map(|x| 1.6 * x);
+        let (_, disturbed) = sense(truth, [0.0; 3], disturbed_enu);
+        let mut outcomes = Vec::new();
+        for _ in 0..2000 {
+            outcomes.push(f.update([0.0; 3], acc, Some(disturbed), DT));
+        }
+        (split_error(f.quaternion(), truth).0, outcomes)
+    };
+    let (heading, outcomes) = run(DecoupledParams::default());
+    assert!(heading < 0.5, "heading pulled {heading:.2}°");
+    assert!(outcomes.iter().all(|o| *o == UpdateOutcome::GyroOnly));
+    // The same field with the gate opened wide (thresholds far above the change) does pull:
+    // the gate is what protects the heading.
+    let open = DecoupledParams {
+        mag_norm_rel: 10.0,
+        mag_dip_rad: 3.0,
+        ..DecoupledParams::default()
+    };
+    let (heading_open, _) = run(open);
+    assert!(heading_open > 10.0, "open gate: {heading_open:.2}°");
+}
+
+#[test]
+fn bad_samples_never_make_the_state_nan() {
+    fn check<F: Real>() {
+        let truth = q([1.0, 2.0, 3.0], 40.0);
+        let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+        let (acc, mag): ([F; 3], [F; 3]) = (cast(acc), cast(mag));
+        let dt = F::from_f64(DT);
+        let nan = F::from_f64(f64::NAN);
+        let inf = F::from_f64(f64::INFINITY);
+        let mut f = filter::<F>();
+        f.initialize(acc, Some(mag)).unwrap();
+        f.update([F::ZERO; 3], acc, Some(mag), dt);
+        let before = f.quaternion();
+
+        // Whole sample rejected, state unchanged.
+        for (g, d) in [
+            ([nan, F::ZERO, F::ZERO], dt),
+            ([F::ZERO, inf, F::ZERO], dt),
+            ([F::ZERO; 3], F::ZERO),
+            ([F::ZERO; 3], -dt),
+            ([F::ZERO; 3], nan),
+            ([F::ZERO; 3], inf),
+            ([F::ZERO; 3], F::from_f64(10.0)),
+        ] {
+            assert_eq!(f.update(g, acc, Some(mag), d), UpdateOutcome::Rejected);
+            assert_eq!(f.quaternion(), before);
+        }
+        // Correction skipped, gyro integrated.
+        for (a, m) in [
+            ([nan; 3], Some(mag)),
+            ([F::ZERO; 3], Some(mag)),
+            ([inf, F::ZERO, F::ZERO], Some(mag)),
+            (acc, Some([nan, F::ZERO, F::ZERO])),
+            (acc, Some([F::ZERO; 3])),
+            (acc, Some([inf; 3])),
+        ] {
+            assert_eq!(f.update([F::ZERO; 3], a, m, dt), UpdateOutcome::GyroOnly);
+        }
+        assert!(to_f64(f.quaternion()).angle_to(&truth) < 1e-3);
+        // Without a magnetometer the sample is still fully used.
+        assert_eq!(
+            f.update([F::ZERO; 3], acc, None, dt),
+            UpdateOutcome::Corrected
+        );
+
+        // A storm of extreme values: the estimate stays a finite unit quaternion.
+        let extremes = [
+            0.0,
+            -0.0,
+            1e-40,
+            1e-300,
+            1e30,
+            -1e30,
+            3.0e38,
+            f64::NAN,
+            f64::INFINITY,
+            -1.0,
+            7.5,
+        ];
+        let mut s = 99u64;
+        let mut pick = || {
+            s = s
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            F::from_f64(extremes[(s >> 33) as usize % extremes.len()])
+        };
+        for _ in 0..5000 {
+            let g = [pick(), pick(), pick()];
+            let a = [pick(), pick(), pick()];
+            let m = [pick(), pick(), pick()];
+            let d = pick();
+            f.update(g, a, Some(m), d);
+            let e = f.quaternion();
+            let n2 = e.norm_squared().to_f64();
+            assert!(n2.is_finite() && (n2 - 1.0).abs() < 1e-3, "{e:?}");
+        }
+        // And it recovers once the data is good again.
+        for _ in 0..20_000 {
+            f.update([F::ZERO; 3], acc, Some(mag), dt);
+        }
+        assert!(to_f64(f.quaternion()).angle_to(&truth).to_degrees() < 1.0);
+    }
+    check::<f32>();
+    check::<f64>();
+}
+
+#[test]
+fn initialize_refuses_unusable_vectors_and_keeps_the_state() {
+    let mut f = filter::<f32>();
+    let truth = q([0.0, 1.0, 0.0], 30.0);
+    let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+    f.initialize(cast(acc), Some(cast(mag))).unwrap();
+    let before = f.quaternion();
+    assert!(f.initialize([0.0; 3], None).is_err());
+    assert!(f.initialize([f32::NAN, 0.0, 1.0], None).is_err());
+    assert!(f.initialize(cast(acc), Some([0.0; 3])).is_err());
+    assert!(f
+        .initialize(cast(acc), Some([f32::INFINITY, 0.0, 0.0]))
+        .is_err());
+    assert_eq!(f.quaternion(), before);
+}
+
+#[test]
+fn every_invalid_parameter_is_refused_by_name() {
+    type P = DecoupledParams<f64>;
+    type Setter = fn(&mut P, f64);
+    let setters: [(&str, Setter); 13] = [
+        ("tau_acc_s", |p, v| p.tau_acc_s = v),
+        ("tau_mag_s", |p, v| p.tau_mag_s = v),
+        ("rest_gyro_rad_s", |p, v| p.rest_gyro_rad_s = v),
+        ("rest_acc_m_s2", |p, v| p.rest_acc_m_s2 = v),
+        ("rest_min_s", |p, v| p.rest_min_s = v),
+        ("tau_bias_s", |p, v| p.tau_bias_s = v),
+        ("bias_max_rad_s", |p, v| p.bias_max_rad_s = v),
+        ("mag_norm_rel", |p, v| p.mag_norm_rel = v),
+        ("mag_dip_rad", |p, v| p.mag_dip_rad = v),
+        ("mag_new_s", |p, v| p.mag_new_s = v),
+        ("mag_new_gyro_rad_s", |p, v| p.mag_new_gyro_rad_s = v),
+        ("tau_mag_ref_s", |p, v| p.tau_mag_ref_s = v),
+        ("max_dt_s", |p, v| p.max_dt_s = v),
+    ];
+    assert!(DecoupledFilter::<f64>::new(P::default()).is_ok());
+    for (name, set) in setters {
+        for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+            let mut p = P::default();
+            set(&mut p, bad);
+            let err = DecoupledFilter::<f64>::new(p).expect_err("refused");
+            assert_eq!(err.parameter(), name, "{bad}");
+        }
+    }
+}
