@@ -320,8 +320,10 @@ fn invalid_gains_are_rejected_when_configuring() {
         let e = Mahony::<f64>::new(MahonyConfig::classic(kp, ki)).unwrap_err();
         assert_eq!(e.parameter(), name);
     }
-    let mut c = MahonyConfig::<f32>::default();
-    c.integral_limit_rad_s = Some(0.0);
+    let c = MahonyConfig::<f32> {
+        integral_limit_rad_s: Some(0.0),
+        ..MahonyConfig::default()
+    };
     assert_eq!(
         Mahony::<f32>::new(c).unwrap_err(),
         ConfigError::NotPositive("integral_limit_rad_s")
