@@ -172,9 +172,9 @@ impl<F: Real> Dcm<F> {
     /// Shepperd's method: it starts from the largest of q0², q1², q2², q3² (read off the trace
     /// and the diagonal), so no division by a small number happens for any rotation. The input
     /// should be a rotation matrix; for a slightly non-orthonormal one the result is normalized.
-    /// Errors: [`AttitudeError::NonFinite`] for a NaN or infinite element,
-    /// [`AttitudeError::Zero`] when nothing rotation-like is left (for example the zero matrix
-    /// scaled negative).
+    /// Errors: [`AttitudeError::NonFinite`] for a NaN or infinite element, or when the elements
+    /// are so large (≳ 1e38 in `f32`) that their sums overflow. Any other finite matrix gives a
+    /// unit quaternion: the four candidates 4·qk² add up to 4, so the pivot is at least ½.
     ///
     /// ```
     /// use attitude::{Dcm, Quaternion};

@@ -38,3 +38,8 @@ pub use euler::{safe_asin, safe_asin_with, AnoEuler, TextbookEuler, ZyxEuler};
 pub use math::{DefaultMath, Fast, Libm, Math, Micromath};
 pub use quaternion::Quaternion;
 pub use real::Real;
+
+/// The README's Rust snippets, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+struct ReadmeDoctests;

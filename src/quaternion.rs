@@ -37,10 +37,11 @@ impl<F: Real> Default for Quaternion<F> {
     }
 }
 
-/// Below 2^-60 or above 2^60 the squared norm is rescaled first: inside, no product the crate
-/// forms (up to |q|⁴) can overflow or lose precision to underflow, in `f32` or `f64`.
-const SAFE_NORM_SQUARED_MIN: f64 = 8.673_617_379_884_035e-19; // 2^-60
-const SAFE_NORM_SQUARED_MAX: f64 = 1.152_921_504_606_847e18; // 2^60
+/// Outside [2^-40, 2^40] the squared norm is rescaled first: inside, no product the crate forms
+/// (up to ε²·|q|⁴ in the Euler kernel) can overflow or lose precision to underflow, in `f32`
+/// or `f64`.
+const SAFE_NORM_SQUARED_MIN: f64 = 9.094_947_017_729_282e-13; // 2^-40
+const SAFE_NORM_SQUARED_MAX: f64 = 1_099_511_627_776.0; // 2^40
 
 impl<F: Real> Quaternion<F> {
     /// The identity rotation, (1, 0, 0, 0).
@@ -180,7 +181,7 @@ impl<F: Real> Quaternion<F> {
         self.scaled_into_safe_range().map(|_| self)
     }
 
-    /// A copy scaled by an exact power of two so that |q|² lies in [2^-60, 2^60], and the
+    /// A copy scaled by an exact power of two so that |q|² lies in [2^-40, 2^40], and the
     /// factor used. Angles and the normalized quaternion are unchanged by such a scaling.
     pub(crate) fn scaled_into_safe_range(&self) -> Result<(Self, F), AttitudeError> {
         let n2 = self.norm_squared();
