@@ -285,3 +285,37 @@ fn bad_inputs_are_errors_not_nan() {
     assert_eq!(tiny.q0, 1.0);
     assert!(tiny.q1 > 0.0);
 }
+
+#[test]
+fn rotation_vector_series_and_sin_cos_branches_agree_to_rounding() {
+    // Sweep the angle across both branch limits (0.5 rad in f32, 0.017 rad in f64) on a skew
+    // axis; compare with the direct formula in f64.
+    let axis = [0.36, 0.48, -0.8];
+    let mut worst32 = 0.0f64;
+    let mut worst64 = 0.0f64;
+    let mut theta = 1e-7f64;
+    while theta < 3.0 {
+        let phi = axis.map(|a| a * theta);
+        let (s, c) = (theta / 2.0).sin_cos();
+        let exact = [
+            c,
+            phi[0] * s / theta,
+            phi[1] * s / theta,
+            phi[2] * s / theta,
+        ];
+        let q64 = integrate::rotation_vector_to_quaternion(phi)
+            .unwrap()
+            .to_array();
+        let q32 = integrate::rotation_vector_to_quaternion(phi.map(|x| x as f32))
+            .unwrap()
+            .to_array();
+        for k in 0..4 {
+            worst64 = worst64.max((q64[k] - exact[k]).abs());
+            worst32 = worst32.max((q32[k] as f64 - exact[k]).abs());
+        }
+        theta *= 1.01;
+    }
+    println!("rotation vector to quaternion, worst component error: f32 {worst32:.2e}, f64 {worst64:.2e}");
+    assert!(worst32 < 3.0 * f32::EPSILON as f64, "{worst32}");
+    assert!(worst64 < 3.0 * f64::EPSILON, "{worst64}");
+}

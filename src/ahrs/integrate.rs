@@ -10,8 +10,8 @@
 //! | [`first_order`] | ω(t) | O(dt) | O(dt²) (normalizing fixes the axis; the angle is 2·atan(θ/2) for θ) | 1 product, 1 sqrt |
 //! | [`rk2`] (Heun) | ω(t), ω(t+dt) | O(dt²) | O(dt²) | 2 products, 1 sqrt |
 //! | [`rk4`] | ω(t), ω(t+dt/2), ω(t+dt) | O(dt⁴) | O(dt⁴) | 4 products, 1 sqrt |
-//! | [`exponential`] | one ω (use the mid-step rate) | O(dt²) with ω(t+dt/2), O(dt) with ω(t) | exact (rounding only) | 1 product, 1 sqrt, 1 sin_cos |
-//! | [`delta_angle`] | Δθ = ∫ω dt | O(dt²) (the coning term is lost) | exact | 1 product, 1 sqrt, 1 sin_cos |
+//! | [`exponential`] | one ω (use the mid-step rate) | O(dt²) with ω(t+dt/2), O(dt) with ω(t) | exact (rounding only) | 1 product, 1 sqrt; a 4-term series below 0.5 rad per step in f32 (0.017 rad in f64), 1 sin_cos above |
+//! | [`delta_angle`] | Δθ = ∫ω dt | O(dt²) (the coning term is lost) | exact | as `exponential` |
 //! | [`ConingIntegrator`] | Δθ per sample | O(dt³) | exact | as `delta_angle` + 1 cross product |
 //! | [`two_sample_rotation_vector`] + [`delta_angle`] | Δθ₁, Δθ₂ per step of two samples | O(dt⁴) | exact | as `delta_angle` + 1 cross product per two samples |
 //!
@@ -175,8 +175,10 @@ pub fn exponential_with<F: Real, M: Math<F>>(
 }
 
 /// The rotation by the rotation vector φ (axis φ/|φ|, angle |φ| in radians, body frame) as a unit
-/// quaternion: exp(φ/2) = (cos(|φ|/2), φ/|φ|·sin(|φ|/2)). Accurate for tiny φ (a series is used
-/// below 1 mrad, so φ = 0 gives the identity); `Err` when φ is not finite or |φ|² overflows.
+/// quaternion: exp(φ/2) = (cos(|φ|/2), φ/|φ|·sin(|φ|/2)). A series replaces sin/cos below
+/// 0.5 rad in f32 and 0.017 rad in f64 (accurate to rounding, exact identity at φ = 0, and
+/// cheap: no sin_cos call for ordinary gyro steps); `Err` when φ is not finite or |φ|²
+/// overflows.
 pub fn rotation_vector_to_quaternion<F: Real>(
     phi_rad: [F; 3],
 ) -> Result<Quaternion<F>, AttitudeError> {
@@ -191,11 +193,22 @@ pub fn rotation_vector_to_quaternion_with<F: Real, M: Math<F>>(
     if !theta2.is_finite() {
         return Err(AttitudeError::NonFinite);
     }
-    let (c, sinc_half) = if theta2 < F::from_f64(1e-6) {
-        // cos(θ/2) and sin(θ/2)/θ by their series: no division by a tiny θ, and exact at 0.
-        // Truncation: θ⁶/46080 and θ⁴/3840 relative, below f64 rounding at θ < 1e-3.
-        let c = F::ONE - theta2 / F::from_f64(8.0) + theta2 * theta2 / F::from_f64(384.0);
-        (c, F::HALF - theta2 / F::from_f64(48.0))
+    // cos(θ/2) and sin(θ/2)/θ by their series below a type-dependent angle: no division by a
+    // tiny θ, exact at 0, and no sin_cos call for the small steps a fast loop takes (libm's
+    // sincosf costs about 2000 instructions on a Cortex-M4F). The first omitted terms,
+    // θ⁸/10321920 and θ⁶/322560 relative, stay below ε/2 for θ² < 0.25 in f32 (θ < 0.5 rad)
+    // and θ² < 3e-4 in f64.
+    let series_limit = if F::EPSILON.to_f64() > 1e-10 {
+        0.25
+    } else {
+        3e-4
+    };
+    let (c, sinc_half) = if theta2 < F::from_f64(series_limit) {
+        let t4 = theta2 * theta2;
+        let c = F::ONE - theta2 / F::from_f64(8.0) + t4 / F::from_f64(384.0)
+            - t4 * theta2 / F::from_f64(46080.0);
+        let s = F::HALF - theta2 / F::from_f64(48.0) + t4 / F::from_f64(3840.0);
+        (c, s)
     } else {
         let theta = M::sqrt(theta2);
         let (s, c) = M::sin_cos(theta * F::HALF);
