@@ -8,8 +8,9 @@
 #   3. the link-time panic-freedom proof on both targets, and its negative control (a build with
 #      a deliberate panic must fail to link);
 #   4. the soft-double check: no f64 emulation routine reachable from the f32 to_euler orders,
-#      normalization and the DCM on the M4F (and the checker must find the one in a naive
-#      `libm::asinf` port, so it cannot pass vacuously);
+#      normalization and the DCM on the M4F, nor from from_euler with the f32-only backends
+#      (and the checker must find the one in a naive `libm::asinf` port, so it cannot pass
+#      vacuously);
 #   5. bench.sh: the instruction-count and size table.
 set -euo pipefail
 source "$(dirname "$0")/tools/env.sh"
@@ -77,14 +78,16 @@ done
 step "soft-double check on the Cortex-M4F"
 graph="$TARGET_DIR/callgraph-proof-$M4F.tsv"
 python3 tools/callgraph.py "$LLVM/llvm-objdump" "$LLVM/llvm-nm" "$(elf "$M4F" proof)" >"$graph"
-# Roots that must be clean: every f32 function except from_euler (`libm::sincosf` works in f64,
-# reported below); a backend with f32-only sin/cos (`fast`) must be clean there too.
+# Roots that must be clean: every f32 to_euler order, normalization, the DCM and DCM ->
+# quaternion with every backend, and from_euler with the backends whose sin/cos is f32-only
+# (fast, micromath). Reported, not failed: from_euler with libm (`libm::sincosf` works in f64),
+# and the ahrs filters, integration and initialization (findings for their authors).
 must_be_clean() { # function backend
     case "$1/$2" in
         */*/f64) return 1 ;;
-        from_*/fast) return 0 ;;
-        from_*) return 1 ;;
-        *) return 0 ;;
+        from_*/libm) return 1 ;;
+        to_*/* | normalize*/* | dcm_to_quaternion/* | from_*/*) return 0 ;;
+        *) return 1 ;;
     esac
 }
 fail=0
@@ -97,8 +100,12 @@ while IFS=$'\t' read -r fn backend own inclusive soft root; do
         else
             echo "ok   $fn ($backend): no soft-double routine reachable"
         fi
-    elif [ "$soft" != "-" ] && [[ "$backend" != */f64 ]]; then
+    elif [[ "$backend" == */f64 ]]; then
+        : # f64 on a single-precision FPU is soft-double by nature
+    elif [ "$soft" != "-" ]; then
         echo "note $fn ($backend) links soft-double routines (reported, not failed): $soft"
+    else
+        echo "ok   $fn ($backend): no soft-double routine reachable (not required)"
     fi
 done <"$graph"
 [ "$fail" -eq 0 ]

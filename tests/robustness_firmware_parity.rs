@@ -11,7 +11,10 @@
 mod reference;
 
 use attitude::Math;
-use reference::{check_row, dequantize_angle, Checksums, Row, Tally, ANGLE_UNITS_PER_RAD};
+use reference::{
+    check_row, dequantize_angle, row_errors, Bounded, Checksums, Errors, Row, Tally,
+    ANGLE_UNITS_PER_RAD,
+};
 
 struct OwnedRow {
     kind: String,
@@ -58,18 +61,33 @@ fn view(r: &OwnedRow) -> Row<'_> {
     }
 }
 
-fn run<M: Math<f32>>(rows: &[OwnedRow]) -> (Tally, Checksums, Vec<String>) {
-    let mut sums = Checksums::default();
-    let mut tally = Tally::default();
-    let mut failures = Vec::new();
+struct Run {
+    tally: Tally,
+    sums: Checksums,
+    worst: Errors,
+    failures: Vec<String>,
+}
+
+fn run<M: Math<f32> + Bounded>(rows: &[OwnedRow]) -> Run {
+    let mut out = Run {
+        tally: Tally::default(),
+        sums: Checksums::default(),
+        worst: Errors::default(),
+        failures: Vec::new(),
+    };
     for r in rows {
-        let failed = check_row::<M>(&view(r), &mut sums);
-        tally.count(failed);
+        let errors = row_errors::<M>(&view(r), &mut out.sums);
+        out.worst.worst(&errors);
+        let failed = errors.failed(&M::BOUNDS);
+        // The firmware calls check_row; it must agree with the split used here.
+        assert_eq!(check_row::<M>(&view(r), &mut Checksums::default()), failed);
+        out.tally.count(failed);
         if failed != 0 {
-            failures.push(format!("{} {:?}: checks {failed:#06x}", r.kind, r.q));
+            out.failures
+                .push(format!("{} {:?}: checks {failed:#06x}", r.kind, r.q));
         }
     }
-    (tally, sums, failures)
+    out
 }
 
 /// (backend, family, value) for every backend the firmware runs; keep in step with
@@ -81,27 +99,44 @@ fn host_checksums(rows: &[OwnedRow]) -> Vec<(String, String, u64)> {
             out.push((backend.to_string(), family.to_string(), value));
         }
     };
-    add("libm", run::<attitude::Libm>(rows).1);
+    add("libm", run::<attitude::Libm>(rows).sums);
+    add("fast", run::<attitude::Fast>(rows).sums);
+    add("micromath", run::<attitude::Micromath>(rows).sums);
     out
 }
 
-#[test]
-fn firmware_reference_check_passes_on_the_host() {
+fn check_backend<M: Math<f32> + Bounded>(name: &str) {
     let rows = rows();
     assert!(rows.len() > 2000);
-    let (tally, sums, failures) = run::<attitude::Libm>(&rows);
-    for (family, value) in sums.named() {
-        println!("checksum libm {family} {value:016x}");
+    let r = run::<M>(&rows);
+    for (family, value) in r.sums.named() {
+        println!("checksum {name} {family} {value:016x}");
     }
+    println!("{name} worst errors: {:#?}", r.worst);
     assert!(
-        failures.is_empty(),
-        "{} of {} rows failed:\n{}",
-        tally.failed,
+        r.failures.is_empty(),
+        "{name}: {} of {} rows failed:\n{}",
+        r.tally.failed,
         rows.len(),
-        failures.join("\n")
+        r.failures.join("\n")
     );
     // The check is deterministic: a second run folds the same bits.
-    assert_eq!(run::<attitude::Libm>(&rows).1, sums);
+    assert_eq!(run::<M>(&rows).sums, r.sums);
+}
+
+#[test]
+fn firmware_reference_check_passes_on_the_host_libm() {
+    check_backend::<attitude::Libm>("libm");
+}
+
+#[test]
+fn firmware_reference_check_passes_on_the_host_fast() {
+    check_backend::<attitude::Fast>("fast");
+}
+
+#[test]
+fn firmware_reference_check_passes_on_the_host_micromath() {
+    check_backend::<attitude::Micromath>("micromath");
 }
 
 #[test]

@@ -5,6 +5,10 @@
 //! bench calls it through a function pointer against an empty function of the same signature.
 //! Everything takes and returns by reference or value exactly as firmware would.
 
+use attitude::ahrs::integrate::{first_order_with, rk4_with};
+use attitude::ahrs::{
+    initial_attitude_with, AttitudeFilter, DecoupledFilter, Madgwick, Mahony, UpdateOutcome,
+};
 use attitude::{AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
 
 /// `Quaternion::try_normalize_with::<M>`.
@@ -71,4 +75,75 @@ pub fn from_zyx<F: Real, M: Math<F>>(e: &ZyxEuler<F>) -> Quaternion<F> {
 #[inline(never)]
 pub fn from_ano<F: Real, M: Math<F>>(e: &AnoEuler<F>) -> Quaternion<F> {
     e.to_quaternion_with::<M>()
+}
+
+/// The inputs of one `AttitudeFilter::update` (sensor frame; accelerometer +g on z when flat).
+#[derive(Clone, Copy, Debug)]
+pub struct ImuSample<F> {
+    /// Gyroscope, rad/s.
+    pub gyro_rad_s: [F; 3],
+    /// Accelerometer, m/s².
+    pub accel_m_s2: [F; 3],
+    /// Magnetometer (any unit), or `None` for the IMU-only form.
+    pub mag: Option<[F; 3]>,
+    /// Time step, s.
+    pub dt_s: F,
+}
+
+/// One filter step through the `AttitudeFilter` trait, as firmware's control loop calls it.
+#[inline(always)]
+fn step<F: Real, A: AttitudeFilter<F>>(filter: &mut A, s: &ImuSample<F>) -> UpdateOutcome {
+    filter.update(s.gyro_rad_s, s.accel_m_s2, s.mag, s.dt_s)
+}
+
+/// `Mahony::update`.
+#[inline(never)]
+pub fn mahony_update<F: Real, M: Math<F>>(f: &mut Mahony<F, M>, s: &ImuSample<F>) -> UpdateOutcome {
+    step(f, s)
+}
+
+/// `Madgwick::update`.
+#[inline(never)]
+pub fn madgwick_update<F: Real, M: Math<F>>(
+    f: &mut Madgwick<F, M>,
+    s: &ImuSample<F>,
+) -> UpdateOutcome {
+    step(f, s)
+}
+
+/// `DecoupledFilter::update`.
+#[inline(never)]
+pub fn decoupled_update<F: Real, M: Math<F>>(
+    f: &mut DecoupledFilter<F, M>,
+    s: &ImuSample<F>,
+) -> UpdateOutcome {
+    step(f, s)
+}
+
+/// `ahrs::integrate::first_order_with::<M>`: one gyro integration step, kept on success.
+#[inline(never)]
+pub fn integrate_first_order<F: Real, M: Math<F>>(
+    q: &mut Quaternion<F>,
+    s: &ImuSample<F>,
+) -> Result<(), AttitudeError> {
+    *q = first_order_with::<F, M>(q, s.gyro_rad_s, s.dt_s)?;
+    Ok(())
+}
+
+/// `ahrs::integrate::rk4_with::<M>` (gyro held constant over the step), kept on success.
+#[inline(never)]
+pub fn integrate_rk4<F: Real, M: Math<F>>(
+    q: &mut Quaternion<F>,
+    s: &ImuSample<F>,
+) -> Result<(), AttitudeError> {
+    *q = rk4_with::<F, M>(q, s.gyro_rad_s, s.gyro_rad_s, s.gyro_rad_s, s.dt_s)?;
+    Ok(())
+}
+
+/// `ahrs::initial_attitude_with::<M>`: tilt from the accelerometer, heading from the magnetometer.
+#[inline(never)]
+pub fn initial_attitude<F: Real, M: Math<F>>(
+    s: &ImuSample<F>,
+) -> Result<Quaternion<F>, AttitudeError> {
+    initial_attitude_with::<F, M>(s.accel_m_s2, s.mag)
 }

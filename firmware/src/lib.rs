@@ -10,11 +10,14 @@ pub mod reference;
 pub mod table;
 
 /// Calls `$mac!(Backend, "name")` once per `attitude` math backend for `f32`. Adding a
-/// backend to the self test, the panic proof and the bench is one line here.
+/// backend to the self test, the panic proof and the bench is one line here (plus its
+/// `Bounded` impl in reference.rs and one line in tests/robustness_firmware_parity.rs).
 #[macro_export]
 macro_rules! for_each_backend {
     ($mac:ident) => {
         $mac!(attitude::Libm, "libm");
+        $mac!(attitude::Fast, "fast");
+        $mac!(attitude::Micromath, "micromath");
     };
 }
 

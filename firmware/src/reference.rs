@@ -6,20 +6,83 @@
 
 use attitude::{Math, Quaternion, Real};
 
-/// Pitch accuracy everywhere, radians (f32 result against the f64 scipy reference).
-pub const PITCH_TOL_RAD: f64 = 2e-6;
-/// Roll, heading and yaw accuracy where |pitch| ≤ [`FAR_FROM_LOCK_RAD`], radians.
-pub const ANGLE_TOL_RAD: f64 = 3e-6;
-/// Rotation rebuilt from the angles against the input, radians.
-pub const ROUND_TRIP_TOL_RAD: f64 = 3e-6;
-/// 85°: beyond it roll and yaw are ill-conditioned and only the round trip is checked.
+/// 85°: beyond it roll and yaw are ill-conditioned and only pitch and the round trip are checked.
 pub const FAR_FROM_LOCK_RAD: f64 = 85.0 * core::f64::consts::PI / 180.0;
 /// ANO's inverse divides by c = |cos(roll)·cos(pitch)|; its round trip is checked where c is at
-/// least cos 85°, the same margin from the singularity as the angle checks use ...
+/// least cos 85°, the same margin from the singularity as the angle checks use, and bounded by
+/// [`Bounds::ano_round_trip_times_cond`] / c (the error grows like 1/c). Unit input only: ANO's
+/// `1 − 2(…)` terms are not homogeneous, so a scaled q has other ANO angles.
 pub const ANO_INVERSE_MIN_COND: f64 = 0.087_155_742_747_658_17;
-/// ... and bounded by this over c (error amplification 1/c; the worst seen is 4.3e-7 / c).
-/// Unit input only: ANO's `1 − 2(…)` terms are not homogeneous, so a scaled q has other angles.
-pub const ANO_ROUND_TRIP_TOL_TIMES_COND: f64 = 1e-6;
+
+/// The accuracy one backend is held to, radians unless stated (f32 results against the f64
+/// scipy reference computed from the same f32 input).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bounds {
+    /// Textbook and Z-Y-X pitch, everywhere.
+    pub pitch: f64,
+    /// Textbook heading/roll, Z-Y-X roll/yaw and all three ANO angles, where |pitch| ≤ 85°.
+    pub angles: f64,
+    /// Rotation rebuilt from the textbook or Z-Y-X angles (`to_quaternion`) against the input.
+    pub round_trip: f64,
+    /// ANO round trip error times c (see [`ANO_INVERSE_MIN_COND`]).
+    pub ano_round_trip_times_cond: f64,
+    /// `Dcm::try_to_quaternion` of the normalized input's DCM against the input.
+    pub dcm_round_trip: f64,
+    /// | |q/|q||² − 1 | after `try_normalize` (dimensionless).
+    pub normalize_norm: f64,
+}
+
+/// A backend's [`Bounds`]; implemented here for every backend the firmware runs.
+pub trait Bounded {
+    /// The bounds this backend is checked against.
+    const BOUNDS: Bounds;
+}
+
+/// The reference backend: the host tests' bounds (tests/reference_vectors.rs).
+impl Bounded for attitude::Libm {
+    const BOUNDS: Bounds = Bounds {
+        pitch: 2e-6,
+        angles: 3e-6,
+        round_trip: 3e-6,
+        // Worst seen 4.3e-7.
+        ano_round_trip_times_cond: 1e-6,
+        dcm_round_trip: 3e-6,
+        normalize_norm: 4.0 * f32::EPSILON as f64,
+    };
+}
+
+/// The crate's fast f32 kernels, held to the same bounds as the reference backend (worst seen:
+/// ANO angles 2.4e-6, everything else below 5e-7).
+impl Bounded for attitude::Fast {
+    const BOUNDS: Bounds = Bounds {
+        pitch: 2e-6,
+        angles: 3e-6,
+        round_trip: 3e-6,
+        ano_round_trip_times_cond: 1e-6,
+        dcm_round_trip: 3e-6,
+        normalize_norm: 4.0 * f32::EPSILON as f64,
+    };
+}
+
+/// The `micromath` crate as it is (documented: atan2 within 0.002 rad, sqrt within about 5 %).
+/// These bounds are the worst errors measured on the reference file with some margin, a guard
+/// against regressions rather than an accuracy claim; the worst seen are in the comments.
+impl Bounded for attitude::Micromath {
+    const BOUNDS: Bounds = Bounds {
+        // 0.029
+        pitch: 0.04,
+        // ANO 0.018; textbook and Z-Y-X 0.0028
+        angles: 0.025,
+        // 0.031
+        round_trip: 0.04,
+        // 0.017
+        ano_round_trip_times_cond: 0.025,
+        // 0.15: Shepperd divides by a square root that micromath gets up to 5 % wrong.
+        dcm_round_trip: 0.2,
+        // 0.066
+        normalize_norm: 0.1,
+    };
+}
 
 /// The firmware stores reference angles as round(angle · 2^29) in an i32 (build.rs), a
 /// quantization error of at most 2^-30 rad; the host test quantizes the same way, so both sides
@@ -66,10 +129,98 @@ pub mod fail {
     pub const ANO_ROUND_TRIP: u16 = 1 << 7;
     /// The DCM → quaternion conversion does not give back the rotation.
     pub const DCM_ROUND_TRIP: u16 = 1 << 8;
-    /// Normalization did not give a unit quaternion of the same rotation.
+    /// Normalization did not give a unit quaternion.
     pub const NORMALIZE: u16 = 1 << 9;
-    /// A result was NaN or infinite.
+    /// A result was NaN or infinite, or a conversion of good input failed.
     pub const NON_FINITE: u16 = 1 << 10;
+}
+
+/// The errors of one row (or the worst over many), in the units of [`Bounds`]; a check that does
+/// not apply to a row leaves its entry 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Errors {
+    /// Textbook pitch.
+    pub textbook_pitch: f64,
+    /// Textbook heading and roll (|pitch| ≤ 85°).
+    pub textbook_angles: f64,
+    /// Textbook round trip.
+    pub textbook_round_trip: f64,
+    /// Z-Y-X pitch.
+    pub zyx_pitch: f64,
+    /// Z-Y-X roll and yaw (|pitch| ≤ 85°).
+    pub zyx_angles: f64,
+    /// Z-Y-X round trip.
+    pub zyx_round_trip: f64,
+    /// ANO angles (|pitch| ≤ 85°).
+    pub ano_angles: f64,
+    /// ANO round trip times c.
+    pub ano_round_trip_times_cond: f64,
+    /// DCM → quaternion round trip.
+    pub dcm_round_trip: f64,
+    /// | |u|² − 1 | of the normalized input.
+    pub normalize_norm: f64,
+    /// A NaN or infinite result, or an `Err` for good input.
+    pub non_finite: bool,
+}
+
+impl Errors {
+    /// The checks that exceed `b`, as a [`fail`] mask.
+    pub fn failed(&self, b: &Bounds) -> u16 {
+        let mut f = 0;
+        let mut flag = |err: f64, bound: f64, bit: u16| {
+            // `!(err <= bound)` so that a NaN error fails too.
+            if !(err <= bound) {
+                f |= bit;
+            }
+        };
+        flag(self.textbook_pitch, b.pitch, fail::TEXTBOOK_PITCH);
+        flag(self.textbook_angles, b.angles, fail::TEXTBOOK_ANGLES);
+        flag(
+            self.textbook_round_trip,
+            b.round_trip,
+            fail::TEXTBOOK_ROUND_TRIP,
+        );
+        flag(self.zyx_pitch, b.pitch, fail::ZYX_PITCH);
+        flag(self.zyx_angles, b.angles, fail::ZYX_ANGLES);
+        flag(self.zyx_round_trip, b.round_trip, fail::ZYX_ROUND_TRIP);
+        flag(self.ano_angles, b.angles, fail::ANO_ANGLES);
+        flag(
+            self.ano_round_trip_times_cond,
+            b.ano_round_trip_times_cond,
+            fail::ANO_ROUND_TRIP,
+        );
+        flag(self.dcm_round_trip, b.dcm_round_trip, fail::DCM_ROUND_TRIP);
+        flag(self.normalize_norm, b.normalize_norm, fail::NORMALIZE);
+        if self.non_finite {
+            f |= fail::NON_FINITE;
+        }
+        f
+    }
+
+    /// The entry-wise worst of `self` and `other` (NaN counts as worst).
+    pub fn worst(&mut self, other: &Errors) {
+        let pairs = [
+            (&mut self.textbook_pitch, other.textbook_pitch),
+            (&mut self.textbook_angles, other.textbook_angles),
+            (&mut self.textbook_round_trip, other.textbook_round_trip),
+            (&mut self.zyx_pitch, other.zyx_pitch),
+            (&mut self.zyx_angles, other.zyx_angles),
+            (&mut self.zyx_round_trip, other.zyx_round_trip),
+            (&mut self.ano_angles, other.ano_angles),
+            (
+                &mut self.ano_round_trip_times_cond,
+                other.ano_round_trip_times_cond,
+            ),
+            (&mut self.dcm_round_trip, other.dcm_round_trip),
+            (&mut self.normalize_norm, other.normalize_norm),
+        ];
+        for (mine, theirs) in pairs {
+            if !(*mine >= theirs) {
+                *mine = theirs;
+            }
+        }
+        self.non_finite |= other.non_finite;
+    }
 }
 
 /// 64-bit FNV-1a over the bit patterns of f32 results.
@@ -158,8 +309,14 @@ fn finite(xs: &[f32]) -> bool {
 
 /// Runs one row through every order with backend `M`, folds every f32 result into `sums`, and
 /// returns the failed checks (a [`fail`] bit mask, 0 when all passed).
-pub fn check_row<M: Math<f32>>(row: &Row<'_>, sums: &mut Checksums) -> u16 {
-    let mut failed = 0u16;
+pub fn check_row<M: Math<f32> + Bounded>(row: &Row<'_>, sums: &mut Checksums) -> u16 {
+    row_errors::<M>(row, sums).failed(&M::BOUNDS)
+}
+
+/// Runs one row through every order with backend `M`, folds every f32 result into `sums`, and
+/// returns its errors.
+pub fn row_errors<M: Math<f32>>(row: &Row<'_>, sums: &mut Checksums) -> Errors {
+    let mut e = Errors::default();
     let [a, b, c, d] = row.q;
     let q = Quaternion::new(a, b, c, d);
 
@@ -192,70 +349,46 @@ pub fn check_row<M: Math<f32>>(row: &Row<'_>, sums: &mut Checksums) -> u16 {
         (Ok(u), Ok(Ok(back))) => {
             sums.normalize.add_all(&u.to_array());
             sums.dcm_to_quaternion.add_all(&back.to_array());
-            if rotation_error(&back, &q) > ROUND_TRIP_TOL_RAD {
-                failed |= fail::DCM_ROUND_TRIP;
-            }
-            let n = widen(&u).norm_squared();
-            if (n - 1.0).abs() > 4.0 * f64::from(f32::EPSILON) || rotation_error(&u, &q) > 1e-6 {
-                failed |= fail::NORMALIZE;
-            }
+            e.dcm_round_trip = rotation_error(&back, &q);
+            e.normalize_norm = (widen(&u).norm_squared() - 1.0).abs();
+            e.non_finite |= !(finite(&u.to_array()) && finite(&back.to_array()));
         }
         // Every reference quaternion is finite and nonzero.
-        _ => failed |= fail::NORMALIZE | fail::DCM_ROUND_TRIP,
+        _ => e.non_finite = true,
     }
 
-    let outputs_finite = finite(&tb_out)
+    e.non_finite |= !(finite(&tb_out)
         && finite(&zyx_out)
         && finite(&ano_out)
         && finite(&tb_q.to_array())
         && finite(&zyx_q.to_array())
-        && finite(&ano_q.to_array());
-    if !outputs_finite {
-        failed |= fail::NON_FINITE;
-    }
+        && finite(&ano_q.to_array()));
 
-    let far_from_lock_tb = row.textbook[1].abs() <= FAR_FROM_LOCK_RAD;
-    if (f64::from(tb.pitch_rad) - row.textbook[1]).abs() > PITCH_TOL_RAD {
-        failed |= fail::TEXTBOOK_PITCH;
+    e.textbook_pitch = (f64::from(tb.pitch_rad) - row.textbook[1]).abs();
+    if row.textbook[1].abs() <= FAR_FROM_LOCK_RAD {
+        e.textbook_angles = angle_diff(f64::from(tb.heading_rad), row.textbook[0])
+            .max(angle_diff(f64::from(tb.roll_rad), row.textbook[2]));
     }
-    if far_from_lock_tb
-        && (angle_diff(f64::from(tb.heading_rad), row.textbook[0]) > ANGLE_TOL_RAD
-            || angle_diff(f64::from(tb.roll_rad), row.textbook[2]) > ANGLE_TOL_RAD)
-    {
-        failed |= fail::TEXTBOOK_ANGLES;
-    }
-    if rotation_error(&tb_q, &q) > ROUND_TRIP_TOL_RAD {
-        failed |= fail::TEXTBOOK_ROUND_TRIP;
-    }
+    e.textbook_round_trip = rotation_error(&tb_q, &q);
 
-    let far_from_lock_zyx = row.zyx[1].abs() <= FAR_FROM_LOCK_RAD;
-    if (f64::from(zyx.pitch_rad) - row.zyx[1]).abs() > PITCH_TOL_RAD {
-        failed |= fail::ZYX_PITCH;
+    e.zyx_pitch = (f64::from(zyx.pitch_rad) - row.zyx[1]).abs();
+    if row.zyx[1].abs() <= FAR_FROM_LOCK_RAD {
+        e.zyx_angles = angle_diff(f64::from(zyx.roll_rad), row.zyx[0])
+            .max(angle_diff(f64::from(zyx.yaw_rad), row.zyx[2]));
     }
-    if far_from_lock_zyx
-        && (angle_diff(f64::from(zyx.roll_rad), row.zyx[0]) > ANGLE_TOL_RAD
-            || angle_diff(f64::from(zyx.yaw_rad), row.zyx[2]) > ANGLE_TOL_RAD)
-    {
-        failed |= fail::ZYX_ANGLES;
-    }
-    if rotation_error(&zyx_q, &q) > ROUND_TRIP_TOL_RAD {
-        failed |= fail::ZYX_ROUND_TRIP;
-    }
+    e.zyx_round_trip = rotation_error(&zyx_q, &q);
 
-    if row.ano[1].abs() <= FAR_FROM_LOCK_RAD
-        && (0..3).any(|i| angle_diff(f64::from(ano_out[i]), row.ano[i]) > ANGLE_TOL_RAD)
-    {
-        failed |= fail::ANO_ANGLES;
+    if row.ano[1].abs() <= FAR_FROM_LOCK_RAD {
+        for (got, want) in ano_out.iter().zip(row.ano) {
+            e.ano_angles = e.ano_angles.max(angle_diff(f64::from(*got), want));
+        }
     }
     let cond = (libm_cos(row.ano[0]) * libm_cos(row.ano[1])).abs();
     let unit_input = (widen(&q).norm_squared() - 1.0).abs() <= 1e-6;
-    if unit_input
-        && cond >= ANO_INVERSE_MIN_COND
-        && rotation_error(&ano_q, &q) * cond > ANO_ROUND_TRIP_TOL_TIMES_COND
-    {
-        failed |= fail::ANO_ROUND_TRIP;
+    if unit_input && cond >= ANO_INVERSE_MIN_COND {
+        e.ano_round_trip_times_cond = rotation_error(&ano_q, &q) * cond;
     }
-    failed
+    e
 }
 
 /// cos in f64 through the crate's reference backend (no `std` here).

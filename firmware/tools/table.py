@@ -1,24 +1,37 @@
 #!/usr/bin/env python3
-"""Joins bench transcripts and callgraph.py outputs into the markdown table bench.sh prints.
+"""Joins bench transcripts and callgraph.py outputs into the markdown tables bench.sh prints.
 
 Usage: table.py M4F_BENCH_LOG M0_BENCH_LOG M4F_CALLGRAPH M0_CALLGRAPH
 """
 import sys
 
-ORDER = ["to_textbook", "to_zyx", "to_ano", "from_textbook", "from_zyx", "from_ano",
-         "normalize", "to_dcm", "dcm_to_quaternion", "naive_ano_asinf", "all f32 hot functions"]
-LABEL = {
-    "to_textbook": "`to_textbook_euler`",
-    "to_zyx": "`to_zyx_euler`",
-    "to_ano": "`to_ano_euler`",
-    "from_textbook": "`TextbookEuler::to_quaternion`",
-    "from_zyx": "`ZyxEuler::to_quaternion`",
-    "from_ano": "`AnoEuler::to_quaternion`",
-    "normalize": "`try_normalize`",
-    "to_dcm": "`to_dcm`",
-    "dcm_to_quaternion": "`Dcm::try_to_quaternion`",
-    "naive_ano_asinf": "naive ANO port, `libm::asinf` (not the crate)",
-    "all f32 hot functions": "all of the above from the crate, together",
+ROWS = [
+    ("to_textbook", "`to_textbook_euler`"),
+    ("to_zyx", "`to_zyx_euler`"),
+    ("to_ano", "`to_ano_euler`"),
+    ("from_textbook", "`TextbookEuler::to_quaternion`"),
+    ("from_zyx", "`ZyxEuler::to_quaternion`"),
+    ("from_ano", "`AnoEuler::to_quaternion`"),
+    ("normalize", "`try_normalize`"),
+    ("to_dcm", "`to_dcm`"),
+    ("dcm_to_quaternion", "`Dcm::try_to_quaternion`"),
+    ("integrate_first_order", "`integrate::first_order`"),
+    ("integrate_rk4", "`integrate::rk4`"),
+    ("initial_attitude", "`initial_attitude` (accel + mag)"),
+    ("mahony_imu", "`Mahony` update, IMU"),
+    ("mahony_marg", "`Mahony` update, MARG"),
+    ("madgwick_imu", "`Madgwick` update, IMU"),
+    ("madgwick_marg", "`Madgwick` update, MARG"),
+    ("decoupled_imu", "`DecoupledFilter` update, IMU"),
+    ("decoupled_marg", "`DecoupledFilter` update, MARG"),
+    ("naive_ano_asinf", "naive ANO port with `libm::asinf` (not the crate)"),
+    ("all f32 hot functions", "all of the crate's functions above, together"),
+]
+# Bench names of filter rows -> the wrapper symbol measured (sizes come from the symbol).
+SYMBOL = {
+    "mahony_imu": "mahony_update", "mahony_marg": "mahony_update",
+    "madgwick_imu": "madgwick_update", "madgwick_marg": "madgwick_update",
+    "decoupled_imu": "decoupled_update", "decoupled_marg": "decoupled_update",
 }
 
 
@@ -40,20 +53,53 @@ def graph(path):
     return out
 
 
+def lookup(table, fn, be):
+    """A backend-independent function is listed under backend `-`: show it in every column."""
+    return table.get((fn, be), table.get((fn, "-")))
+
+
 def main(m4f_log, m0_log, m4f_graph, m0_graph):
     b4, b0, g4, g0 = bench(m4f_log), bench(m0_log), graph(m4f_graph), graph(m0_graph)
-    keys = set(b4) | set(g4)
-    rank = {name: i for i, name in enumerate(ORDER)}
-    print("| function | backend | Cortex-M4F instructions/call | Cortex-M0 instructions/call "
-          "| M4F .text bytes | M0 .text bytes | soft-double linked on M4F |")
-    print("|---|---|--:|--:|--:|--:|---|")
-    for fn, be in sorted(keys, key=lambda k: (rank.get(k[0], 99), k[1])):
-        if fn not in rank:
+    backends = sorted({be for (_, be) in b4 if be != "-"}, key=lambda b: (b != "libm", b))
+    head = " | ".join(f"M4F {b}" for b in backends) + " | " + " | ".join(f"M0 {b}" for b in backends)
+    sep = "|---|" + "--:|" * (2 * len(backends))
+
+    print("Instructions per call (‡: the Cortex-M4F build links soft-double routines for it)")
+    print()
+    print(f"| function | {head} |")
+    print(sep)
+    for fn, label in ROWS:
+        if fn == "all f32 hot functions":
             continue
-        soft = g4.get((fn, be), ("", "-"))[1]
-        soft_text = f"yes ({len(soft.split(','))} routines)" if soft != "-" else "no"
-        print(f"| {LABEL.get(fn, fn)} | {be} | {b4.get((fn, be), '')} | {b0.get((fn, be), '')} "
-              f"| {g4.get((fn, be), ('',))[0]} | {g0.get((fn, be), ('',))[0]} | {soft_text} |")
+        sym = SYMBOL.get(fn, fn)
+        cells = []
+        for b, g in ((b4, g4), (b0, g0)):
+            for be in backends:
+                v = lookup(b, fn, be) or ""
+                soft = (lookup(g4, sym, be) or ("", "-"))[1]
+                cells.append(v + (" ‡" if v and g is g4 and soft != "-" else ""))
+        if any(cells):
+            print(f"| {label} | " + " | ".join(cells) + " |")
+
+    print()
+    print("Flash: `.text` bytes of the function and everything it calls (shared code counted in each row)")
+    print()
+    print(f"| function | {head} |")
+    print(sep)
+    seen = set()
+    for fn, label in ROWS:
+        sym = SYMBOL.get(fn, fn)
+        if sym in seen:
+            continue
+        seen.add(sym)
+        if sym != fn:
+            label = label.split(" update")[0] + " update"
+        cells = [(lookup(g, sym, be) or ("",))[0] for g in (g4, g0) for be in backends]
+        if fn == "all f32 hot functions":
+            # One union over every backend's functions: same value in each column.
+            cells = [(g.get((fn, "-")) or ("",))[0] for g in (g4, g0) for _ in backends]
+        if any(cells):
+            print(f"| {label} | " + " | ".join(cells) + " |")
 
 
 if __name__ == "__main__":

@@ -9,6 +9,9 @@
 #![no_std]
 #![no_main]
 
+use attitude::ahrs::{
+    DecoupledFilter, DecoupledParams, Madgwick, MadgwickConfig, Mahony, MahonyConfig, UpdateOutcome,
+};
 use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
 use core::hint::black_box;
@@ -46,10 +49,26 @@ impl Blank for Result<Quaternion<f32>, AttitudeError> {
         Err(AttitudeError::Zero)
     }
 }
+impl Blank for Result<(), AttitudeError> {
+    fn blank() -> Self {
+        Err(AttitudeError::Zero)
+    }
+}
+impl Blank for UpdateOutcome {
+    fn blank() -> Self {
+        UpdateOutcome::Rejected
+    }
+}
 
 /// The loop body's baseline: same signature, no work beyond returning a constant.
 #[inline(never)]
 fn empty<I, O: Blank>(_: &I) -> O {
+    O::blank()
+}
+
+/// The stateful baseline (filter updates, integration steps).
+#[inline(never)]
+fn empty_mut<S, I, O: Blank>(_: &mut S, _: &I) -> O {
     O::blank()
 }
 
@@ -86,6 +105,37 @@ impl Bench {
 
     fn report<I, O: Blank>(&mut self, backend: &str, function: &str, inputs: &[I], f: fn(&I) -> O) {
         let t = self.tenths(inputs, f);
+        hprintln!("bench {} {} {}.{}", backend, function, t / 10, t % 10);
+    }
+
+    /// As [`Bench::ticks`], for a function that updates a state (a filter, an attitude).
+    fn ticks_mut<S, I, O>(&mut self, state: &mut S, inputs: &[I], f: fn(&mut S, &I) -> O) -> u32 {
+        let f = black_box(f);
+        let start = SYST::get_current();
+        for _ in 0..self.reps {
+            for x in inputs {
+                black_box(f(black_box(&mut *state), black_box(x)));
+            }
+        }
+        let end = SYST::get_current();
+        start.wrapping_sub(end) & SYST_MASK
+    }
+
+    /// Instructions per step of `f` on `state` (one state for the measured run, a copy for the
+    /// empty one), net of the loop and call overhead, printed like [`Bench::report`].
+    fn report_mut<S: Clone, I, O: Blank>(
+        &mut self,
+        backend: &str,
+        function: &str,
+        state: &S,
+        inputs: &[I],
+        f: fn(&mut S, &I) -> O,
+    ) {
+        let work = self.ticks_mut(&mut state.clone(), inputs, f);
+        let base = self.ticks_mut(&mut state.clone(), inputs, empty_mut::<S, I, O>);
+        let net_ticks = u64::from(work.saturating_sub(base));
+        let calls = u64::from(self.reps) * inputs.len() as u64;
+        let t = (net_ticks * self.milli_instr_per_tick / 100 + calls / 2) / calls.max(1);
         hprintln!("bench {} {} {}.{}", backend, function, t / 10, t % 10);
     }
 }
@@ -160,6 +210,8 @@ fn main() -> ! {
     let drifted =
         quats.map(|q| Quaternion::new(q.q0 * 1.001, q.q1 * 1.001, q.q2 * 1.001, q.q3 * 1.001));
     let dcms = quats.map(|q| q.to_dcm());
+    let marg = samples(true);
+    let imu = samples(false);
 
     bench.report("-", "to_dcm", &quats, hot::to_dcm::<f32>);
     bench.report("-", "naive_ano_asinf", &quats, naive::ano_with_asinf);
@@ -197,6 +249,85 @@ fn main() -> ! {
             );
             bench.report($name, "from_zyx", &zyx, hot::from_zyx::<f32, $backend>);
             bench.report($name, "from_ano", &ano, hot::from_ano::<f32, $backend>);
+
+            let start = quats[0];
+            bench.report_mut(
+                $name,
+                "integrate_first_order",
+                &start,
+                &imu,
+                hot::integrate_first_order::<f32, $backend>,
+            );
+            bench.report_mut(
+                $name,
+                "integrate_rk4",
+                &start,
+                &imu,
+                hot::integrate_rk4::<f32, $backend>,
+            );
+            bench.report(
+                $name,
+                "initial_attitude",
+                &marg,
+                hot::initial_attitude::<f32, $backend>,
+            );
+            match Mahony::<f32, $backend>::new(MahonyConfig::default()) {
+                Ok(f) => {
+                    bench.report_mut(
+                        $name,
+                        "mahony_imu",
+                        &f,
+                        &imu,
+                        hot::mahony_update::<f32, $backend>,
+                    );
+                    bench.report_mut(
+                        $name,
+                        "mahony_marg",
+                        &f,
+                        &marg,
+                        hot::mahony_update::<f32, $backend>,
+                    );
+                }
+                Err(_) => hprintln!("bench {} mahony: default config rejected", $name),
+            }
+            match Madgwick::<f32, $backend>::new(MadgwickConfig::default()) {
+                Ok(f) => {
+                    bench.report_mut(
+                        $name,
+                        "madgwick_imu",
+                        &f,
+                        &imu,
+                        hot::madgwick_update::<f32, $backend>,
+                    );
+                    bench.report_mut(
+                        $name,
+                        "madgwick_marg",
+                        &f,
+                        &marg,
+                        hot::madgwick_update::<f32, $backend>,
+                    );
+                }
+                Err(_) => hprintln!("bench {} madgwick: default config rejected", $name),
+            }
+            match DecoupledFilter::<f32, $backend>::new(DecoupledParams::default()) {
+                Ok(f) => {
+                    bench.report_mut(
+                        $name,
+                        "decoupled_imu",
+                        &f,
+                        &imu,
+                        hot::decoupled_update::<f32, $backend>,
+                    );
+                    bench.report_mut(
+                        $name,
+                        "decoupled_marg",
+                        &f,
+                        &marg,
+                        hot::decoupled_update::<f32, $backend>,
+                    );
+                }
+                Err(_) => hprintln!("bench {} decoupled: default params rejected", $name),
+            }
         }};
     }
     for_each_backend!(bench_backend);
@@ -204,6 +335,28 @@ fn main() -> ! {
     debug::exit(debug::EXIT_SUCCESS);
     #[allow(clippy::empty_loop)]
     loop {}
+}
+
+/// A slowly turning, nearly level sensor at 1 kHz: gyro, accelerometer (+g on z when flat) and
+/// a magnetometer reading of a field with 60° dip, with small deterministic variations so the
+/// samples are not all alike.
+fn samples(with_mag: bool) -> [hot::ImuSample<f32>; INPUTS] {
+    let mut out = [hot::ImuSample {
+        gyro_rad_s: [0.0; 3],
+        accel_m_s2: [0.0, 0.0, 9.81],
+        mag: None,
+        dt_s: 0.001,
+    }; INPUTS];
+    for (i, s) in out.iter_mut().enumerate() {
+        // In [-0.5, 0.5), different for every sample.
+        let wiggle = ((i * 37 % INPUTS) as f32 / INPUTS as f32) - 0.5;
+        s.gyro_rad_s = [0.02 * wiggle, -0.01 + 0.01 * wiggle, 0.3];
+        s.accel_m_s2 = [0.2 * wiggle, -0.1 * wiggle, 9.81 + 0.05 * wiggle];
+        if with_mag {
+            s.mag = Some([20.0 + wiggle, 3.0 * wiggle, -34.6 + 0.5 * wiggle]);
+        }
+    }
+    out
 }
 
 #[panic_handler]

@@ -8,6 +8,10 @@
 #![no_std]
 #![no_main]
 
+use attitude::ahrs::{
+    self, integrate, nav_frame, AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick,
+    MadgwickConfig, Mahony, MahonyConfig, SampleGate,
+};
 use attitude::{AnoEuler, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot};
 use core::hint::black_box;
@@ -141,6 +145,81 @@ fn exercise<F: Real, M: Math<F>>() {
 
     keep(attitude::safe_asin_with::<F, M>(input(1.5)));
     keep(attitude::safe_asin(input::<F>(-0.3)));
+
+    exercise_ahrs::<F, M>(q);
+}
+
+/// The attitude filters and gyro integration: construction, initialization, updates (IMU and
+/// MARG, through the trait and the inherent methods) and every accessor.
+fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
+    let gyro = [input::<F>(0.01), input(-0.02), input(0.03)];
+    let accel = [input::<F>(0.1), input(-0.2), input(9.8)];
+    let mag = [input::<F>(20.0), input(5.0), input(-40.0)];
+    let dt = input::<F>(0.001);
+    let marg = hot::ImuSample {
+        gyro_rad_s: gyro,
+        accel_m_s2: accel,
+        mag: black_box(Some(mag)),
+        dt_s: dt,
+    };
+    let imu = hot::ImuSample {
+        mag: black_box(None),
+        ..marg
+    };
+
+    if let Ok(mut f) = Mahony::<F, M>::new(black_box(MahonyConfig::default())) {
+        keep(f.initialize(accel, Some(mag)));
+        keep(hot::mahony_update(&mut f, &marg));
+        keep(hot::mahony_update(&mut f, &imu));
+        keep(f.update_imu(gyro, accel, dt));
+        keep(f.update_marg(gyro, accel, mag, dt));
+        keep(f.set_quaternion(q));
+        keep((f.quaternion(), f.integral_rad_s(), f.config().validate()));
+    }
+    keep(MahonyConfig::classic(input::<F>(1.0), input(0.1)).validate());
+    if let Ok(mut f) = Madgwick::<F, M>::new(black_box(MadgwickConfig::default())) {
+        keep(f.initialize(accel, None));
+        keep(hot::madgwick_update(&mut f, &marg));
+        keep(hot::madgwick_update(&mut f, &imu));
+        keep(f.update_imu(gyro, accel, dt));
+        keep(f.update_marg(gyro, accel, mag, dt));
+        keep(f.set_quaternion(q));
+        keep((f.quaternion(), f.config().validate()));
+    }
+    keep(MadgwickConfig::new(input::<F>(0.05)).validate());
+    if let Ok(mut f) = DecoupledFilter::<F, M>::new(black_box(DecoupledParams::default())) {
+        keep(f.initialize(accel, Some(mag)));
+        keep(hot::decoupled_update(&mut f, &marg));
+        keep(hot::decoupled_update(&mut f, &imu));
+        keep((f.quaternion(), f.gyro_bias_rad_s(), f.at_rest()));
+        keep(f.params().validate());
+    }
+
+    let mut state = q;
+    keep(hot::integrate_first_order::<F, M>(&mut state, &marg));
+    keep(hot::integrate_rk4::<F, M>(&mut state, &marg));
+    keep(hot::initial_attitude::<F, M>(&marg));
+    keep(hot::initial_attitude::<F, M>(&imu));
+    keep(integrate::first_order(&q, gyro, dt));
+    keep(integrate::rk2_with::<F, M>(&q, gyro, gyro, dt));
+    keep(integrate::rk4(&q, gyro, gyro, gyro, dt));
+    keep(integrate::exponential_with::<F, M>(&q, gyro, dt));
+    keep(integrate::rotation_vector_to_quaternion_with::<F, M>(gyro));
+    keep(integrate::delta_angle_with::<F, M>(&q, gyro));
+    keep(integrate::two_sample_rotation_vector(gyro, mag));
+    keep(ahrs::initial_attitude(accel, Some(mag)));
+
+    keep(nav_frame::enu_to_ned(&q));
+    keep(nav_frame::enu_to_nwu(&q));
+    keep(nav_frame::ned_to_enu(&q));
+    keep(nav_frame::nwu_to_enu(&q));
+
+    let gate = black_box(SampleGate::<F>::default());
+    keep(gate.validate());
+    keep(gate.dt_ok(dt));
+    keep(gate.gyro_ok(gyro));
+    keep(gate.accel_direction::<M>(accel));
+    keep(gate.mag_direction::<M>(Some(mag)));
 }
 
 #[panic_handler]
