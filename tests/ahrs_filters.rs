@@ -413,3 +413,80 @@ fn f32_filters_run_and_match_f64_closely() {
     let q = f32f.quaternion().to_array().map(|x| x as f64);
     assert!(Quaternion::from_array(q).angle_to(&f64f.quaternion()) < 1e-4);
 }
+
+/// Mahony's paper formulation in its own north-west-up earth frame (field in the x–z plane),
+/// written independently with quaternion operations.
+struct MahonyNwu {
+    q: Quaternion<f64>,
+    integral: [f64; 3],
+    kp: f64,
+    ki: f64,
+}
+
+impl MahonyNwu {
+    fn update(&mut self, gyro: [f64; 3], accel: [f64; 3], mag: [f64; 3], dt: f64) {
+        let unit = |v: [f64; 3]| {
+            let n = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+            v.map(|x| x / n)
+        };
+        let cross = |a: [f64; 3], b: [f64; 3]| {
+            [
+                a[1] * b[2] - a[2] * b[1],
+                a[2] * b[0] - a[0] * b[2],
+                a[0] * b[1] - a[1] * b[0],
+            ]
+        };
+        let (a, m) = (unit(accel), unit(mag));
+        let v = self.q.rotate_nav_to_body([0.0, 0.0, 1.0]);
+        let h = self.q.rotate_body_to_nav(m);
+        let w = self
+            .q
+            .rotate_nav_to_body([(h[0] * h[0] + h[1] * h[1]).sqrt(), 0.0, h[2]]);
+        let (e1, e2) = (cross(a, v), cross(m, w));
+        let mut omega = gyro;
+        for k in 0..3 {
+            let e = e1[k] + e2[k];
+            self.integral[k] += self.ki * e * dt;
+            omega[k] += self.kp * e + self.integral[k];
+        }
+        let dq = self.q * Quaternion::new(0.0, omega[0], omega[1], omega[2]);
+        let s = 0.5 * dt;
+        self.q = Quaternion::new(
+            self.q.q0 + dq.q0 * s,
+            self.q.q1 + dq.q1 * s,
+            self.q.q2 + dq.q2 * s,
+            self.q.q3 + dq.q3 * s,
+        )
+        .try_normalize()
+        .unwrap();
+    }
+}
+
+#[test]
+fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
+    // BROAD runs the x-io (NWU) filters and reports Rz(+90°) ⊗ q; this filter works in ENU
+    // directly. Mahony's correction uses only sensor-frame vectors, so the two agree exactly.
+    let mut enu = Mahony::<f64>::new(MahonyConfig::classic(0.74, 0.0012)).unwrap();
+    let truth0 = TextbookEuler::<f64>::from_degrees(25.0, -10.0, 15.0).to_quaternion();
+    let (a0, m0) = measure(&truth0);
+    enu.initialize(a0, Some(m0)).unwrap();
+    let mut nwu = MahonyNwu {
+        q: nav_frame::enu_to_nwu(&enu.quaternion()),
+        integral: [0.0; 3],
+        kp: 0.74,
+        ki: 0.0012,
+    };
+    let mut worst = 0.0f64;
+    for k in 0..20_000 {
+        let t = k as f64 * DT;
+        let truth = truth0 * Quaternion::from_axis_angle([0.3, 1.0, -0.4], 0.8 * (0.7 * t).sin());
+        let (a, m) = measure(&truth);
+        // A biased, wobbling gyro and a disturbed accelerometer so the correction works hard.
+        let gyro = [0.02 + 0.5 * (1.1 * t).cos(), -0.01, 0.3 * (0.4 * t).sin()];
+        let a = [a[0] + 2.0 * (3.0 * t).sin(), a[1], a[2] - 1.0];
+        enu.update(gyro, a, Some(m), DT);
+        nwu.update(gyro, a, m, DT);
+        worst = worst.max(enu.quaternion().angle_to(&nav_frame::nwu_to_enu(&nwu.q)));
+    }
+    assert!(worst < 1e-9, "{worst}");
+}

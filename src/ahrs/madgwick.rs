@@ -7,15 +7,15 @@
 //!
 //! ```text
 //! f_g(q) = C_n^b(q)·(0, 0, 1) − â                 gravity: predicted up − measured up
-//! h = C_b^n·m̂,  b = (0, √(hx² + hy²), hz)           the measured field in ENU, turned to north (+y)
+//! h = C_b^n·m̂,  b = (√(hx² + hy²), 0, hz)           the measured field turned to north (x, NWU)
 //! f_b(q) = C_n^b(q)·b − m̂                          magnetometer (MARG form only)
 //! ∇ = J_gᵀ f_g + J_bᵀ f_b                          gradient of ½|f|² with respect to q
 //! q̇ = ½·q ⊗ (0, ω) − β·∇/|∇|
 //! q ← normalize(q + q̇·dt)
 //! ```
 //!
-//! Written out, f_b's rows contain 2·b_north and 2·b_up (the report's "2b_x", "2b_z": the
-//! factor comes from the rotation matrix, e.g. T22 = 1 − 2(q1² + q3²) = 2(½ − q1² − q3²)). The
+//! Written out, f_b's rows contain 2·b_x and 2·b_z (the report's "2b_x", "2b_z": the factor
+//! comes from the rotation matrix, e.g. T11 = 1 − 2(q2² + q3²) = 2(½ − q2² − q3²)). The
 //! widely copied x-io C code, and BROAD's copy of it, assign √(hx² + hy²) itself to the
 //! variable named `_2bx` (and hz to `_2bz`): its reference field has half the length of the
 //! unit measurement, so the magnetometer terms of its gradient weigh half as much (the minimum
@@ -25,16 +25,23 @@
 //! β (rad/s) is the gyro error the correction can absorb: the correction turns the estimate
 //! at a rate of at most β about the gradient direction.
 //!
-//! Madgwick's earth frame puts north on x (north-west-up); here north is +y, so the estimate
-//! is relative to ENU directly. The gradient step is the same up to that relabelling of the
-//! navigation frame (left-multiplying q by a fixed rotation about the vertical maps the
-//! objective and its gradient onto each other), so the results equal BROAD's Rz(90°)-rotated
-//! output.
+//! Frames. The report's earth frame puts magnetic north on x and up on z (north-west-up), the
+//! reference field in the x–z plane: b = (√(hx² + hy²), 0, hz). The filter keeps its state
+//! in that frame and reports q_ENU = Rz(+90°) ⊗ q_NWU ([`nav_frame::nwu_to_enu`]), exactly as
+//! BROAD post-processes its copy. This is not a cosmetic choice: the report writes the rows of
+//! C in the unit form (½ − q² …), which differs from the rotation matrix off the unit sphere,
+//! so the gradient has a component along q that depends on where north lies in the navigation
+//! frame; the normalization ∇/|∇| then turns it into a different step length. Written directly
+//! in ENU (b along +y) it is a measurably different filter: on the four BROAD trials the
+//! halved variant then lands up to 6 % off BROAD's figures (trial 16: 4.53° instead of 4.82°)
+//! and the report's form gives 7.30° instead of 5.95° on trial 29. Kept in NWU, the halved
+//! variant reproduces BROAD's figures to the printed digits.
 
 use core::marker::PhantomData;
 
 use crate::ahrs::config_error::{check_gain, ConfigError};
 use crate::ahrs::init::initial_attitude_with;
+use crate::ahrs::nav_frame;
 use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::{AttitudeFilter, UpdateOutcome};
 use crate::error::AttitudeError;
@@ -94,7 +101,8 @@ impl<F: Real> Default for MadgwickConfig<F> {
 #[derive(Clone, Copy, Debug)]
 pub struct Madgwick<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     config: MadgwickConfig<F>,
-    q: Quaternion<F>,
+    /// The attitude relative to the report's earth frame, north-west-up (see the module docs).
+    q_nwu: Quaternion<F>,
     _math: PhantomData<fn() -> M>,
 }
 
@@ -104,7 +112,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         config.validate()?;
         Ok(Self {
             config,
-            q: Quaternion::IDENTITY,
+            q_nwu: nav_frame::enu_to_nwu(&Quaternion::IDENTITY),
             _math: PhantomData,
         })
     }
@@ -114,9 +122,9 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         &self.config
     }
 
-    /// Sets the attitude (normalized); refuses a zero or non-finite q.
+    /// Sets the attitude (sensor relative to ENU, normalized); refuses a zero or non-finite q.
     pub fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q = q.try_normalize_with::<M>()?;
+        self.q_nwu = nav_frame::enu_to_nwu(&q.try_normalize_with::<M>()?);
         Ok(())
     }
 
@@ -148,7 +156,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         if !c.gate.dt_ok(dt_s) || !c.gate.gyro_ok(gyro_rad_s) {
             return UpdateOutcome::Rejected;
         }
-        let q = self.q;
+        let q = self.q_nwu;
         let h = F::HALF;
         let (wx, wy, wz) = (gyro_rad_s[0] * h, gyro_rad_s[1] * h, gyro_rad_s[2] * h);
         let mut q_dot = Quaternion::new(
@@ -190,7 +198,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         );
         match next.try_normalize_with::<M>() {
             Ok(n) => {
-                self.q = n;
+                self.q_nwu = n;
                 outcome
             }
             Err(_) => UpdateOutcome::Rejected,
@@ -217,34 +225,34 @@ fn gravity_gradient<F: Real>(q: &Quaternion<F>, a: [F; 3]) -> Quaternion<F> {
     )
 }
 
-/// J_bᵀ·f_b for the unit magnetometer direction `m` (sensor frame), as a quaternion.
+/// J_bᵀ·f_b for the unit magnetometer direction `m` (sensor frame), as a quaternion; `q` is
+/// relative to north-west-up, the reference field b = (b_x, 0, b_z) (eqs. 28–32 of the report).
 fn field_gradient<F: Real, M: Math<F>>(q: &Quaternion<F>, m: [F; 3], halve: bool) -> Quaternion<F> {
     let (q0, q1, q2, q3) = (q.q0, q.q1, q.q2, q.q3);
     let two = F::TWO;
     let h_n = q.rotate_body_to_nav(m);
-    let b_north = M::sqrt(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
-    let b_up = h_n[2];
-    // The report's 2·b_x, 2·b_z (north and up here); the x-io code's variables of that name hold
-    // b itself.
-    let (n2, u2) = if halve {
-        (b_north, b_up)
+    let b_x = M::sqrt(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
+    let b_z = h_n[2];
+    // The report's 2·b_x, 2·b_z; the x-io code's variables of that name hold b itself.
+    let (x2, z2) = if halve {
+        (b_x, b_z)
     } else {
-        (two * b_north, two * b_up)
+        (two * b_x, two * b_z)
     };
-    let (n4, u4) = (two * n2, two * u2);
-    // f_b = C_n^b·(0, b_n, b_u) − m: b_n·(row 2 of C_b^n) + b_u·(row 3) − m.
-    let f1 = n2 * (q1 * q2 + q0 * q3) + u2 * (q1 * q3 - q0 * q2) - m[0];
-    let f2 = n2 * (F::HALF - q1 * q1 - q3 * q3) + u2 * (q0 * q1 + q2 * q3) - m[1];
-    let f3 = n2 * (q2 * q3 - q0 * q1) + u2 * (F::HALF - q1 * q1 - q2 * q2) - m[2];
+    let (x4, z4) = (two * x2, two * z2);
+    // f_b = C_n^b·(b_x, 0, b_z) − m, rows of C in the report's unit form.
+    let f1 = x2 * (F::HALF - q2 * q2 - q3 * q3) + z2 * (q1 * q3 - q0 * q2) - m[0];
+    let f2 = x2 * (q1 * q2 - q0 * q3) + z2 * (q0 * q1 + q2 * q3) - m[1];
+    let f3 = x2 * (q0 * q2 + q1 * q3) + z2 * (F::HALF - q1 * q1 - q2 * q2) - m[2];
     // Jacobian (columns q0..q3):
-    // ∂f1: (2bn q3 − 2bu q2, 2bn q2 + 2bu q3, 2bn q1 − 2bu q0, 2bn q0 + 2bu q1)
-    // ∂f2: (2bu q1, −4bn q1 + 2bu q0, 2bu q3, −4bn q3 + 2bu q2)
-    // ∂f3: (−2bn q1, −2bn q0 − 4bu q1, 2bn q3 − 4bu q2, 2bn q2)
+    // ∂f1: (−2bz q2, 2bz q3, −4bx q2 − 2bz q0, −4bx q3 + 2bz q1)
+    // ∂f2: (−2bx q3 + 2bz q1, 2bx q2 + 2bz q0, 2bx q1 + 2bz q3, −2bx q0 + 2bz q2)
+    // ∂f3: (2bx q2, 2bx q3 − 4bz q1, 2bx q0 − 4bz q2, 2bx q1)
     Quaternion::new(
-        (n2 * q3 - u2 * q2) * f1 + u2 * q1 * f2 - n2 * q1 * f3,
-        (n2 * q2 + u2 * q3) * f1 + (u2 * q0 - n4 * q1) * f2 - (n2 * q0 + u4 * q1) * f3,
-        (n2 * q1 - u2 * q0) * f1 + u2 * q3 * f2 + (n2 * q3 - u4 * q2) * f3,
-        (n2 * q0 + u2 * q1) * f1 + (u2 * q2 - n4 * q3) * f2 + n2 * q2 * f3,
+        -z2 * q2 * f1 + (z2 * q1 - x2 * q3) * f2 + x2 * q2 * f3,
+        z2 * q3 * f1 + (x2 * q2 + z2 * q0) * f2 + (x2 * q3 - z4 * q1) * f3,
+        -(x4 * q2 + z2 * q0) * f1 + (x2 * q1 + z2 * q3) * f2 + (x2 * q0 - z4 * q2) * f3,
+        (z2 * q1 - x4 * q3) * f1 + (z2 * q2 - x2 * q0) * f2 + x2 * q1 * f3,
     )
 }
 
@@ -252,7 +260,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
     /// Tilt and heading from the sample ([`initial_attitude`](crate::ahrs::initial_attitude)).
     /// On error the state is unchanged.
     fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), AttitudeError> {
-        self.q = initial_attitude_with::<F, M>(accel_m_s2, mag)?;
+        self.q_nwu = nav_frame::enu_to_nwu(&initial_attitude_with::<F, M>(accel_m_s2, mag)?);
         Ok(())
     }
 
@@ -267,7 +275,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
     }
 
     fn quaternion(&self) -> Quaternion<F> {
-        self.q
+        nav_frame::nwu_to_enu(&self.q_nwu)
     }
 }
 
@@ -284,9 +292,10 @@ mod tests {
         let truth = Quaternion::<f64>::new(0.9, 0.2, -0.3, 0.25)
             .try_normalize()
             .unwrap();
-        let m_n = [0.0, 0.37, -0.93];
-        let n = Libm::sqrt(m_n[1] * m_n[1] + m_n[2] * m_n[2]);
-        let m_b = truth.rotate_nav_to_body([0.0, m_n[1] / n, m_n[2] / n]);
+        // North-west-up: the field in the x–z plane.
+        let m_n = [0.37, 0.0, -0.93];
+        let n = Libm::sqrt(m_n[0] * m_n[0] + m_n[2] * m_n[2]);
+        let m_b = truth.rotate_nav_to_body([m_n[0] / n, 0.0, m_n[2] / n]);
         let paper = field_gradient::<f64, Libm>(&truth, m_b, false);
         assert!(paper.norm() < 1e-12, "{paper:?}");
         let halved = field_gradient::<f64, Libm>(&truth, m_b, true);
@@ -295,5 +304,61 @@ mod tests {
         assert!(halved.norm() > 0.01, "{}", halved.norm());
         let up_b = truth.rotate_nav_to_body([0.0, 0.0, 1.0]);
         assert!(gravity_gradient(&truth, up_b).norm() < 1e-12);
+    }
+}
+
+#[cfg(test)]
+mod gradient_tests {
+    use super::*;
+    use crate::math::Libm;
+
+    /// ½|f|² with f written from the report (unit-form rows, NWU, b = (b_x, 0, b_z) given).
+    fn objective(q: [f64; 4], a: [f64; 3], m: [f64; 3], b: (f64, f64)) -> f64 {
+        let [q0, q1, q2, q3] = q;
+        let (bx, bz) = b;
+        let fg = [
+            2.0 * (q1 * q3 - q0 * q2) - a[0],
+            2.0 * (q0 * q1 + q2 * q3) - a[1],
+            2.0 * (0.5 - q1 * q1 - q2 * q2) - a[2],
+        ];
+        let fb = [
+            2.0 * bx * (0.5 - q2 * q2 - q3 * q3) + 2.0 * bz * (q1 * q3 - q0 * q2) - m[0],
+            2.0 * bx * (q1 * q2 - q0 * q3) + 2.0 * bz * (q0 * q1 + q2 * q3) - m[1],
+            2.0 * bx * (q0 * q2 + q1 * q3) + 2.0 * bz * (0.5 - q1 * q1 - q2 * q2) - m[2],
+        ];
+        0.5 * fg.iter().chain(fb.iter()).map(|f| f * f).sum::<f64>()
+    }
+
+    /// The hand-derived Jacobians against central differences of the report's objective
+    /// (b held at the value the filter computes from the current q, as the report does).
+    #[test]
+    fn gradients_match_finite_differences() {
+        let q = Quaternion::<f64>::new(0.8, -0.3, 0.4, 0.33)
+            .try_normalize()
+            .unwrap();
+        let a = [0.2, -0.5, 0.84];
+        let an = Libm::sqrt(a.iter().map(|x| x * x).sum::<f64>());
+        let a = a.map(|x| x / an);
+        let m = [0.3, 0.6, -0.74];
+        let mn = Libm::sqrt(m.iter().map(|x| x * x).sum::<f64>());
+        let m = m.map(|x| x / mn);
+        let h = q.rotate_body_to_nav(m);
+        let b = (Libm::sqrt(h[0] * h[0] + h[1] * h[1]), h[2]);
+        let g = gravity_gradient(&q, a);
+        let f = field_gradient::<f64, Libm>(&q, m, false);
+        let analytic = [g.q0 + f.q0, g.q1 + f.q1, g.q2 + f.q2, g.q3 + f.q3];
+        let eps = 1e-6;
+        for k in 0..4 {
+            let mut up = q.to_array();
+            let mut down = q.to_array();
+            up[k] += eps;
+            down[k] -= eps;
+            let numeric = (objective(up, a, m, b) - objective(down, a, m, b)) / (2.0 * eps);
+            assert!(
+                (numeric - analytic[k]).abs() < 1e-8,
+                "{k}: {numeric} vs {}",
+                analytic[k]
+            );
+        }
     }
 }
