@@ -121,7 +121,12 @@ fn check_normalize<F: Real>(q: Quaternion<F>, unit_tol: f64) -> Result<(), TestC
     match (k, r) {
         (Kind::Good, Ok(u)) => {
             prop_assert!(all_finite(&u.to_array()), "{:?} -> {:?}", q, u);
-            prop_assert!((u.norm_squared().to_f64() - 1.0).abs() <= unit_tol, "{:?} -> {:?}", q, u);
+            prop_assert!(
+                (u.norm_squared().to_f64() - 1.0).abs() <= unit_tol,
+                "{:?} -> {:?}",
+                q,
+                u
+            );
             // Same direction: every component keeps its sign (or becomes zero by underflow
             // relative to the largest), and the largest component stays the largest.
             for (a, b) in q.to_array().iter().zip(u.to_array()) {
@@ -169,14 +174,31 @@ fn check_to_euler<F: Real>(q: Quaternion<F>, rebuilt_tol: f64) -> Result<(), Tes
     }
     for a in [tb_a, zyx_a, ano_a] {
         prop_assert!(all_finite(&a), "{:?} -> {:?}", q, a);
-        prop_assert!(in_range(a[0], F::PI) && in_range(a[2], F::PI), "{:?} -> {:?}", q, a);
+        prop_assert!(
+            in_range(a[0], F::PI) && in_range(a[2], F::PI),
+            "{:?} -> {:?}",
+            q,
+            a
+        );
         prop_assert!(in_range(a[1], F::FRAC_PI_2), "{:?} -> {:?}", q, a);
     }
-    let unit = q.try_normalize().map_err(|e| TestCaseError::fail(format!("{e:?}")))?;
+    let unit = q
+        .try_normalize()
+        .map_err(|e| TestCaseError::fail(format!("{e:?}")))?;
     let tb_err = rotation_error(&tb.to_quaternion(), &unit);
     let zyx_err = rotation_error(&zyx.to_quaternion(), &unit);
-    prop_assert!(tb_err <= rebuilt_tol, "textbook {:?}: rebuilt off by {:e} rad", q, tb_err);
-    prop_assert!(zyx_err <= rebuilt_tol, "zyx {:?}: rebuilt off by {:e} rad", q, zyx_err);
+    prop_assert!(
+        tb_err <= rebuilt_tol,
+        "textbook {:?}: rebuilt off by {:e} rad",
+        q,
+        tb_err
+    );
+    prop_assert!(
+        zyx_err <= rebuilt_tol,
+        "zyx {:?}: rebuilt off by {:e} rad",
+        q,
+        zyx_err
+    );
     Ok(())
 }
 
@@ -265,7 +287,12 @@ fn check_dcm_round_trip<F: Real>(q: Quaternion<F>, tol: f64) -> Result<(), TestC
     // (every element is bounded by |q|²). Beyond that (|q| ≳ 1.8e19 in f32) it overflows.
     let raw = q.to_dcm();
     if q.norm_squared().is_finite() {
-        prop_assert!(raw.rows.iter().all(|row| all_finite(row)), "{:?} -> {:?}", q, raw);
+        prop_assert!(
+            raw.rows.iter().all(|row| all_finite(row)),
+            "{:?} -> {:?}",
+            q,
+            raw
+        );
     }
     Ok(())
 }
@@ -387,7 +414,10 @@ fn for_each_precision(text: &str) -> Result<(), TestCaseError> {
         if fields.len() != 4 {
             return Some(None);
         }
-        let parsed: Vec<F> = fields.iter().filter_map(|f| f.trim().parse().ok()).collect();
+        let parsed: Vec<F> = fields
+            .iter()
+            .filter_map(|f| f.trim().parse().ok())
+            .collect();
         Some(<[F; 4]>::try_from(parsed).ok())
     }
     fn same<F: Real>(a: &[F; 4], b: &[F; 4]) -> bool {
