@@ -36,6 +36,7 @@ mod vec3;
 
 pub use params::DecoupledParams;
 
+use super::integrate::rotation_vector_to_quaternion_with;
 use super::{AttitudeFilter, ConfigError, UpdateOutcome};
 use crate::error::AttitudeError;
 use crate::math::Math;
@@ -44,8 +45,7 @@ use crate::real::Real;
 use mag_gate::MagGate;
 use rest::RestBias;
 use vec3::{
-    dot, is_finite3, lowpass, lowpass_gain, norm, renormalize, rotation_vector_quat, sub,
-    tilt_to_up, wrap_pi, V3,
+    dot, is_finite3, lowpass, lowpass_gain, norm, renormalize, small_sin_cos, sub, tilt_to_up, V3,
 };
 
 /// Below this norm (m/s², or the magnetometer's unit) a vector has no usable direction.
@@ -80,7 +80,9 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     acc_lp2_m_s2: V3<F>,
     acc_samples: u32,
     q_inc: Quaternion<F>,
-    heading_rad: F,
+    /// Rz(δ) as (cos δ/2, sin δ/2): kept as a unit pair rather than an angle, so that neither
+    /// applying nor correcting it needs a sin/cos call in steady state.
+    heading_half: [F; 2],
     mag_samples: u32,
     rest: RestBias<F>,
     mag_gate: MagGate<F>,
@@ -99,7 +101,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_lp2_m_s2: [F::ZERO; 3],
             acc_samples: 0,
             q_inc: Quaternion::IDENTITY,
-            heading_rad: F::ZERO,
+            heading_half: [F::ONE, F::ZERO],
             mag_samples: 0,
             rest: RestBias::new(),
             mag_gate: MagGate::new(),
@@ -170,15 +172,27 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         if !horizontal2.is_finite() || horizontal2 <= F::ZERO {
             return false;
         }
-        let target = M::atan2(mag_nav[0], mag_nav[1]);
+        // The field as the full estimate sees it: turned by the current heading δ. Its
+        // bearing (clockwise from north) is the heading error, already within ±π.
+        let [c, s] = self.heading_half;
+        let (cos_d, sin_d) = (c * c - s * s, F::TWO * c * s);
+        let east = cos_d * mag_nav[0] - sin_d * mag_nav[1];
+        let north = sin_d * mag_nav[0] + cos_d * mag_nav[1];
+        let error_rad = M::atan2(east, north);
         let k = Self::startup_gain(self.params.tau_mag_s, dt_s, self.mag_samples);
-        self.heading_rad = wrap_pi(self.heading_rad + k * wrap_pi(target - self.heading_rad));
+        // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
+        let (sp, cp) = small_sin_cos::<F, M>(k * error_rad * F::HALF);
+        let (c, s) = (c * cp - s * sp, s * cp + c * sp);
+        let n = M::sqrt(c * c + s * s);
+        if n.is_finite() && n > F::ZERO {
+            self.heading_half = [c / n, s / n];
+        }
         self.mag_samples = self.mag_samples.saturating_add(1);
         true
     }
 
     fn refresh_estimate(&mut self) {
-        let (s, c) = M::sin_cos(self.heading_rad * F::HALF);
+        let [c, s] = self.heading_half;
         let heading = Quaternion::new(c, F::ZERO, F::ZERO, s);
         let q = heading * self.q_inc * self.q_gyr;
         self.estimate = renormalize::<F, M>(q, self.estimate);
@@ -237,8 +251,11 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
         let omega = sub(gyro_rad_s, self.rest.bias_rad_s);
         let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
-        let dq = rotation_vector_quat::<F, M>(theta);
-        self.q_gyr = renormalize::<F, M>(self.q_gyr * dq, self.q_gyr);
+        // Finite and bounded (|ω| ≤ 100 rad/s, dt ≤ max_dt_s), so this cannot fail; the state
+        // is kept if it ever did.
+        if let Ok(dq) = rotation_vector_to_quaternion_with::<F, M>(theta) {
+            self.q_gyr = renormalize::<F, M>(self.q_gyr * dq, self.q_gyr);
+        }
 
         if let Some(a) = acc {
             self.feed_accelerometer(a, dt_s);

@@ -58,21 +58,18 @@ pub(super) fn renormalize<F: Real, M: Math<F>>(
     Quaternion::new(q.q0 * r, q.q1 * r, q.q2 * r, q.q3 * r)
 }
 
-/// The rotation by the rotation vector `theta_rad` (axis·angle, body frame): the exact
-/// exponential map, with the series form below 1e-4 rad where `sin(x)/x` would lose digits.
-pub(super) fn rotation_vector_quat<F: Real, M: Math<F>>(theta_rad: V3<F>) -> Quaternion<F> {
-    let angle2 = dot(theta_rad, theta_rad);
-    let half = F::HALF;
-    if angle2 < F::from_f64(1e-8) {
-        // sin(a/2)/a ≈ 1/2 − a²/48, cos(a/2) ≈ 1 − a²/8; the error is O(a⁴), below f64 ε here.
-        let s = half - angle2 / F::from_f64(48.0);
-        let c = F::ONE - angle2 / F::from_f64(8.0);
-        return Quaternion::new(c, theta_rad[0] * s, theta_rad[1] * s, theta_rad[2] * s);
+/// (sin x, cos x): a short series for |x| < 0.1 (the heading corrections of steady state,
+/// where the error of x⁷/5040 < 2e-11 only changes a feedback gain by that fraction), the
+/// backend's sin_cos above (the first samples, when the heading jumps to its start value).
+pub(super) fn small_sin_cos<F: Real, M: Math<F>>(x: F) -> (F, F) {
+    if x.abs() < F::from_f64(0.1) {
+        let x2 = x * x;
+        let s = x * (F::ONE - x2 / F::from_f64(6.0) * (F::ONE - x2 / F::from_f64(20.0)));
+        let c = F::ONE - x2 * F::HALF * (F::ONE - x2 / F::from_f64(12.0));
+        (s, c)
+    } else {
+        M::sin_cos(x)
     }
-    let angle = M::sqrt(angle2);
-    let (s, c) = M::sin_cos(angle * half);
-    let k = s / angle;
-    Quaternion::new(c, theta_rad[0] * k, theta_rad[1] * k, theta_rad[2] * k)
 }
 
 /// The smallest rotation that turns the unit vector `v` (navigation frame) into straight up
@@ -88,16 +85,4 @@ pub(super) fn tilt_to_up<F: Real, M: Math<F>>(v: V3<F>) -> Quaternion<F> {
     let w = M::sqrt(one_plus_z * F::HALF);
     let k = F::HALF / w;
     Quaternion::new(w, v[1] * k, -v[0] * k, F::ZERO)
-}
-
-/// Wraps an angle difference from (−2π, 2π) into [−π, π].
-#[inline]
-pub(super) fn wrap_pi<F: Real>(a: F) -> F {
-    if a > F::PI {
-        a - F::TAU
-    } else if a < -F::PI {
-        a + F::TAU
-    } else {
-        a
-    }
 }
