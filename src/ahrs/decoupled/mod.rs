@@ -22,6 +22,25 @@
 //!   inclination-corrected frame, gives the heading error; δ follows it with the time constant
 //!   `tau_mag_s`, so the magnetometer can never tilt the estimate.
 //!
+//! Around them:
+//!
+//! - *Gyro bias*: learned only while the sensor rests (gyro and accelerometer steady for
+//!   `rest_min_s`), where the gyro reads nothing but its bias; it is subtracted before
+//!   integration and clipped to `bias_max_rad_s`.
+//! - *Magnetic gate*: the field's norm and dip angle are compared with a reference learned
+//!   while undisturbed; a sample that differs by more than `mag_norm_rel` or `mag_dip_rad`
+//!   does not touch the heading (see `mag_new_s` for how a new field is adopted).
+//! - *Start*: every low-pass starts as a running mean (gain max(k, 1/(n+1)) for its n-th
+//!   sample), so the first seconds average the data instead of trusting the first sample,
+//!   and calling [`update`](AttitudeFilter::update) without
+//!   [`initialize`](AttitudeFilter::initialize) starts from the first sample.
+//!
+//! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
+//! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
+//! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
+//! struct is `Copy`, holds no pointers and allocates nothing: 224 bytes in `f32`, parameters
+//! included.
+//!
 //! Bad samples: a non-finite gyro or one above 100 rad/s, or a dt that is not finite, ≤ 0 or
 //! above `max_dt_s`, rejects the whole sample (state unchanged, [`UpdateOutcome::Rejected`]).
 //! A non-finite, zero or impossibly large (> 1000 m/s²) accelerometer is skipped (gyro
