@@ -49,7 +49,7 @@ fn decoupled_beats_the_classic_filters_on_the_sample() {
     eprintln!(
         "sample total RMSE: decoupled {decoupled:.2}, madgwick {madgwick:.2}, mahony {mahony:.2}"
     );
-    // Measured when written: decoupled 2.61°, madgwick 3.80°, mahony 3.76°.
+    // Measured when written: decoupled 2.61°, madgwick 3.83°, mahony 3.76°.
     assert!(decoupled < 3.3, "decoupled {decoupled:.2}° ≥ 3.3°");
     assert!(
         decoupled < 0.85 * madgwick,
