@@ -281,8 +281,12 @@ fn check_bad_samples<F: AttitudeFilter<f64> + Clone>(make: impl Fn() -> F) {
 fn bad_samples_get_the_documented_answer_and_never_nan() {
     check_bad_samples(mahony);
     check_bad_samples(madgwick);
-    // With Mahony's default config: accelerometer band and integral limits active too.
-    check_bad_samples(|| Mahony::<f64>::new(MahonyConfig::default()).unwrap());
+    // Mahony's default config (integral limits, heading-only magnetometer) plus a band.
+    check_bad_samples(|| {
+        let mut c = MahonyConfig::default();
+        c.gate.accel_tolerance = Some(0.15);
+        Mahony::<f64>::new(c).unwrap()
+    });
 }
 
 #[test]
@@ -489,4 +493,33 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
         worst = worst.max(enu.quaternion().angle_to(&nav_frame::nwu_to_enu(&nwu.q)));
     }
     assert!(worst < 1e-9, "{worst}");
+}
+
+#[test]
+fn mahony_heading_only_magnetometer_never_tilts_the_estimate() {
+    // Flat truth, the estimate 40° off in heading: the full cross product (classic) tips the
+    // estimate while it turns it back; the heading-only projection turns it about the vertical.
+    let truth = TextbookEuler::<f64>::from_degrees(10.0, 0.0, 0.0).to_quaternion();
+    let (a, m) = measure(&truth);
+    let start = Quaternion::from_axis_angle([0.0, 0.0, 1.0], 40f64.to_radians()) * truth;
+    let mut worst_tilt = [0.0f64; 2];
+    for (k, heading_only) in [false, true].into_iter().enumerate() {
+        let mut cfg = MahonyConfig::classic(0.74, 0.0);
+        cfg.mag_heading_only = heading_only;
+        let mut f = Mahony::<f64>::new(cfg).unwrap();
+        f.set_quaternion(start).unwrap();
+        for _ in 0..(60.0 / DT) as usize {
+            f.update([0.0; 3], a, Some(m), DT);
+            let up = f.quaternion().rotate_body_to_nav(a.map(|x| x / G));
+            worst_tilt[k] = worst_tilt[k].max(up[2].min(1.0).acos());
+        }
+        assert!(f.quaternion().angle_to(&truth) < 0.05, "{heading_only}");
+    }
+    println!(
+        "largest tilt error while converging: classic {:.3}°, heading only {:.2e}°",
+        worst_tilt[0].to_degrees(),
+        worst_tilt[1].to_degrees()
+    );
+    assert!(worst_tilt[0].to_degrees() > 1.0, "{worst_tilt:?}");
+    assert!(worst_tilt[1].to_degrees() < 1e-4, "{worst_tilt:?}");
 }

@@ -80,9 +80,10 @@ impl<F: Real> MadgwickConfig<F> {
 }
 
 impl<F: Real> Default for MadgwickConfig<F> {
-    /// β = 0.1 (the x-io default), no accelerometer band.
+    /// β = 0.12 (BROAD's best common value for this filter over its 39 trials; the x-io
+    /// code's default is 0.1), no accelerometer band.
     fn default() -> Self {
-        Self::new(F::from_f64(0.1))
+        Self::new(F::from_f64(0.12))
     }
 }
 

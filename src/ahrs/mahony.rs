@@ -8,7 +8,9 @@
 //! v = C_n^b·(0, 0, 1)                  predicted "up" in the sensor frame (accelerometer direction)
 //! h = C_b^n·m̂,  b = (0, √(hx² + hy²), hz)   the measured field in ENU, turned to magnetic north (+y)
 //! w = C_n^b·b                          predicted field direction in the sensor frame
-//! e = â × v + m̂ × w                    error (rad-like: |â × v| = sin of the tilt error)
+//! e = â × v + m̂ × w                    error (rad-like: |â × v| = sin of the tilt error);
+//!                                      with `mag_heading_only`, m̂ × w is replaced by its
+//!                                      component along v (heading only)
 //! I ← I + ki·e·dt                      integral: minus the gyro bias, rad/s (clamped)
 //! ω' = ω + kp·e + I
 //! q ← normalize(q + ½·q ⊗ (0, ω')·dt)
@@ -51,6 +53,11 @@ pub struct MahonyConfig<F: Real> {
     /// exceeds this, rad/s (fast rotation makes the error a poor bias signal). `None`: always
     /// integrate.
     pub integral_spin_limit_rad_s: Option<F>,
+    /// `true`: only the vertical component (sensor frame, along the estimated up) of the
+    /// magnetometer error is fed back, so the magnetometer corrects heading and never tilt (as
+    /// Betaflight does); a disturbed field then cannot tip the estimate. `false`: the full
+    /// cross product, as in Mahony's paper and the x-io code.
+    pub mag_heading_only: bool,
     /// Which samples are used (accelerometer band, longest dt).
     pub gate: SampleGate<F>,
 }
@@ -64,6 +71,7 @@ impl<F: Real> MahonyConfig<F> {
             ki,
             integral_limit_rad_s: None,
             integral_spin_limit_rad_s: None,
+            mag_heading_only: false,
             gate: SampleGate::default(),
         }
     }
@@ -84,18 +92,24 @@ impl<F: Real> MahonyConfig<F> {
 }
 
 impl<F: Real> Default for MahonyConfig<F> {
-    /// kp = 0.5, ki = 0.005 rad/s², integral clamped to ±0.1 rad/s and frozen above 20°/s
-    /// (Betaflight's spin limit), accelerometer used between 0.85 g and 1.15 g, dt ≤ 1 s.
+    /// BROAD's best common gains for this filter over all 39 of its trials (kp = 0.74,
+    /// ki = 0.0012), plus the anti-windup guards (integral clamped to ±0.1 rad/s, frozen above
+    /// 20°/s as in Betaflight) and the magnetometer for heading only; no accelerometer band,
+    /// dt ≤ 1 s.
+    ///
+    /// The band is off because on BROAD's data it made the estimate worse: with ±15 % (or
+    /// ±25 %) around 1 g the fast-translation trial 16 went from 18.6° to 27° (39°) total RMSE,
+    /// since the rejected stretches are integrated open-loop and a large fraction of moving
+    /// samples is rejected. Turn it on (`gate.accel_tolerance`) for vehicles whose
+    /// accelerations are rare spikes rather than sustained.
     fn default() -> Self {
         Self {
-            kp: F::HALF,
-            ki: F::from_f64(0.005),
+            kp: F::from_f64(0.74),
+            ki: F::from_f64(0.0012),
             integral_limit_rad_s: Some(F::from_f64(0.1)),
             integral_spin_limit_rad_s: Some(F::from_f64(20.0) * F::RAD_PER_DEG),
-            gate: SampleGate {
-                accel_tolerance: Some(F::from_f64(0.15)),
-                ..SampleGate::default()
-            },
+            mag_heading_only: true,
+            gate: SampleGate::default(),
         }
     }
 }
@@ -183,7 +197,12 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         let (proportional, outcome) = match c.gate.accel_direction::<M>(accel) {
             None => ([F::ZERO; 3], UpdateOutcome::GyroOnly),
             Some(a_b) => {
-                let e = error_vector::<F, M>(&self.q, a_b, c.gate.mag_direction::<M>(mag));
+                let e = error_vector::<F, M>(
+                    &self.q,
+                    a_b,
+                    c.gate.mag_direction::<M>(mag),
+                    c.mag_heading_only,
+                );
                 if c.ki > F::ZERO {
                     let spinning = match c.integral_spin_limit_rad_s {
                         Some(limit) => vec3::dot(gyro_rad_s, gyro_rad_s) > limit * limit,
@@ -220,6 +239,7 @@ fn error_vector<F: Real, M: Math<F>>(
     q: &Quaternion<F>,
     accel_b: [F; 3],
     mag_b: Option<[F; 3]>,
+    mag_heading_only: bool,
 ) -> [F; 3] {
     let (q0, q1, q2, q3) = (q.q0, q.q1, q.q2, q.q3);
     // Third row of C_b^n: ENU up seen from the sensor.
@@ -235,7 +255,14 @@ fn error_vector<F: Real, M: Math<F>>(
         // its horizontal direction carries heading, its dip is taken as measured.
         let north = M::sqrt(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
         let w_b = q.rotate_nav_to_body([F::ZERO, north, h_n[2]]);
-        e = vec3::add(e, vec3::cross(m_b, w_b));
+        let e_mag = vec3::cross(m_b, w_b);
+        let e_mag = if mag_heading_only {
+            // up_b is a unit vector (q is kept normalized): keep the part about the vertical.
+            vec3::scale(up_b, vec3::dot(e_mag, up_b))
+        } else {
+            e_mag
+        };
+        e = vec3::add(e, e_mag);
     }
     e
 }
