@@ -8,7 +8,7 @@ mod args;
 #[allow(dead_code)]
 mod filters;
 
-use args::{parse, Command, Precision};
+use args::{parse, Backend, Command, Precision};
 use filters::{build, FilterSpec};
 
 fn p(args: &[&str]) -> Result<Command, String> {
@@ -31,7 +31,13 @@ fn defaults_run_the_recommended_filter() {
     assert!(a.filter.params.is_empty());
     assert_eq!(a.files.len(), 2);
     assert_eq!(a.precision, Precision::F32);
-    assert!(a.plot.is_none() && a.quaternion_dir.is_none() && !a.time);
+    assert!(a.plot.is_none() && a.quaternion_dir.is_none() && !a.time && !a.stats);
+    assert_eq!(a.math, Backend::Libm);
+    let Ok(Command::Run(a)) = p(&["--math", "fast", "--stats", "a.csv"]) else {
+        panic!()
+    };
+    assert_eq!(a.math, Backend::Fast);
+    assert!(a.stats);
 }
 
 #[test]
@@ -75,6 +81,8 @@ fn bad_command_lines_are_errors() {
         &["--param", "kp=NaN", "x.csv"],
         &["--plot"],
         &["--precision", "f16", "x.csv"],
+        &["--math", "cordic", "x.csv"],
+        &["--math"],
         &["--frobnicate", "x.csv"],
         &["--filter", "mahony"],
     ] {
@@ -87,14 +95,20 @@ fn bad_command_lines_are_errors() {
 #[test]
 fn every_filter_builds_with_its_defaults() {
     for name in filters::names() {
-        assert!(build::<f32>(&spec(name, &[])).is_ok(), "{name}");
-        assert!(build::<f64>(&spec(name, &[])).is_ok(), "{name}");
+        assert!(
+            build::<f32, attitude::Libm>(&spec(name, &[])).is_ok(),
+            "{name}"
+        );
+        assert!(
+            build::<f64, attitude::Libm>(&spec(name, &[])).is_ok(),
+            "{name}"
+        );
     }
 }
 
 #[test]
 fn unknown_filter_or_parameter_and_invalid_values_are_refused() {
-    let err = |s: FilterSpec| build::<f32>(&s).err().unwrap_or_default();
+    let err = |s: FilterSpec| build::<f32, attitude::Libm>(&s).err().unwrap_or_default();
     assert!(err(spec("kalman", &[])).contains("unknown filter"));
     assert!(err(spec("mahony", &[("beta", 0.1)])).contains("no parameter"));
     assert!(err(spec("madgwick", &[("kp", 0.1)])).contains("no parameter"));
@@ -106,7 +120,7 @@ fn unknown_filter_or_parameter_and_invalid_values_are_refused() {
     assert!(err(spec("decoupled", &[("mag_dip_deg", -3.0)])).contains("mag_dip_rad"));
     // A value that overflows f32 is not finite there and must be refused too.
     assert!(err(spec("decoupled", &[("tau_mag_s", 1e300)])).contains("tau_mag_s"));
-    assert!(build::<f32>(&spec(
+    assert!(build::<f32, attitude::Libm>(&spec(
         "decoupled",
         &[("tau_acc_s", 2.0), ("tau_mag_s", 20.0)]
     ))

@@ -68,9 +68,13 @@ fn reference_figures_and_decoupled_targets() {
     let mut decoupled_totals = Vec::new();
     for (name, mg_total, mg_incl, mh_total, mh_incl) in REFERENCE {
         let t = trial::load(&dir.join(format!("{name}.csv.gz"))).expect("trial loads");
-        let mh = run::run::<f32>(&mahony, &t).unwrap().rmse;
-        let mg = run::run::<f32>(&madgwick_broad, &t).unwrap().rmse;
-        let dc = run::run::<f32>(&decoupled, &t).unwrap().rmse;
+        let mh = run::run::<f32, attitude::Libm>(&mahony, &t).unwrap().rmse;
+        let mg = run::run::<f32, attitude::Libm>(&madgwick_broad, &t)
+            .unwrap()
+            .rmse;
+        let dc = run::run::<f32, attitude::Libm>(&decoupled, &t)
+            .unwrap()
+            .rmse;
         eprintln!(
             "{name}: mahony {:.2}/{:.2} (ref {mh_total}/{mh_incl}), madgwick-broad {:.2}/{:.2} \
              (ref {mg_total}/{mg_incl}), decoupled {:.2}/{:.2}",

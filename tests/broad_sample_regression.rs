@@ -31,7 +31,7 @@ fn total<F: attitude::Real>(t: &trial::Trial, name: &str) -> f64 {
         name: name.into(),
         params: vec![],
     };
-    let r = run::run::<F>(&spec, t).expect("runs");
+    let r = run::run::<F, F::DefaultMath>(&spec, t).expect("runs");
     assert_eq!(r.quaternions.len(), t.samples.len());
     for q in &r.quaternions {
         let n2: f64 = q.iter().map(|x| x * x).sum();

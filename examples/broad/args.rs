@@ -13,6 +13,17 @@ pub enum Precision {
     F64,
 }
 
+/// The math backend the filters use (`attitude::{Libm, Micromath, Fast}`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Backend {
+    /// `libm`, the crate's default.
+    Libm,
+    /// `micromath`.
+    Micromath,
+    /// The crate's `Fast` kernels.
+    Fast,
+}
+
 /// Everything the command line asked for.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Args {
@@ -28,6 +39,8 @@ pub struct Args {
     pub time: bool,
     /// `--precision f32|f64`.
     pub precision: Precision,
+    /// `--math libm|micromath|fast`.
+    pub math: Backend,
     /// `--stats`: also print how many updates were corrected, gyro-only or rejected.
     pub stats: bool,
 }
@@ -44,7 +57,8 @@ pub enum Command {
 /// The usage text.
 pub const USAGE: &str = "\
 usage: broad [--filter NAME] [--param KEY=VALUE]... [--write-quaternions DIR] [--plot FILE.svg]
-             [--precision f32|f64] [--time] [--stats] FILE.csv[.gz]...
+             [--precision f32|f64] [--math libm|micromath|fast] [--time] [--stats]
+             FILE.csv[.gz]...
 
 Runs an orientation filter over BROAD trials (started from the first sample's accelerometer and
 magnetometer) and prints, per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in
@@ -59,6 +73,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
     let mut plot = None;
     let mut time = false;
     let mut stats = false;
+    let mut math = Backend::Libm;
     let mut precision = Precision::F32;
     let mut it = args.into_iter();
     while let Some(arg) = it.next() {
@@ -75,6 +90,16 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
             "--plot" => plot = Some(PathBuf::from(value(&arg)?)),
             "--time" => time = true,
             "--stats" => stats = true,
+            "--math" => {
+                math = match value(&arg)?.as_str() {
+                    "libm" => Backend::Libm,
+                    "micromath" => Backend::Micromath,
+                    "fast" => Backend::Fast,
+                    other => {
+                        return Err(format!("--math: `{other}` is not libm, micromath or fast"))
+                    }
+                }
+            }
             "--precision" => {
                 precision = match value(&arg)?.as_str() {
                     "f32" => Precision::F32,
@@ -100,6 +125,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
         time,
         precision,
         stats,
+        math,
     }))
 }
 

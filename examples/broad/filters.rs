@@ -4,7 +4,7 @@ use attitude::ahrs::{
     AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick, MadgwickConfig, Mahony,
     MahonyConfig,
 };
-use attitude::Real;
+use attitude::{Math, Real};
 
 /// The filter run when `--filter` is not given: the one this crate recommends.
 pub const RECOMMENDED: &str = "decoupled";
@@ -31,11 +31,13 @@ pub struct FilterSpec {
 }
 
 /// Builds the filter, or says which name or parameter is wrong.
-pub fn build<F: Real>(spec: &FilterSpec) -> Result<Box<dyn AttitudeFilter<F>>, String> {
+pub fn build<F: Real, M: Math<F> + 'static>(
+    spec: &FilterSpec,
+) -> Result<Box<dyn AttitudeFilter<F>>, String> {
     match spec.name.as_str() {
-        "decoupled" => build_decoupled(&spec.params),
-        "mahony" => build_mahony(&spec.params),
-        "madgwick" => build_madgwick(&spec.params),
+        "decoupled" => build_decoupled::<F, M>(&spec.params),
+        "mahony" => build_mahony::<F, M>(&spec.params),
+        "madgwick" => build_madgwick::<F, M>(&spec.params),
         other => Err(format!(
             "unknown filter `{other}` (known: {})",
             names().join(", ")
@@ -48,7 +50,7 @@ pub fn names() -> Vec<&'static str> {
     vec!["decoupled", "mahony", "madgwick"]
 }
 
-fn build_decoupled<F: Real>(
+fn build_decoupled<F: Real, M: Math<F> + 'static>(
     params: &[(String, f64)],
 ) -> Result<Box<dyn AttitudeFilter<F>>, String> {
     let mut p = DecoupledParams::<F>::default();
@@ -72,11 +74,13 @@ fn build_decoupled<F: Real>(
             _ => return Err(unknown_param("decoupled", key)),
         }
     }
-    let f = DecoupledFilter::<F>::new(p).map_err(|e| format!("decoupled: {e}"))?;
+    let f = DecoupledFilter::<F, M>::new(p).map_err(|e| format!("decoupled: {e}"))?;
     Ok(Box::new(f))
 }
 
-fn build_mahony<F: Real>(params: &[(String, f64)]) -> Result<Box<dyn AttitudeFilter<F>>, String> {
+fn build_mahony<F: Real, M: Math<F> + 'static>(
+    params: &[(String, f64)],
+) -> Result<Box<dyn AttitudeFilter<F>>, String> {
     let (mut kp, mut ki) = (0.74, 0.0012);
     for (key, value) in params {
         match key.as_str() {
@@ -86,11 +90,13 @@ fn build_mahony<F: Real>(params: &[(String, f64)]) -> Result<Box<dyn AttitudeFil
         }
     }
     let config = MahonyConfig::classic(F::from_f64(kp), F::from_f64(ki));
-    let f = Mahony::<F>::new(config).map_err(|e| format!("mahony: {e}"))?;
+    let f = Mahony::<F, M>::new(config).map_err(|e| format!("mahony: {e}"))?;
     Ok(Box::new(f))
 }
 
-fn build_madgwick<F: Real>(params: &[(String, f64)]) -> Result<Box<dyn AttitudeFilter<F>>, String> {
+fn build_madgwick<F: Real, M: Math<F> + 'static>(
+    params: &[(String, f64)],
+) -> Result<Box<dyn AttitudeFilter<F>>, String> {
     let mut config = MadgwickConfig::new(F::from_f64(0.12));
     for (key, value) in params {
         match key.as_str() {
@@ -107,7 +113,7 @@ fn build_madgwick<F: Real>(params: &[(String, f64)]) -> Result<Box<dyn AttitudeF
             _ => return Err(unknown_param("madgwick", key)),
         }
     }
-    let f = Madgwick::<F>::new(config).map_err(|e| format!("madgwick: {e}"))?;
+    let f = Madgwick::<F, M>::new(config).map_err(|e| format!("madgwick: {e}"))?;
     Ok(Box::new(f))
 }
 

@@ -24,7 +24,8 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use args::{Args, Command, Precision};
+use args::{Args, Backend, Command, Precision};
+use attitude::{Fast, Libm, Micromath};
 use metric::Rmse;
 
 fn main() -> ExitCode {
@@ -64,15 +65,19 @@ fn say(line: &str) -> Result<(), String> {
 
 fn run_all(a: &Args) -> Result<(), String> {
     // Build once up front so a bad name or parameter fails before any file is read.
-    filters::build::<f64>(&a.filter)?;
+    filters::build::<f64, Libm>(&a.filter)?;
     let name = &a.filter.name;
     let mut results = Vec::new();
     let mut ns = Vec::new();
     for (i, path) in a.files.iter().enumerate() {
         let trial = trial::load(path).map_err(|e| e.to_string())?;
-        let r = match a.precision {
-            Precision::F32 => run::run::<f32>(&a.filter, &trial)?,
-            Precision::F64 => run::run::<f64>(&a.filter, &trial)?,
+        let r = match (a.precision, a.math) {
+            (Precision::F32, Backend::Libm) => run::run::<f32, Libm>(&a.filter, &trial)?,
+            (Precision::F32, Backend::Micromath) => run::run::<f32, Micromath>(&a.filter, &trial)?,
+            (Precision::F32, Backend::Fast) => run::run::<f32, Fast>(&a.filter, &trial)?,
+            (Precision::F64, Backend::Libm) => run::run::<f64, Libm>(&a.filter, &trial)?,
+            (Precision::F64, Backend::Micromath) => run::run::<f64, Micromath>(&a.filter, &trial)?,
+            (Precision::F64, Backend::Fast) => run::run::<f64, Fast>(&a.filter, &trial)?,
         };
         say(&format!("{} {name} {}", trial.name, fmt_rmse(&r.rmse)))?;
         if a.stats {
@@ -106,9 +111,14 @@ fn run_all(a: &Args) -> Result<(), String> {
             Precision::F32 => "f32",
             Precision::F64 => "f64",
         };
+        let math = match a.math {
+            Backend::Libm => "libm",
+            Backend::Micromath => "micromath",
+            Backend::Fast => "fast",
+        };
         let best = ns.iter().cloned().fold(f64::INFINITY, f64::min);
         say(&format!(
-            "cost {name} {precision} ns_per_update={best:.1} (host, fastest trial, loop included)"
+            "cost {name} {precision} {math} ns_per_update={best:.1} (host, fastest trial, loop included)"
         ))?;
     }
     Ok(())

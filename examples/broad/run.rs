@@ -5,7 +5,7 @@
 use std::time::Instant;
 
 use attitude::ahrs::UpdateOutcome;
-use attitude::Real;
+use attitude::{Math, Real};
 
 use crate::filters::{build, FilterSpec};
 use crate::metric::{rmse, Rmse};
@@ -27,9 +27,9 @@ fn v3<F: Real>(v: [f64; 3]) -> [F; 3] {
     v.map(F::from_f64)
 }
 
-/// Runs `spec` over `trial` in precision `F`.
-pub fn run<F: Real>(spec: &FilterSpec, trial: &Trial) -> Result<Run, String> {
-    let mut filter = build::<F>(spec)?;
+/// Runs `spec` over `trial` in precision `F` with the math backend `M`.
+pub fn run<F: Real, M: Math<F> + 'static>(spec: &FilterSpec, trial: &Trial) -> Result<Run, String> {
+    let mut filter = build::<F, M>(spec)?;
     let first = trial
         .samples
         .first()
