@@ -23,7 +23,10 @@
 //! Mahony's paper and the x-io code write the reference field as (bx, 0, bz), north along
 //! the earth x axis (a north-west-up frame). Here north is +y, so the estimate is relative to
 //! ENU directly; the filter is the same up to that relabelling of the navigation frame (the
-//! sensor-frame errors are identical, so results agree with BROAD's after its Rz(90°) fix-up).
+//! sensor-frame errors are identical, so results agree with BROAD's after its Rz(90°) fix-up,
+//! from the same start; BROAD's own start differs, see [`initial_attitude`]).
+//!
+//! [`initial_attitude`]: crate::ahrs::initial_attitude
 
 use core::marker::PhantomData;
 
