@@ -168,8 +168,8 @@ impl Errors {
     pub fn failed(&self, b: &Bounds) -> u16 {
         let mut f = 0;
         let mut flag = |err: f64, bound: f64, bit: u16| {
-            // `!(err <= bound)` so that a NaN error fails too.
-            if !(err <= bound) {
+            // A NaN error fails too.
+            if err.is_nan() || err > bound {
                 f |= bit;
             }
         };
@@ -215,7 +215,8 @@ impl Errors {
             (&mut self.normalize_norm, other.normalize_norm),
         ];
         for (mine, theirs) in pairs {
-            if !(*mine >= theirs) {
+            // Keep the larger; a NaN on either side wins, so it is never hidden.
+            if mine.is_nan() || theirs.is_nan() || *mine < theirs {
                 *mine = theirs;
             }
         }
