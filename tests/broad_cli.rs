@@ -2,40 +2,37 @@
 //! wrong input ends with a message on stderr and a non-zero status, never a panic.
 //!
 //! Uses the example binary that `cargo test` builds next to the test binaries
-//! (`target/<profile>/examples/broad`). When only this test target was built (`cargo test
-//! --test broad_cli`), the binary may be missing; the test then says so and checks nothing.
+//! (`target/<profile>/examples/broad`); run the whole `cargo test` so that it exists.
 
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
 const SAMPLE: &str = "examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
 
-fn binary() -> Option<PathBuf> {
+fn binary() -> PathBuf {
     // target/<profile>/deps/broad_cli-HASH -> target/<profile>/examples/broad
-    let exe = std::env::current_exe().ok()?;
-    let profile_dir = exe.parent()?.parent()?;
+    let exe = std::env::current_exe().unwrap();
+    let profile_dir = exe.parent().unwrap().parent().unwrap();
     let bin = profile_dir
         .join("examples")
         .join(format!("broad{}", std::env::consts::EXE_SUFFIX));
-    bin.exists().then_some(bin)
+    assert!(
+        bin.exists(),
+        "{bin:?} not built: run the whole `cargo test`"
+    );
+    bin
 }
 
-fn run(args: &[&str]) -> Option<Output> {
-    let Some(bin) = binary() else {
-        eprintln!("broad example binary not built (run the whole `cargo test`); skipping");
-        return None;
-    };
-    Some(
-        Command::new(bin)
-            .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .expect("runs"),
-    )
+fn run(args: &[&str]) -> Output {
+    Command::new(binary())
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("runs")
 }
 
 fn assert_clean_failure(args: &[&str], needle: &str) {
-    let Some(out) = run(args) else { return };
+    let out = run(args);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{args:?} succeeded");
     assert!(!stderr.contains("panicked"), "{args:?} panicked: {stderr}");
@@ -79,15 +76,13 @@ fn scores_the_sample_and_writes_quaternions_and_plot() {
     let dir = temp_dir("ok");
     let qdir = dir.join("q");
     let svg = dir.join("plot.svg");
-    let Some(out) = run(&[
+    let out = run(&[
         "--write-quaternions",
         qdir.to_str().unwrap(),
         "--plot",
         svg.to_str().unwrap(),
         SAMPLE,
-    ]) else {
-        return;
-    };
+    ]);
     assert!(
         out.status.success(),
         "{}",

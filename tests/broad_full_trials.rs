@@ -43,7 +43,13 @@ fn data_dir() -> Option<PathBuf> {
     if d.is_dir() {
         Some(d)
     } else {
-        eprintln!("{} not found: BROAD trials not checked", d.display());
+        // CI always has ../shared beside the clone: there, missing data is a failure.
+        assert!(
+            std::env::var_os("CI").is_none(),
+            "{} missing in CI",
+            d.display()
+        );
+        eprintln!("{} not found: BROAD trials NOT checked", d.display());
         None
     }
 }
