@@ -1,0 +1,116 @@
+//! The crate's main job in one run: estimate the attitude from recorded gyroscope,
+//! accelerometer and magnetometer samples (the shipped 60 s BROAD sample), and print it in the
+//! three Euler orders next to the optical reference.
+//!
+//! ```text
+//! cargo run --release --example demo [-- FILE.csv.gz]
+//! ```
+
+#[path = "broad/metric.rs"]
+#[allow(dead_code)]
+mod metric;
+#[path = "broad/trial.rs"]
+#[allow(dead_code)]
+mod trial;
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
+use attitude::Quaternion;
+
+const SAMPLE: &str = "examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
+
+fn main() -> ExitCode {
+    let path = std::env::args_os()
+        .nth(1)
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(SAMPLE));
+    let trial = match trial::load(&path) {
+        Ok(t) => t,
+        Err(e) => {
+            eprintln!("demo: {e}");
+            return ExitCode::from(1);
+        }
+    };
+    let mut filter = match DecoupledFilter::<f32>::new(DecoupledParams::default()) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("demo: {e:?}");
+            return ExitCode::from(1);
+        }
+    };
+    let f32x3 = |v: [f64; 3]| v.map(|x| x as f32);
+    let first = trial.samples[0];
+    if let Err(e) = filter.initialize(f32x3(first.acc_m_s2), Some(f32x3(first.mag_ut))) {
+        eprintln!("demo: first sample cannot start the filter: {e}");
+        return ExitCode::from(1);
+    }
+    let dt_s = (1.0 / trial.rate_hz) as f32;
+    println!(
+        "{}: {} samples at {:.1} Hz, filter `decoupled` in f32; sensor relative to ENU, degrees",
+        trial.name,
+        trial.samples.len(),
+        trial.rate_hz
+    );
+    println!(
+        "{:>6} | {:>25} | {:>25} | {:>25} | {:>25}",
+        "t/s", "textbook Ψ, θ, γ", "ANO roll, pitch, yaw", "Z-Y-X φ, θ, ψ", "reference (textbook)"
+    );
+    let every = (trial.rate_hz * 5.0).round() as usize;
+    let mut scored = Vec::new();
+    for (i, s) in trial.samples.iter().enumerate() {
+        filter.update(
+            f32x3(s.gyro_rad_s),
+            f32x3(s.acc_m_s2),
+            Some(f32x3(s.mag_ut)),
+            dt_s,
+        );
+        let q = filter.quaternion();
+        let est = [q.q0, q.q1, q.q2, q.q3].map(f64::from);
+        if let (true, Some(r)) = (s.movement, s.opt) {
+            scored.push((est, r));
+        }
+        if i % every == 0 {
+            let t = q.to_textbook_euler();
+            let a = q.to_ano_euler();
+            let z = q.to_zyx_euler();
+            let reference = s.opt.map_or("(markers lost)".to_string(), |r| {
+                let e = Quaternion::from_array(r).to_textbook_euler();
+                triple(e.heading_deg(), e.pitch_deg(), e.roll_deg())
+            });
+            println!(
+                "{:>6.1} | {} | {} | {} | {:>25}",
+                i as f64 / trial.rate_hz,
+                triple(
+                    t.heading_deg() as f64,
+                    t.pitch_deg() as f64,
+                    t.roll_deg() as f64
+                ),
+                triple(
+                    a.roll_deg() as f64,
+                    a.pitch_deg() as f64,
+                    a.yaw_deg() as f64
+                ),
+                triple(
+                    z.roll_deg() as f64,
+                    z.pitch_deg() as f64,
+                    z.yaw_deg() as f64
+                ),
+                reference
+            );
+        }
+    }
+    match metric::rmse(scored) {
+        Some(r) => println!(
+            "BROAD RMSE over the movement phase: total {:.2}°, heading {:.2}°, inclination {:.2}°",
+            r.total_deg, r.heading_deg, r.inclination_deg
+        ),
+        None => println!("no movement samples with a reference: nothing to score"),
+    }
+    ExitCode::SUCCESS
+}
+
+fn triple(a: f64, b: f64, c: f64) -> String {
+    format!("{a:>8.2} {b:>8.2} {c:>7.2}")
+}
