@@ -240,28 +240,63 @@ fn every_euler_order_within_2e6_rad_of_the_f64_reference() {
 
 #[test]
 fn fast_errors_stay_close_to_libm_errors() {
-    // The fast kernels add at most 3e-7 rad to what f32 rounding already costs with libm.
+    // The fast kernels add at most 5e-7 rad to what f32 rounding already costs with libm
+    // (their atan2 error is absolute, ≈ 3.4e-7 rad, where libm's is within an ulp).
     let qs = sweep_quaternions(30.0);
     for order in [Order::Textbook, Order::Zyx, Order::Ano] {
         let f = measure_f32::<Fast>(&qs, order);
         let l = measure_f32::<Libm>(&qs, order);
-        assert!(f.pitch_85 <= l.pitch_85 + 3e-7, "{order:?}: {f:?} vs {l:?}");
-        assert!(f.outer_85 <= l.outer_85 + 3e-7, "{order:?}: {f:?} vs {l:?}");
+        assert!(f.pitch_85 <= l.pitch_85 + 5e-7, "{order:?}: {f:?} vs {l:?}");
+        assert!(f.outer_85 <= l.outer_85 + 5e-7, "{order:?}: {f:?} vs {l:?}");
     }
 }
 
 #[test]
 fn gimbal_lock_classification_matches_libm() {
-    // The lock band test uses no backend function, so Fast sets the third angle to 0 exactly
-    // where Libm does; check on the sweep's near-lock samples.
+    // The lock band test uses no backend function, so near ±90° Fast sets the third angle to
+    // 0 exactly where Libm does (elsewhere a roll of exactly 0 is a matter of rounding).
+    let mut locked = 0;
     for q in sweep_quaternions(30.0) {
-        let (f, l) = (q.to_zyx_euler_with::<Fast>(), q.to_zyx_euler_with::<Libm>());
-        assert_eq!(f.roll_rad == 0.0, l.roll_rad == 0.0, "{q:?}");
-        let (f, l) = (
-            q.to_textbook_euler_with::<Fast>(),
-            q.to_textbook_euler_with::<Libm>(),
+        let l = q.to_zyx_euler_with::<Libm>();
+        let f = q.to_zyx_euler_with::<Fast>();
+        if l.pitch_deg().abs() > 90.0 - 1e-4 {
+            assert_eq!(f.roll_rad == 0.0, l.roll_rad == 0.0, "{q:?}");
+            locked += (l.roll_rad == 0.0) as usize;
+        }
+        let l = q.to_textbook_euler_with::<Libm>();
+        let f = q.to_textbook_euler_with::<Fast>();
+        if l.pitch_deg().abs() > 90.0 - 1e-4 {
+            assert_eq!(f.roll_rad == 0.0, l.roll_rad == 0.0, "{q:?}");
+        }
+    }
+    assert!(locked > 100, "only {locked} samples in the lock band");
+}
+
+#[test]
+fn identity_and_axis_rotations_give_exact_zeros() {
+    // atan(±1) is exactly ±π/4 in the kernel, so atan2(0, x) is exactly 0.
+    let e = Quaternion::<f32>::IDENTITY.to_zyx_euler_with::<Fast>();
+    assert_eq!((e.roll_rad, e.pitch_rad, e.yaw_rad), (0.0, 0.0, 0.0));
+    let e = Quaternion::<f32>::IDENTITY.to_ano_euler_with::<Fast>();
+    assert_eq!((e.roll_rad, e.pitch_rad, e.yaw_rad), (0.0, 0.0, 0.0));
+    assert_eq!(<F as Math<f32>>::atan2(0.0, 3.0), 0.0);
+    assert_eq!(
+        <F as Math<f32>>::atan2(2.0, 0.0),
+        core::f32::consts::FRAC_PI_2
+    );
+    assert_eq!(<F as Math<f32>>::atan2(0.0, -3.0), core::f32::consts::PI);
+}
+
+#[test]
+fn atan2_results_stay_within_minus_pi_to_pi() {
+    let mut rng = SplitMix(3);
+    for _ in 0..1_000_000 {
+        let (y, x) = (rng.wide_f32(), rng.wide_f32());
+        let r = <F as Math<f32>>::atan2(y, x);
+        assert!(
+            (-core::f32::consts::PI..=core::f32::consts::PI).contains(&r),
+            "{y} {x} {r}"
         );
-        assert_eq!(f.roll_rad == 0.0, l.roll_rad == 0.0, "{q:?}");
     }
 }
 

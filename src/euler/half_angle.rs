@@ -16,21 +16,26 @@ pub(crate) fn tait_bryan<F: Real, M: Math<F>>(a: F, b: F, c: F, d: F) -> (F, F, 
     let n_cd = c * c + d * d;
     // sin(pitch)·2|q|² = n_cd − n_ab and cos(pitch)·2|q|² = 2·r₁·r₂: the double-angle form of
     // 2·atan2(r₂, r₁) − π/2, with one square root instead of two.
-    let pitch = M::atan2(n_cd - n_ab, F::TWO * M::sqrt(n_ab * n_cd));
+    let root = M::sqrt(n_ab * n_cd);
     let lock = F::EPSILON * F::EPSILON;
-    let (first, third) = if n_ab <= lock * n_cd {
-        // Pitch within 2ε of +90°: r₁ ≈ 0 leaves hs as rounding noise. With the third angle
-        // set to 0, hs = hd and the first angle is 2·hd.
-        (M::atan2(F::TWO * c * d, c * c - d * d), F::ZERO)
-    } else if n_cd <= lock * n_ab {
-        // Pitch within 2ε of −90°: hd is noise, the observable angle is 2·hs.
-        (M::atan2(F::TWO * a * b, a * a - b * b), F::ZERO)
-    } else {
-        (
-            M::atan2(b * c + a * d, a * c - b * d),
-            M::atan2(b * c - a * d, a * c + b * d),
-        )
-    };
+    let locked_up = n_ab <= lock * n_cd;
+    if locked_up || n_cd <= lock * n_ab {
+        let (y, x) = if locked_up {
+            // Pitch within 2ε of +90°: r₁ ≈ 0 leaves hs as rounding noise. With the third
+            // angle set to 0, hs = hd and the first angle is 2·hd.
+            (F::TWO * c * d, c * c - d * d)
+        } else {
+            // Pitch within 2ε of −90°: hd is noise, the observable angle is 2·hs.
+            (F::TWO * a * b, a * a - b * b)
+        };
+        let pitch = M::atan2(n_cd - n_ab, F::TWO * root);
+        return (half_open(M::atan2(y, x)), pitch, F::ZERO);
+    }
+    // One call for the three arctangents, so a backend can share work between them.
+    let [pitch, first, third] = M::atan2_3(
+        [n_cd - n_ab, b * c + a * d, b * c - a * d],
+        [F::TWO * root, a * c - b * d, a * c + b * d],
+    );
     (half_open(first), pitch, half_open(third))
 }
 

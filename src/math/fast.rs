@@ -11,7 +11,7 @@ use super::{fast_atan2, fast_sincos, fast_sqrt, Libm, Math};
 ///
 /// | function | method | max error |
 /// |---|---|---|
-/// | `atan2` | octant reduction + degree-15 minimax polynomial | < 1e-6 rad (≈ 2.4e-7 measured) |
+/// | `atan2` | select-free reduction to atan on [−1, 1] + [5/4] minimax rational | < 1e-6 rad (absolute; ≈ 4e-7 measured) |
 /// | `asin` | `atan2(x, sqrt((1 − x)(1 + x)))` as in [`Libm`] | as atan2 + the input's conditioning |
 /// | `sqrt` | bit-trick guess, two Newton steps, one correction | ≤ 1 ulp |
 /// | `inv_sqrt` | bit-trick guess, three Newton steps | a few ulp |
@@ -50,6 +50,10 @@ impl Math<f32> for Fast {
     #[inline]
     fn sin_cos(x: f32) -> (f32, f32) {
         fast_sincos::sin_cos(x)
+    }
+    #[inline]
+    fn atan2_3(y: [f32; 3], x: [f32; 3]) -> [f32; 3] {
+        fast_atan2::atan2_3(y, x)
     }
     #[inline]
     fn inv_sqrt(x: f32) -> f32 {

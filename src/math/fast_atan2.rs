@@ -1,97 +1,118 @@
-//! f32-only four-quadrant arctangent for [`Fast`](super::Fast): octant reduction and a degree-15
-//! odd minimax polynomial.
+//! f32-only four-quadrant arctangent for [`Fast`](super::Fast): a select-free reduction to
+//! atan on [−1, 1] and a [5/4] minimax rational approximation.
 //!
-//! |y| and |x| are ordered so that t = min/max lies in [0, 1] (one division), atan(t) is the
-//! polynomial t·P(t²) (coefficients from `tools/fit_fast_poly.py`, Remez on the absolute error,
-//! 3.7e-8 rad before and 6.7e-8 rad after rounding the coefficients to f32), and the octant is
-//! restored with π/2 − r, π − r and the sign of y. The measured maximum error against the f64
-//! atan2 of the same f32 inputs is in `tests/backend_fast.rs` (every f32 t in [0, 1] plus
-//! random (y, x) pairs over all quadrants and magnitudes).
+//! The first-quadrant angle of (|y|, |x|) is φ = π/4 + atan(u) with u = (|y| − |x|)/(|y| + |x|),
+//! which always lies in [−1, 1], so no comparison or swap is needed before the one division.
+//! atan(u) ≈ u·(a0 + a1·u² + a2·u⁴)/(1 + b1·u² + b2·u⁴), coefficients from
+//! `tools/fit_fast_poly.py` (linear-programming minimax, 1.6e-7 rad before rounding to f32;
+//! a0 is nudged so that atan(±1) is exactly ±π/4 in f32 and atan2(0, x) is exactly 0). The
+//! quadrant is then π − φ for x < 0 and the sign of y. The error is absolute (≈ 1 ulp of π/4
+//! also for tiny angles, which lose their relative accuracy); its maximum against the f64
+//! atan2 of the same inputs is measured in `tests/backend_fast.rs`.
 
-/// Coefficients c0..c7 of atan(t) ≈ t·(c0 + c1·t² + … + c7·t¹⁴) on t ∈ [0, 1].
-const ATAN_C: [f32; 8] = [
-    0.999_999_34,
-    -0.333_298_6,
-    0.199_465_66,
-    -0.139_086_29,
-    0.096_421_97,
-    -0.055_912_327,
-    0.021_862_958,
-    -0.004_054_567,
-];
+/// Numerator coefficients a0, a1, a2.
+const ATAN_P: [f32; 3] = [0.999_996_7, 0.652_736_3, 0.039_997_2];
+/// Denominator coefficients b1, b2 (b0 = 1).
+const ATAN_Q: [f32; 2] = [0.985_989_03, 0.169_261_9];
+const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
+const PI: f32 = core::f32::consts::PI;
 
-/// π/2 and π split into a head (the f32 nearest) and the rounding error of that head, so that
-/// π/2 − r and π − r round once instead of carrying the constant's own error (4.4e-8 and 8.7e-8).
-const FRAC_PI_2_HI: f32 = core::f32::consts::FRAC_PI_2;
-const FRAC_PI_2_LO: f32 = -4.371_139e-8;
-const PI_HI: f32 = core::f32::consts::PI;
-const PI_LO: f32 = -8.742_278e-8;
-
-/// atan(t) for t ∈ [0, 1].
+/// atan(u) for u ∈ [−1, 1] (odd in u).
 #[inline(always)]
-pub(crate) fn atan_unit(t: f32) -> f32 {
-    let s = t * t;
-    let [c0, c1, c2, c3, c4, c5, c6, c7] = ATAN_C;
-    // Horner in s; seven multiply-adds.
-    let p = c7;
-    let p = p * s + c6;
-    let p = p * s + c5;
-    let p = p * s + c4;
-    let p = p * s + c3;
-    let p = p * s + c2;
-    let p = p * s + c1;
-    let p = p * s + c0;
-    t * p
+pub(crate) fn atan_unit(u: f32) -> f32 {
+    let s = u * u;
+    let [a0, a1, a2] = ATAN_P;
+    let [b1, b2] = ATAN_Q;
+    let p = (a2 * s + a1) * s + a0;
+    let q = (b2 * s + b1) * s + 1.0;
+    u * p / q
+}
+
+#[inline(always)]
+fn abs(v: f32) -> f32 {
+    f32::from_bits(v.to_bits() & 0x7fff_ffff)
+}
+
+/// (u, |y| + |x|): the reduced argument and the denominator it was divided by.
+#[inline(always)]
+fn reduce(y: f32, x: f32) -> (f32, f32) {
+    let (ay, ax) = (abs(y), abs(x));
+    let den = ay + ax;
+    ((ay - ax) / den, den)
+}
+
+/// From atan(u) back to atan2(y, x).
+#[inline(always)]
+fn finish(y: f32, x: f32, atan_u: f32) -> f32 {
+    // φ ≥ 0 exactly; |·| removes a rounding excursion below 0 near u = −1, which would
+    // otherwise take π − φ above π.
+    let phi = abs(FRAC_PI_4 + atan_u);
+    let phi = if x.to_bits() >> 31 != 0 {
+        PI - phi
+    } else {
+        phi
+    };
+    f32::from_bits(phi.to_bits() | (y.to_bits() & 0x8000_0000))
+}
+
+/// `true` unless den is 0 (both inputs zero), ∞ (an infinite input or an overflowing sum) or
+/// NaN: the cases the reduction cannot take. One integer compare.
+#[inline(always)]
+fn den_ok(den: f32) -> bool {
+    den.to_bits().wrapping_sub(1) < f32::INFINITY.to_bits() - 1
 }
 
 /// atan2(y, x) in [−π, π], IEEE conventions for zeros, infinities and NaN.
 #[inline]
 pub(crate) fn atan2(y: f32, x: f32) -> f32 {
-    let ax = f32::from_bits(x.to_bits() & 0x7fff_ffff);
-    let ay = f32::from_bits(y.to_bits() & 0x7fff_ffff);
-    let steep = ay > ax;
-    let (num, den) = if steep { (ax, ay) } else { (ay, ax) };
-    let t = num / den;
-    // 0/0 and ∞/∞ (and NaN input) are the only ways to get a NaN quotient.
-    #[allow(clippy::eq_op)]
-    if t != t {
+    let (u, den) = reduce(y, x);
+    if !den_ok(den) {
         return atan2_special(y, x);
     }
-    let mut r = atan_unit(t);
-    if steep {
-        r = (FRAC_PI_2_HI - r) + FRAC_PI_2_LO;
-    }
-    if x.to_bits() >> 31 != 0 {
-        r = (PI_HI - r) + PI_LO;
-    }
-    f32::from_bits(r.to_bits() | (y.to_bits() & 0x8000_0000))
+    finish(y, x, atan_unit(u))
 }
 
-/// The cold cases: NaN input, both zero, both infinite.
+/// Three atan2 at once, as the Euler extractions need them: the same arithmetic as [`atan2`]
+/// lane by lane (bit-identical results), with one test for all special cases.
+#[inline]
+pub(crate) fn atan2_3(y: [f32; 3], x: [f32; 3]) -> [f32; 3] {
+    let (u0, d0) = reduce(y[0], x[0]);
+    let (u1, d1) = reduce(y[1], x[1]);
+    let (u2, d2) = reduce(y[2], x[2]);
+    // v·0 is NaN exactly when v is NaN or infinite: one test for 0/0 (NaN u), ∞ and NaN.
+    // A false alarm (the three finite sums overflowing together) only takes the exact path.
+    let probe = (u0 + u1 + u2 + (d0 + d1 + d2)) * 0.0;
+    #[allow(clippy::eq_op)]
+    if probe != probe {
+        return [atan2(y[0], x[0]), atan2(y[1], x[1]), atan2(y[2], x[2])];
+    }
+    [
+        finish(y[0], x[0], atan_unit(u0)),
+        finish(y[1], x[1], atan_unit(u1)),
+        finish(y[2], x[2], atan_unit(u2)),
+    ]
+}
+
+/// The cold cases: NaN, both zero, an infinite input, or |y| + |x| overflowing.
 #[cold]
 fn atan2_special(y: f32, x: f32) -> f32 {
     #[allow(clippy::eq_op)]
     if y != y || x != x {
         return f32::NAN;
     }
-    let negative_x = x.to_bits() >> 31 != 0;
-    let r = if ax_is_zero(x) {
-        // atan2(±0, +0) = ±0, atan2(±0, −0) = ±π.
-        if negative_x {
-            core::f32::consts::PI
-        } else {
-            0.0
-        }
-    } else if negative_x {
-        // Both infinite: ±3π/4 or ±π/4.
-        3.0 * core::f32::consts::FRAC_PI_4
+    let (ay, ax) = (abs(y), abs(x));
+    let phi = if ay == f32::INFINITY && ax == f32::INFINITY {
+        FRAC_PI_4
+    } else if ay == f32::INFINITY {
+        2.0 * FRAC_PI_4
+    } else if ax == f32::INFINITY || ay == 0.0 {
+        0.0
+    } else if ax == 0.0 {
+        2.0 * FRAC_PI_4
     } else {
-        core::f32::consts::FRAC_PI_4
+        // Finite but |y| + |x| overflowed: the angle does not change under exact scaling.
+        let (u, _) = reduce(ay * 0.25, ax * 0.25);
+        return finish(y, x, atan_unit(u));
     };
-    f32::from_bits(r.to_bits() | (y.to_bits() & 0x8000_0000))
-}
-
-#[inline]
-fn ax_is_zero(x: f32) -> bool {
-    x.to_bits() & 0x7fff_ffff == 0
+    finish(y, x, phi - FRAC_PI_4)
 }

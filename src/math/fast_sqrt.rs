@@ -11,6 +11,13 @@ const MIN_NORMAL: f32 = f32::MIN_POSITIVE;
 const TWO_POW_48: f32 = 281_474_976_710_656.0;
 const TWO_POW_MINUS_24: f32 = 1.0 / 16_777_216.0;
 
+/// x ∈ [MIN_POSITIVE, ∞): one integer compare, since negative, zero, subnormal, infinite and
+/// NaN inputs all fall outside the window of positive normal bit patterns.
+#[inline(always)]
+fn is_positive_normal(x: f32) -> bool {
+    x.to_bits().wrapping_sub(MIN_NORMAL.to_bits()) < f32::INFINITY.to_bits() - MIN_NORMAL.to_bits()
+}
+
 /// Two Newton steps from the bit trick: y ≈ 1/√x with relative error ≤ 4.7e-6.
 #[inline(always)]
 fn inv_sqrt_rough(x: f32) -> f32 {
@@ -26,7 +33,7 @@ fn inv_sqrt_rough(x: f32) -> f32 {
 /// NaN for x < 0 and NaN, +∞ for +∞, and ±0 for ±0.
 #[inline]
 pub(crate) fn sqrt(x: f32) -> f32 {
-    if !(MIN_NORMAL..f32::INFINITY).contains(&x) {
+    if !is_positive_normal(x) {
         return sqrt_special(x);
     }
     let y = inv_sqrt_rough(x);
@@ -51,7 +58,7 @@ fn sqrt_special(x: f32) -> f32 {
 /// maximum is measured in `tests/backend_fast.rs`). Other inputs as 1/[`sqrt`].
 #[inline]
 pub(crate) fn inv_sqrt(x: f32) -> f32 {
-    if !(MIN_NORMAL..f32::INFINITY).contains(&x) {
+    if !is_positive_normal(x) {
         return 1.0 / sqrt(x);
     }
     let y = inv_sqrt_rough(x);

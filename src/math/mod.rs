@@ -52,6 +52,20 @@ pub trait Math<F> {
     fn asin(x: F) -> F;
     /// `(sin x, cos x)`.
     fn sin_cos(x: F) -> (F, F);
+    /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), atan2(y[2], x[2])]`, the three arctangents of
+    /// an Euler extraction. The default calls [`Math::atan2`] three times; a backend may
+    /// override it to share work across the three (it must return the same values).
+    #[inline]
+    fn atan2_3(y: [F; 3], x: [F; 3]) -> [F; 3]
+    where
+        F: Copy,
+    {
+        [
+            Self::atan2(y[0], x[0]),
+            Self::atan2(y[1], x[1]),
+            Self::atan2(y[2], x[2]),
+        ]
+    }
     /// 1/√x, used by normalization. The default is `1 / sqrt(x)` (two roundings); a backend
     /// may override it with a cheaper approximation and must state its error.
     #[inline]
