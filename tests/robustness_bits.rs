@@ -10,7 +10,10 @@
 #[path = "../examples/euler/line.rs"]
 mod line;
 
-use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, Real, TextbookEuler, ZyxEuler};
+use attitude::{
+    AnoEuler, AttitudeError, Dcm, Fast, Libm, Math, Micromath, Quaternion, Real, TextbookEuler,
+    ZyxEuler,
+};
 use line::{parse_line, Line};
 use proptest::prelude::*;
 
@@ -159,10 +162,13 @@ fn in_range<F: Real>(angle: F, half_width: F) -> bool {
 
 /// Every extraction: finite in-range angles for good input, all zeros for bad input, and for the
 /// two rotation sequences the angles rebuild the rotation.
-fn check_to_euler<F: Real>(q: Quaternion<F>, rebuilt_tol: f64) -> Result<(), TestCaseError> {
-    let tb = q.to_textbook_euler();
-    let zyx = q.to_zyx_euler();
-    let ano = q.to_ano_euler();
+fn check_to_euler<F: Real, M: Math<F>>(
+    q: Quaternion<F>,
+    rebuilt_tol: f64,
+) -> Result<(), TestCaseError> {
+    let tb = q.to_textbook_euler_with::<M>();
+    let zyx = q.to_zyx_euler_with::<M>();
+    let ano = q.to_ano_euler_with::<M>();
     let tb_a = [tb.heading_rad, tb.pitch_rad, tb.roll_rad];
     let zyx_a = [zyx.roll_rad, zyx.pitch_rad, zyx.yaw_rad];
     let ano_a = [ano.roll_rad, ano.pitch_rad, ano.yaw_rad];
@@ -185,8 +191,8 @@ fn check_to_euler<F: Real>(q: Quaternion<F>, rebuilt_tol: f64) -> Result<(), Tes
     let unit = q
         .try_normalize()
         .map_err(|e| TestCaseError::fail(format!("{e:?}")))?;
-    let tb_err = rotation_error(&tb.to_quaternion(), &unit);
-    let zyx_err = rotation_error(&zyx.to_quaternion(), &unit);
+    let tb_err = rotation_error(&tb.to_quaternion_with::<M>(), &unit);
+    let zyx_err = rotation_error(&zyx.to_quaternion_with::<M>(), &unit);
     prop_assert!(
         tb_err <= rebuilt_tol,
         "textbook {:?}: rebuilt off by {:e} rad",
@@ -204,7 +210,7 @@ fn check_to_euler<F: Real>(q: Quaternion<F>, rebuilt_tol: f64) -> Result<(), Tes
 
 /// from_euler over arbitrary angles: a finite unit quaternion for finite angles; identity (and
 /// `Err(NonFinite)` from the `try_` form) when any angle is NaN or infinite.
-fn check_from_euler<F: Real>(a: [F; 3], unit_tol: f64) -> Result<(), TestCaseError> {
+fn check_from_euler<F: Real, M: Math<F>>(a: [F; 3], unit_tol: f64) -> Result<(), TestCaseError> {
     let finite = all_finite(&a);
     let tb = TextbookEuler {
         heading_rad: a[0],
@@ -222,9 +228,21 @@ fn check_from_euler<F: Real>(a: [F; 3], unit_tol: f64) -> Result<(), TestCaseErr
         yaw_rad: a[2],
     };
     let results = [
-        ("textbook", tb.try_to_quaternion(), tb.to_quaternion()),
-        ("zyx", zyx.try_to_quaternion(), zyx.to_quaternion()),
-        ("ano", ano.try_to_quaternion(), ano.to_quaternion()),
+        (
+            "textbook",
+            tb.try_to_quaternion_with::<M>(),
+            tb.to_quaternion_with::<M>(),
+        ),
+        (
+            "zyx",
+            zyx.try_to_quaternion_with::<M>(),
+            zyx.to_quaternion_with::<M>(),
+        ),
+        (
+            "ano",
+            ano.try_to_quaternion_with::<M>(),
+            ano.to_quaternion_with::<M>(),
+        ),
     ];
     for (name, tried, plain) in results {
         if finite {
@@ -312,22 +330,46 @@ proptest! {
 
     #[test]
     fn to_euler_f32(q in quat_f32()) {
-        check_to_euler(q, 3e-6)?;
+        check_to_euler::<f32, Libm>(q, 3e-6)?;
+    }
+
+    #[test]
+    fn to_euler_f32_fast(q in quat_f32()) {
+        check_to_euler::<f32, Fast>(q, 3e-6)?;
+    }
+
+    /// micromath is far from f32 accuracy (see its backend docs); the rebuilt rotation is
+    /// only held to what its own sin/cos and atan2 allow.
+    #[test]
+    fn to_euler_f32_micromath(q in quat_f32()) {
+        check_to_euler::<f32, Micromath>(q, 0.05)?;
     }
 
     #[test]
     fn to_euler_f64(q in quat_f64()) {
-        check_to_euler(q, 1e-14)?;
+        check_to_euler::<f64, Libm>(q, 1e-14)?;
     }
 
     #[test]
     fn from_euler_f32(a in [any_f32(), any_f32(), any_f32()]) {
-        check_from_euler(a, 8.0 * f64::from(f32::EPSILON))?;
+        check_from_euler::<f32, Libm>(a, 8.0 * f64::from(f32::EPSILON))?;
+    }
+
+    #[test]
+    fn from_euler_f32_fast(a in [any_f32(), any_f32(), any_f32()]) {
+        check_from_euler::<f32, Fast>(a, 8.0 * f64::from(f32::EPSILON))?;
+    }
+
+    /// Found by the fuzzer: before its argument guard, micromath's sin_cos returned (0, 0) for
+    /// |x| ≳ 1e9 rad and a zero quaternion came out of `try_to_quaternion` as `Ok`.
+    #[test]
+    fn from_euler_f32_micromath(a in [any_f32(), any_f32(), any_f32()]) {
+        check_from_euler::<f32, Micromath>(a, 0.01)?;
     }
 
     #[test]
     fn from_euler_f64(a in [any_f64(), any_f64(), any_f64()]) {
-        check_from_euler(a, 8.0 * f64::EPSILON)?;
+        check_from_euler::<f64, Libm>(a, 8.0 * f64::EPSILON)?;
     }
 
     #[test]
@@ -436,4 +478,18 @@ fn for_each_precision(text: &str) -> Result<(), TestCaseError> {
     }
     one::<f32>(text)?;
     one::<f64>(text)
+}
+
+/// The fuzzer's case, kept as a plain test: a finite angle of −2^33 rad.
+#[test]
+fn micromath_from_euler_of_a_huge_finite_angle_is_a_unit_quaternion() {
+    let e = ZyxEuler {
+        roll_rad: -8_589_934_592.0f32,
+        pitch_rad: 0.0,
+        yaw_rad: 0.0,
+    };
+    let q = e.try_to_quaternion_with::<Micromath>().unwrap();
+    assert!((q.norm_squared() - 1.0).abs() < 1e-3, "{q:?}");
+    let (s, c) = <Micromath as Math<f32>>::sin_cos(1e9);
+    assert!((s * s + c * c - 1.0).abs() < 1e-3, "({s}, {c})");
 }
