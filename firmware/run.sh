@@ -54,10 +54,11 @@ for t in "$M4F" "$M0"; do
 done
 
 step "target results equal the host's bit for bit"
+parity_log="$TARGET_DIR/parity.log"
 (cd .. && ATTITUDE_TARGET_LOGS="$(IFS=:; echo "${logs[*]}")" \
-    cargo test --quiet --test robustness_firmware_parity -- --nocapture 2>&1 | grep -E 'checksums equal|test result|panicked|error' )
-(cd .. && ATTITUDE_TARGET_LOGS="$(IFS=:; echo "${logs[*]}")" \
-    cargo test --quiet --test robustness_firmware_parity >/dev/null 2>&1)
+    cargo test --quiet --test robustness_firmware_parity -- --nocapture) >"$parity_log" 2>&1 ||
+    { cat "$parity_log"; echo "host/target parity test failed" >&2; exit 1; }
+grep -E 'checksums equal|^test result' "$parity_log"
 
 step "panic freedom (link-time proof)"
 for t in "$M4F" "$M0"; do
