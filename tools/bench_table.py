@@ -30,7 +30,8 @@ for g in ("libm", "fast", "micromath"):
         rows.append((g, b))
 rows += [("common", "to_dcm"), ("common", "empty_loop")]
 peers = ["glam_to_euler_zyx", "nalgebra_euler_angles", "quaternion_core_zyx",
-         "micromath_to_euler", "seed_libm_zyx", "glam_normalize", "nalgebra_normalize",
+         "micromath_to_euler", "seed_libm_zyx", "glam_normalize", "glam_vec4_try_normalize",
+         "nalgebra_normalize",
          "glam_to_dcm", "glam_dcm_to_quaternion", "glam_from_euler_zyx"]
 rows += [("peers", b) for b in peers]
 
@@ -63,4 +64,6 @@ if ("peers", "glam_normalize") in t:
     for g in ("libm", "fast"):
         a = t.get((g, "normalize"))
         if a:
-            print(f"normalize: glam / attitude {g} = {t[('peers', 'glam_normalize')] / a:.2f}")
+            print(f"normalize: glam Quat::normalize / attitude {g} = "
+                  f"{t[('peers', 'glam_normalize')] / a:.2f}; glam Vec4::try_normalize / "
+                  f"attitude {g} = {t.get(('peers', 'glam_vec4_try_normalize'), float('nan')) / a:.2f}")

@@ -75,6 +75,11 @@ fn jobs() -> Vec<Job> {
         }),
         ("micromath_to_euler", |d| each(&d.raw, peers::micromath_zyx)),
         ("seed_libm_zyx", |d| each(&d.raw, peers::seed_libm_zyx)),
+        ("glam_vec4_try_normalize", |d| {
+            each(&d.raw, |q| {
+                glam::Vec4::new(q[1], q[2], q[3], q[0]).try_normalize()
+            })
+        }),
         ("glam_normalize", |d| {
             each(&d.raw, |q| {
                 glam::Quat::from_xyzw(q[1], q[2], q[3], q[0]).normalize()

@@ -56,6 +56,12 @@ impl Math<f32> for Fast {
         fast_atan2::atan2_3(y, x)
     }
     #[inline]
+    fn atan2_2_asin(y: [f32; 2], x: [f32; 2], s: f32) -> [f32; 3] {
+        // asin as in `asin` above, so the three share one atan2_3.
+        let c = fast_sqrt::sqrt((1.0 - s) * (1.0 + s));
+        fast_atan2::atan2_3([y[0], y[1], s], [x[0], x[1], c])
+    }
+    #[inline]
     fn inv_sqrt(x: f32) -> f32 {
         fast_sqrt::inv_sqrt(x)
     }

@@ -74,7 +74,7 @@ pub(crate) fn atan2(y: f32, x: f32) -> f32 {
 
 /// Three atan2 at once, as the Euler extractions need them: the same arithmetic as [`atan2`]
 /// lane by lane (bit-identical results), with one test for all special cases.
-#[inline]
+#[inline(always)]
 pub(crate) fn atan2_3(y: [f32; 3], x: [f32; 3]) -> [f32; 3] {
     let (u0, d0) = reduce(y[0], x[0]);
     let (u1, d1) = reduce(y[1], x[1]);

@@ -66,6 +66,20 @@ pub trait Math<F> {
             Self::atan2(y[2], x[2]),
         ]
     }
+    /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for s ∈ [−1, 1]: the three
+    /// transcendentals of ANO's `to_euler`. The default calls the three functions; a backend
+    /// may override it to share work between them (it must return the same values).
+    #[inline]
+    fn atan2_2_asin(y: [F; 2], x: [F; 2], s: F) -> [F; 3]
+    where
+        F: Copy,
+    {
+        [
+            Self::atan2(y[0], x[0]),
+            Self::atan2(y[1], x[1]),
+            Self::asin(s),
+        ]
+    }
     /// 1/√x, used by normalization. The default is `1 / sqrt(x)` (two roundings); a backend
     /// may override it with a cheaper approximation and must state its error.
     #[inline]
