@@ -1,8 +1,13 @@
 //! `euler`: quaternions in, Euler angles out, one line each.
 //!
 //! ```text
-//! cargo run --release --example euler -- --order textbook|ano|zyx [--precision f32|f64] < quaternions.csv
+//! cargo run --release --example euler -- --order textbook|ano|zyx [--precision f32|f64] \
+//!     [--backend libm|micromath|fast] < quaternions.csv
 //! ```
+//!
+//! `--backend` picks the math backend (`attitude::Libm`, `Micromath` or `Fast`; default: the
+//! crate's `DefaultMath`, libm unless a `default-*` feature says otherwise). `Micromath` and
+//! `Fast` are f32 backends: with `--precision f64` they delegate to libm.
 //!
 //! Reads `q0,q1,q2,q3` (scalar first) per line from standard input and writes `roll,pitch,yaw` in
 //! degrees per quaternion; for the textbook order the third column is the heading Ψ. Blank lines
@@ -28,23 +33,33 @@ enum Order {
 }
 
 #[derive(Clone, Copy)]
+enum Backend {
+    Default,
+    Libm,
+    Micromath,
+    Fast,
+}
+
+#[derive(Clone, Copy)]
 enum Precision {
     F32,
     F64,
 }
 
-const USAGE: &str = "usage: euler --order textbook|ano|zyx [--precision f32|f64] < quaternions.csv
+const USAGE: &str = "usage: euler --order textbook|ano|zyx [--precision f32|f64] [--backend libm|micromath|fast] < quaternions.csv
   reads q0,q1,q2,q3 (scalar first) per line, writes roll,pitch,yaw in degrees
   (textbook order: roll γ, pitch θ, heading Ψ)";
 
 struct Options {
     order: Order,
     precision: Precision,
+    backend: Backend,
 }
 
 fn parse_args(args: &[String]) -> Result<Options, String> {
     let mut order = None;
     let mut precision = Precision::F32;
+    let mut backend = Backend::Default;
     let mut it = args.iter();
     while let Some(arg) = it.next() {
         let (key, inline) = match arg.split_once('=') {
@@ -70,12 +85,28 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
                     other => return Err(format!("--precision takes f32 or f64, not {other:?}")),
                 }
             }
+            "--backend" => {
+                backend = match value().as_deref() {
+                    Some("libm") => Backend::Libm,
+                    Some("micromath") => Backend::Micromath,
+                    Some("fast") => Backend::Fast,
+                    other => {
+                        return Err(format!(
+                            "--backend takes libm, micromath or fast, not {other:?}"
+                        ))
+                    }
+                }
+            }
             "-h" | "--help" => return Err(String::new()),
             other => return Err(format!("unknown argument {other:?}")),
         }
     }
     let order = order.ok_or("--order is required")?;
-    Ok(Options { order, precision })
+    Ok(Options {
+        order,
+        precision,
+        backend,
+    })
 }
 
 /// (roll, pitch, yaw) in radians for the chosen order, yaw being the heading Ψ for the textbook.
@@ -164,9 +195,17 @@ fn main() -> ExitCode {
     };
     let stdin = io::stdin().lock();
     let mut stdout = BufWriter::new(io::stdout().lock());
-    let result = match opts.precision {
-        Precision::F32 => run::<f32, attitude::DefaultMath>(opts.order, stdin, &mut stdout),
-        Precision::F64 => run::<f64, attitude::DefaultMath>(opts.order, stdin, &mut stdout),
+    let (o, out) = (opts.order, &mut stdout);
+    use attitude::{DefaultMath, Fast, Libm, Micromath};
+    let result = match (opts.precision, opts.backend) {
+        (Precision::F32, Backend::Default) => run::<f32, DefaultMath>(o, stdin, out),
+        (Precision::F32, Backend::Libm) => run::<f32, Libm>(o, stdin, out),
+        (Precision::F32, Backend::Micromath) => run::<f32, Micromath>(o, stdin, out),
+        (Precision::F32, Backend::Fast) => run::<f32, Fast>(o, stdin, out),
+        (Precision::F64, Backend::Default) => run::<f64, DefaultMath>(o, stdin, out),
+        (Precision::F64, Backend::Libm) => run::<f64, Libm>(o, stdin, out),
+        (Precision::F64, Backend::Micromath) => run::<f64, Micromath>(o, stdin, out),
+        (Precision::F64, Backend::Fast) => run::<f64, Fast>(o, stdin, out),
     };
     match result {
         Ok(0) => ExitCode::SUCCESS,
