@@ -364,7 +364,8 @@ proptest! {
     /// |x| ≳ 1e9 rad and a zero quaternion came out of `try_to_quaternion` as `Ok`.
     #[test]
     fn from_euler_f32_micromath(a in [any_f32(), any_f32(), any_f32()]) {
-        check_from_euler::<f32, Micromath>(a, 0.01)?;
+        // sin/cos within 2.4e-3 (|x| ≤ 4096, see the backend) → |q|² within about 6 × that.
+        check_from_euler::<f32, Micromath>(a, 0.02)?;
     }
 
     #[test]

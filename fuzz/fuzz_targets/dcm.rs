@@ -14,8 +14,14 @@ fuzz_target!(|data: &[u8]| {
     match c.try_to_quaternion() {
         Ok(q) => {
             assert!(finite, "{c:?}");
-            assert!(q.to_array().iter().all(|x| x.is_finite()) && q.q0 >= 0.0, "{c:?} -> {q:?}");
-            assert!(bits::unit_error(&q) <= 4.0 * f64::from(f32::EPSILON), "{c:?} -> {q:?}");
+            assert!(
+                q.to_array().iter().all(|x| x.is_finite()) && q.q0 >= 0.0,
+                "{c:?} -> {q:?}"
+            );
+            assert!(
+                bits::unit_error(&q) <= 4.0 * f64::from(f32::EPSILON),
+                "{c:?} -> {q:?}"
+            );
         }
         Err(e) => {
             if !finite {
@@ -27,7 +33,10 @@ fuzz_target!(|data: &[u8]| {
 
     let q = Quaternion::new(v[0], v[1], v[2], v[3]);
     if let Ok(unit) = q.try_normalize() {
-        let back = unit.to_dcm().try_to_quaternion().expect("a rotation matrix converts");
+        let back = unit
+            .to_dcm()
+            .try_to_quaternion()
+            .expect("a rotation matrix converts");
         let w = |q: Quaternion<f32>| Quaternion::<f64>::from_array(q.to_array().map(f64::from));
         let err = w(back).angle_to(&w(unit));
         assert!(err <= 2e-6, "{q:?}: DCM round trip off by {err:e} rad");

@@ -10,16 +10,19 @@ use libfuzzer_sys::fuzz_target;
 
 fn check_angles(a: [f32; 3], what: &str) {
     assert!(a.iter().all(|x| x.is_finite()), "{what}: {a:?}");
-    assert!(a[0].abs() <= PI && a[2].abs() <= PI && a[1].abs() <= FRAC_PI_2, "{what}: {a:?}");
+    assert!(
+        a[0].abs() <= PI && a[2].abs() <= PI && a[1].abs() <= FRAC_PI_2,
+        "{what}: {a:?}"
+    );
 }
 
-fn check_unit(q: Quaternion<f32>, what: &str) {
+fn check_unit(q: Quaternion<f32>, tol: f64, what: &str) {
     assert!(q.to_array().iter().all(|x| x.is_finite()), "{what}: {q:?}");
-    assert!(bits::unit_error(&q) <= 1e-3, "{what}: {q:?}");
+    assert!(bits::unit_error(&q) <= tol, "{what}: {q:?}");
 }
 
 macro_rules! one_backend {
-    ($m:ty, $q:expr, $angles:expr) => {{
+    ($m:ty, $q:expr, $angles:expr, $unit_tol:expr) => {{
         let q: Quaternion<f32> = $q;
         let tb = q.to_textbook_euler_with::<$m>();
         let zyx = q.to_zyx_euler_with::<$m>();
@@ -36,14 +39,28 @@ macro_rules! one_backend {
         let a: [f32; 3] = $angles;
         let finite = a.iter().all(|x| x.is_finite());
         let rebuilt = [
-            TextbookEuler { heading_rad: a[0], pitch_rad: a[1], roll_rad: a[2] }
-                .to_quaternion_with::<$m>(),
-            ZyxEuler { roll_rad: a[0], pitch_rad: a[1], yaw_rad: a[2] }.to_quaternion_with::<$m>(),
-            AnoEuler { roll_rad: a[0], pitch_rad: a[1], yaw_rad: a[2] }.to_quaternion_with::<$m>(),
+            TextbookEuler {
+                heading_rad: a[0],
+                pitch_rad: a[1],
+                roll_rad: a[2],
+            }
+            .to_quaternion_with::<$m>(),
+            ZyxEuler {
+                roll_rad: a[0],
+                pitch_rad: a[1],
+                yaw_rad: a[2],
+            }
+            .to_quaternion_with::<$m>(),
+            AnoEuler {
+                roll_rad: a[0],
+                pitch_rad: a[1],
+                yaw_rad: a[2],
+            }
+            .to_quaternion_with::<$m>(),
         ];
         for r in rebuilt {
             if finite {
-                check_unit(r, "from_euler");
+                check_unit(r, $unit_tol, "from_euler");
             } else {
                 assert_eq!(r, Quaternion::IDENTITY);
             }
@@ -55,7 +72,9 @@ fuzz_target!(|data: &[u8]| {
     let v = bits::f32s::<7>(data);
     let q = Quaternion::new(v[0], v[1], v[2], v[3]);
     let angles = [v[4], v[5], v[6]];
-    one_backend!(Libm, q, angles);
-    one_backend!(Fast, q, angles);
-    one_backend!(Micromath, q, angles);
+    let eps = f64::from(f32::EPSILON);
+    one_backend!(Libm, q, angles, 8.0 * eps);
+    one_backend!(Fast, q, angles, 8.0 * eps);
+    // micromath's sin/cos are good to 2.4e-3 (see its backend), so |q|² to about 6 × that.
+    one_backend!(Micromath, q, angles, 0.02);
 });

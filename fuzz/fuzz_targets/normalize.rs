@@ -11,7 +11,10 @@ fuzz_target!(|data: &[u8]| {
     match q32.try_normalize() {
         Ok(u) => {
             assert!(bits::good(&q32), "{q32:?}");
-            assert!(bits::unit_error(&u) <= 4.0 * f64::from(f32::EPSILON), "{q32:?} -> {u:?}");
+            assert!(
+                bits::unit_error(&u) <= 4.0 * f64::from(f32::EPSILON),
+                "{q32:?} -> {u:?}"
+            );
         }
         Err(e) => {
             assert!(!bits::good(&q32), "{q32:?}: {e:?}");
@@ -20,7 +23,10 @@ fuzz_target!(|data: &[u8]| {
     }
     let q64 = Quaternion::from_array(bits::f64s::<4>(data));
     match q64.try_normalize() {
-        Ok(u) => assert!(bits::unit_error(&u) <= 4.0 * f64::EPSILON, "{q64:?} -> {u:?}"),
+        Ok(u) => assert!(
+            bits::unit_error(&u) <= 4.0 * f64::EPSILON,
+            "{q64:?} -> {u:?}"
+        ),
         Err(AttitudeError::Zero) => assert!(q64.to_array().iter().all(|&x| x == 0.0)),
         Err(AttitudeError::NonFinite) => assert!(q64.to_array().iter().any(|x| !x.is_finite())),
     }

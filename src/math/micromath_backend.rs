@@ -8,10 +8,11 @@ use micromath::F32Ext;
 /// about 5 %; its asin has been measured 1° off). The accuracy table in the README shows what
 /// that does to each Euler order.
 ///
-/// One change: `sin_cos` of |x| > 2^16 rad goes to the [`Fast`](crate::Fast) kernel (f32-only,
-/// exact argument reduction), because micromath's own leaves the unit circle there (|x| ≈ 5e5
-/// rad gives sin² + cos² = 1.05) and returns (0, 0) or (∞, ∞) beyond about 1e9 rad, which made
-/// `to_quaternion` of such finite angles a zero or NaN quaternion.
+/// One change: `sin_cos` of |x| > 4096 rad goes to the [`Fast`](crate::Fast) kernel (f32-only),
+/// because micromath's own error grows with |x| (2.0e-3 within ±1024 rad, 2.4e-3 within
+/// ±4096, 8e-3 within ±65536, sin² + cos² = 1.05 near 5e5 rad) and it returns (0, 0) or
+/// (∞, ∞) beyond about 1e9 rad, which made `to_quaternion` of such finite angles a zero or NaN
+/// quaternion.
 ///
 /// `Math<f64>` delegates to [`Libm`]: micromath has no `f64` functions.
 ///
@@ -39,8 +40,8 @@ impl Math<f32> for Micromath {
     }
     #[inline]
     fn sin_cos(x: f32) -> (f32, f32) {
-        // 2^16 rad: far beyond any angle firmware passes, well inside micromath's good range.
-        if x.abs() <= 65_536.0 {
+        // 4096 rad: far beyond any angle firmware passes, inside micromath's good range.
+        if x.abs() <= 4096.0 {
             F32Ext::sin_cos(x)
         } else {
             <crate::Fast as Math<f32>>::sin_cos(x)
