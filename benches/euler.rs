@@ -41,6 +41,11 @@ fn backends<M: Math<f32>>(
     g.bench_function("normalize", |b| {
         b.iter(over(qs, |q| q.try_normalize_with::<M>()))
     });
+    g.bench_function("normalize_or_identity", |b| {
+        b.iter(over(qs, |q| {
+            q.try_normalize_with::<M>().unwrap_or(Quaternion::IDENTITY)
+        }))
+    });
     let dcms: Vec<Dcm<f32>> = qs.iter().map(Dcm::from_quaternion).collect();
     g.bench_function("dcm_to_quaternion", |b| {
         b.iter(over(&dcms, |d| d.try_to_quaternion_with::<M>()))
@@ -88,6 +93,11 @@ fn all(c: &mut Criterion) {
         .collect();
     g.bench_function("glam_normalize", |b| {
         b.iter(over(&glam_qs, |q| q.normalize()))
+    });
+    // The checked variant (None for zero or non-finite), closer to `try_normalize`.
+    let glam_v4: Vec<glam::Vec4> = glam_qs.iter().map(|&q| glam::Vec4::from(q)).collect();
+    g.bench_function("glam_vec4_try_normalize", |b| {
+        b.iter(over(&glam_v4, |v| v.try_normalize()))
     });
     let na_qs: Vec<nalgebra::Quaternion<f32>> = raw
         .iter()

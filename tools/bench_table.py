@@ -26,7 +26,7 @@ def ns(group, bench):
 rows = []
 for g in ("libm", "fast", "micromath"):
     for b in ("to_zyx_euler", "to_textbook_euler", "to_ano_euler", "from_zyx_euler",
-              "normalize", "dcm_to_quaternion"):
+              "normalize", "normalize_or_identity", "dcm_to_quaternion"):
         rows.append((g, b))
 rows += [("common", "to_dcm"), ("common", "empty_loop")]
 peers = ["glam_to_euler_zyx", "nalgebra_euler_angles", "quaternion_core_zyx",

@@ -46,6 +46,11 @@ macro_rules! backend_jobs {
             (concat!($name, "/normalize"), |d: &Data| {
                 each(&d.qs, |q| q.try_normalize_with::<$m>())
             }),
+            (concat!($name, "/normalize_or_identity"), |d: &Data| {
+                each(&d.qs, |q| {
+                    q.try_normalize_with::<$m>().unwrap_or(Quaternion::IDENTITY)
+                })
+            }),
             (concat!($name, "/dcm_to_quaternion"), |d: &Data| {
                 each(&d.dcms, |m| m.try_to_quaternion_with::<$m>())
             }),
