@@ -117,9 +117,12 @@ fn rotation_error<F: Real>(a: &Quaternion<F>, b: &Quaternion<F>) -> f64 {
 
 /// Normalization: Ok exactly for good input, and then a finite unit quaternion pointing the same
 /// way; the documented error otherwise; the fallbacks return their fallback.
-fn check_normalize<F: Real>(q: Quaternion<F>, unit_tol: f64) -> Result<(), TestCaseError> {
+fn check_normalize<F: Real, M: Math<F>>(
+    q: Quaternion<F>,
+    unit_tol: f64,
+) -> Result<(), TestCaseError> {
     let k = kind(&q);
-    let r = q.try_normalize();
+    let r = q.try_normalize_with::<M>();
     prop_assert_eq!(q.check().is_ok(), k == Kind::Good);
     match (k, r) {
         (Kind::Good, Ok(u)) => {
@@ -140,7 +143,8 @@ fn check_normalize<F: Real>(q: Quaternion<F>, unit_tol: f64) -> Result<(), TestC
                     u
                 );
             }
-            prop_assert_eq!(q.normalize_or_identity(), u);
+            prop_assert_eq!(q.try_normalize_with::<M>(), Ok(u));
+            prop_assert!(q.normalize_or_identity().norm_squared().is_finite());
         }
         (Kind::Zero, Err(e)) => {
             prop_assert_eq!(e, AttitudeError::Zero);
@@ -320,12 +324,24 @@ proptest! {
 
     #[test]
     fn normalize_f32(q in quat_f32()) {
-        check_normalize(q, 4.0 * f64::from(f32::EPSILON))?;
+        check_normalize::<f32, Libm>(q, 4.0 * f64::from(f32::EPSILON))?;
+    }
+
+    /// Fast's inverse square root: a few ulp.
+    #[test]
+    fn normalize_f32_fast(q in quat_f32()) {
+        check_normalize::<f32, Fast>(q, 8.0 * f64::from(f32::EPSILON))?;
+    }
+
+    /// micromath's inverse square root: within about 5 % (so |u|² within about 10 %).
+    #[test]
+    fn normalize_f32_micromath(q in quat_f32()) {
+        check_normalize::<f32, Micromath>(q, 0.11)?;
     }
 
     #[test]
     fn normalize_f64(q in quat_f64()) {
-        check_normalize(q, 4.0 * f64::EPSILON)?;
+        check_normalize::<f64, Libm>(q, 4.0 * f64::EPSILON)?;
     }
 
     #[test]
