@@ -1,5 +1,6 @@
 //! Order 2, the 匿名 (ANO) flight controller's `to_euler`, formula for formula.
 
+use super::safe_asin::safe_asin_domain;
 use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
@@ -140,26 +141,19 @@ impl<F: Real> Quaternion<F> {
         }
         let Quaternion { q0, q1, q2, q3 } = *self;
         let (one, two) = (F::ONE, F::TWO);
-        let sin_pitch = two * (q0 * q2 - q1 * q3);
-        // safe_asin, split so that the backend's asin shares one call with the two atan2:
-        // inside (−1, 1) it is asin itself; outside, safe_asin's constants (NaN → 0).
-        let inside = sin_pitch > -one && sin_pitch < one;
+        // safe_asin, split so that the backend's asin shares one call with the two atan2.
+        let domain = safe_asin_domain(two * (q0 * q2 - q1 * q3));
         let [roll, yaw, asin] = M::atan2_2_asin(
             [two * (q0 * q1 + q2 * q3), two * (q1 * q2 - q0 * q3)],
             [
                 one - two * (q1 * q1 + q2 * q2),
                 two * (q0 * q0 + q1 * q1) - one,
             ],
-            if inside { sin_pitch } else { F::ZERO },
+            domain.unwrap_or(F::ZERO),
         );
-        let pitch = if inside {
-            asin
-        } else if sin_pitch >= one {
-            F::FRAC_PI_2
-        } else if sin_pitch <= -one {
-            -F::FRAC_PI_2
-        } else {
-            F::ZERO
+        let pitch = match domain {
+            Ok(_) => asin,
+            Err(constant) => constant,
         };
         AnoEuler {
             roll_rad: zero_if_nan(roll),

@@ -23,13 +23,24 @@ pub fn safe_asin<F: Real>(x: F) -> F {
 /// [`safe_asin`] with the math backend `M`.
 #[inline]
 pub fn safe_asin_with<F: Real, M: Math<F>>(x: F) -> F {
-    if x.is_nan() {
-        F::ZERO
+    match safe_asin_domain(x) {
+        Ok(inside) => M::asin(inside),
+        Err(constant) => constant,
+    }
+}
+
+/// The part of `safe_asin` that needs no arcsine: `Ok(x)` when x ∈ (−1, 1), where the result is
+/// asin(x), else `Err` with the result itself (NaN → 0, x ≥ 1 → π/2, x ≤ −1 → −π/2). Lets a
+/// caller batch the arcsine with other calls into the backend.
+#[inline]
+pub(crate) fn safe_asin_domain<F: Real>(x: F) -> Result<F, F> {
+    if x > -F::ONE && x < F::ONE {
+        Ok(x)
     } else if x >= F::ONE {
-        F::FRAC_PI_2
+        Err(F::FRAC_PI_2)
     } else if x <= -F::ONE {
-        -F::FRAC_PI_2
+        Err(-F::FRAC_PI_2)
     } else {
-        M::asin(x)
+        Err(F::ZERO)
     }
 }
