@@ -108,7 +108,9 @@ fn ulps(got: f32, want: f32) -> u32 {
     (got.to_bits() as i64 - want.to_bits() as i64).unsigned_abs() as u32
 }
 
-/// Worst ulp error of sqrt and 1/sqrt over every `stride`-th f32 in [1, 4) (one period of the
+/// Worst ulp error of sqrt and 1/sqrt over every `stride`-th f32 in [1, 4). (On x86 and
+/// AArch64 hosts `Fast::sqrt` is libm's hardware root; the Newton kernel the Cortex-M runs
+/// has its own unit tests in src/math/fast_sqrt.rs. `inv_sqrt` is the Newton kernel everywhere.) (one period of the
 /// bit trick, so it covers every mantissa pattern either exponent parity sees).
 fn sqrt_sweep(stride: u32) -> (u32, u32) {
     let (lo, hi) = (1.0f32.to_bits(), 4.0f32.to_bits());

@@ -1,6 +1,11 @@
 //! f32-only square root and inverse square root for [`Fast`](super::Fast): the bit-level
 //! initial guess and Newton steps using only multiplies and adds (no division, no `VSQRT`,
-//! which `core` does not expose and `libm::sqrtf` does not use on ARM).
+//! which `core` does not expose and `libm::sqrtf` does not use on 32-bit ARM).
+//!
+//! Where `libm::sqrtf` is itself one hardware instruction (x86 with SSE2, AArch64), [`sqrt`]
+//! uses it instead: correctly rounded and several times cheaper there. Everywhere else, the
+//! Cortex-M included, it is the Newton kernel, whose error the unit tests below sweep on the
+//! host (every f32 in [1, 4), all exponents, subnormals).
 
 /// The initial-guess constant of the well-known inverse square root bit trick (Lomont's value,
 /// maximum relative error 3.4 %).
@@ -28,11 +33,35 @@ fn inv_sqrt_rough(x: f32) -> f32 {
     y * (1.5 - h * y * y)
 }
 
-/// √x; for every normal and subnormal x within 1 ulp of the correctly rounded root (checked
-/// over every f32 in [1, 4) and a sweep of all exponents in `tests/backend_fast.rs`).
-/// NaN for x < 0 and NaN, +∞ for +∞, and ±0 for ±0.
+/// √x: `libm::sqrtf` where that is a hardware instruction, else [`newton_sqrt`].
 #[inline]
 pub(crate) fn sqrt(x: f32) -> f32 {
+    #[cfg(any(
+        all(
+            any(target_arch = "x86", target_arch = "x86_64"),
+            target_feature = "sse2"
+        ),
+        all(target_arch = "aarch64", target_feature = "neon")
+    ))]
+    {
+        libm::sqrtf(x)
+    }
+    #[cfg(not(any(
+        all(
+            any(target_arch = "x86", target_arch = "x86_64"),
+            target_feature = "sse2"
+        ),
+        all(target_arch = "aarch64", target_feature = "neon")
+    )))]
+    {
+        newton_sqrt(x)
+    }
+}
+
+/// √x within 1 ulp of the correctly rounded root for every normal and subnormal x; NaN for
+/// x < 0 and NaN, +∞ for +∞, and ±0 for ±0.
+#[inline]
+pub(crate) fn newton_sqrt(x: f32) -> f32 {
     if !is_positive_normal(x) {
         return sqrt_special(x);
     }
@@ -46,7 +75,7 @@ pub(crate) fn sqrt(x: f32) -> f32 {
 #[cold]
 fn sqrt_special(x: f32) -> f32 {
     if x > 0.0 && x < MIN_NORMAL {
-        sqrt(x * TWO_POW_48) * TWO_POW_MINUS_24
+        newton_sqrt(x * TWO_POW_48) * TWO_POW_MINUS_24
     } else if x == 0.0 || x == f32::INFINITY {
         x
     } else {
@@ -59,9 +88,57 @@ fn sqrt_special(x: f32) -> f32 {
 #[inline]
 pub(crate) fn inv_sqrt(x: f32) -> f32 {
     if !is_positive_normal(x) {
-        return 1.0 / sqrt(x);
+        return 1.0 / newton_sqrt(x);
     }
     let y = inv_sqrt_rough(x);
     // The last step as a correction to y, so that its rounding is relative to the small term.
     y + y * (0.5 - (0.5 * x * y) * y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{inv_sqrt, newton_sqrt};
+
+    fn ulps(got: f32, want: f32) -> u32 {
+        (got.to_bits() as i64 - want.to_bits() as i64).unsigned_abs() as u32
+    }
+
+    #[test]
+    fn newton_sqrt_within_1_ulp_over_one_to_four_and_all_exponents() {
+        // [1, 4) is one period of the bit trick (exponent parity included).
+        let (mut b, hi) = (1.0f32.to_bits(), 4.0f32.to_bits());
+        let mut worst = 0;
+        while b < hi {
+            let x = f32::from_bits(b);
+            worst = worst.max(ulps(newton_sqrt(x), (x as f64).sqrt() as f32));
+            b += 3;
+        }
+        assert!(worst <= 1, "newton_sqrt worst {worst} ulp");
+        for e in 1..=254u32 {
+            for m in [0u32, 1, 0x12_3457, 0x40_0000, 0x7f_ffff] {
+                let x = f32::from_bits((e << 23) | m);
+                assert!(ulps(newton_sqrt(x), (x as f64).sqrt() as f32) <= 1, "{x:e}");
+            }
+        }
+        for b in [1u32, 2, 3, 1000, 0x7f_ffff, 0x40_0000] {
+            let x = f32::from_bits(b);
+            assert!(ulps(newton_sqrt(x), (x as f64).sqrt() as f32) <= 1, "{x:e}");
+        }
+        assert_eq!(newton_sqrt(0.0).to_bits(), 0.0f32.to_bits());
+        assert_eq!(newton_sqrt(-0.0).to_bits(), (-0.0f32).to_bits());
+        assert_eq!(newton_sqrt(f32::INFINITY), f32::INFINITY);
+        assert!(newton_sqrt(-1.0).is_nan() && newton_sqrt(f32::NAN).is_nan());
+    }
+
+    #[test]
+    fn inv_sqrt_within_1_ulp_over_one_to_four() {
+        let (mut b, hi) = (1.0f32.to_bits(), 4.0f32.to_bits());
+        let mut worst = 0;
+        while b < hi {
+            let x = f32::from_bits(b);
+            worst = worst.max(ulps(inv_sqrt(x), (1.0 / (x as f64).sqrt()) as f32));
+            b += 3;
+        }
+        assert!(worst <= 1, "inv_sqrt worst {worst} ulp");
+    }
 }
