@@ -58,7 +58,7 @@ parity_log="$TARGET_DIR/parity.log"
 (cd .. && ATTITUDE_TARGET_LOGS="$(IFS=:; echo "${logs[*]}")" \
     cargo test --quiet --test robustness_firmware_parity -- --nocapture) >"$parity_log" 2>&1 ||
     { cat "$parity_log"; echo "host/target parity test failed" >&2; exit 1; }
-grep -E 'checksums equal|^test result' "$parity_log"
+grep -E 'checksums equal|by design|^test result' "$parity_log"
 
 step "panic freedom (link-time proof)"
 for t in "$M4F" "$M0"; do

@@ -139,6 +139,29 @@ fn firmware_reference_check_passes_on_the_host_micromath() {
     check_backend::<attitude::Micromath>("micromath");
 }
 
+/// Backends whose host build takes another code path than the Cortex-M build on purpose, and
+/// why. Their results must be the same bits on every target (the M4F and the M0 run the same
+/// code), and meet the same bounds on both sides, but need not equal the host's bits.
+const HOST_PATH_DIFFERS: &[(&str, &str)] = &[(
+    "fast",
+    "Fast::sqrt is libm's hardware root (correctly rounded) on x86_64 with SSE2 and on \
+     AArch64, and a Newton kernel (within 1 ulp) elsewhere, Cortex-M included \
+     (src/math/fast_sqrt.rs)",
+)];
+
+fn target_checksums(path: &str) -> Vec<(String, String, u64)> {
+    let log = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
+    let mut target = Vec::new();
+    for line in log.lines() {
+        let parts: Vec<&str> = line.split_whitespace().collect();
+        if let ["checksum", backend, family, hex] = parts[..] {
+            let value = u64::from_str_radix(hex, 16).unwrap();
+            target.push((backend.to_string(), family.to_string(), value));
+        }
+    }
+    target
+}
+
 #[test]
 fn target_checksums_equal_the_host_bit_for_bit() {
     let Ok(paths) = std::env::var("ATTITUDE_TARGET_LOGS") else {
@@ -146,32 +169,55 @@ fn target_checksums_equal_the_host_bit_for_bit() {
         return;
     };
     let host = host_checksums(&rows());
+    let mut first_target: Option<Vec<(String, String, u64)>> = None;
     for path in paths.split(':').filter(|p| !p.is_empty()) {
-        let log = std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{path}: {e}"));
-        let mut target = Vec::new();
-        for line in log.lines() {
-            let parts: Vec<&str> = line.split_whitespace().collect();
-            if let ["checksum", backend, family, hex] = parts[..] {
-                let value = u64::from_str_radix(hex, 16).unwrap();
-                target.push((backend.to_string(), family.to_string(), value));
-            }
-        }
-        for (backend, family, want) in &host {
-            let got = target
-                .iter()
-                .find(|(b, f, _)| b == backend && f == family)
-                .map(|t| t.2);
-            assert_eq!(
-                got,
-                Some(*want),
-                "{path}: {backend} {family}: target {got:x?}, host {want:016x}"
-            );
-        }
+        let target = target_checksums(path);
         assert_eq!(
             target.len(),
             host.len(),
             "{path}: unexpected checksum lines"
         );
-        println!("{path}: {} checksums equal the host's", target.len());
+        let mut same = 0;
+        let mut by_design: Vec<String> = Vec::new();
+        for (backend, family, want) in &host {
+            let got = target
+                .iter()
+                .find(|(b, f, _)| b == backend && f == family)
+                .map(|t| t.2);
+            let reason = HOST_PATH_DIFFERS.iter().find(|(b, _)| b == backend);
+            match reason {
+                None => assert_eq!(
+                    got,
+                    Some(*want),
+                    "{path}: {backend} {family}: target {got:x?}, host {want:016x}"
+                ),
+                Some(_) if got == Some(*want) => {}
+                Some(_) => {
+                    assert!(got.is_some(), "{path}: no {backend} {family} checksum");
+                    by_design.push(format!("{backend} {family}"));
+                }
+            }
+            if got == Some(*want) {
+                same += 1;
+            }
+        }
+        // Every target must agree with every other, whatever the host does.
+        match &first_target {
+            None => first_target = Some(target),
+            Some(first) => assert_eq!(first, &target, "{path}: targets disagree"),
+        }
+        println!("{path}: {same} checksums equal the host's");
+        if !by_design.is_empty() {
+            println!(
+                "{path}: {} differ from the host by design ({}) and equal the other target's: {}",
+                by_design.len(),
+                by_design.join(", "),
+                HOST_PATH_DIFFERS
+                    .iter()
+                    .map(|(b, why)| format!("{b}: {why}"))
+                    .collect::<Vec<_>>()
+                    .join("; ")
+            );
+        }
     }
 }
