@@ -51,11 +51,11 @@ impl Math<f32> for Fast {
     fn sin_cos(x: f32) -> (f32, f32) {
         fast_sincos::sin_cos(x)
     }
-    #[inline]
+    #[inline(always)]
     fn atan2_3(y: [f32; 3], x: [f32; 3]) -> [f32; 3] {
         fast_atan2::atan2_3(y, x)
     }
-    #[inline]
+    #[inline(always)]
     fn atan2_2_asin(y: [f32; 2], x: [f32; 2], s: f32) -> [f32; 3] {
         // asin as in `asin` above, so the three share one atan2_3.
         let c = fast_sqrt::sqrt((1.0 - s) * (1.0 + s));

@@ -60,7 +60,7 @@ pub(crate) fn sqrt(x: f32) -> f32 {
 
 /// √x within 1 ulp of the correctly rounded root for every normal and subnormal x; NaN for
 /// x < 0 and NaN, +∞ for +∞, and ±0 for ±0.
-#[inline]
+#[inline(always)]
 pub(crate) fn newton_sqrt(x: f32) -> f32 {
     if !is_positive_normal(x) {
         return sqrt_special(x);
