@@ -11,7 +11,7 @@ use super::{fast_atan2, fast_sincos, fast_sqrt, Libm, Math};
 ///
 /// | function | method | max error |
 /// |---|---|---|
-/// | `atan2` | select-free reduction to atan on [−1, 1] + [5/4] minimax rational | < 1e-6 rad (absolute; ≈ 4e-7 measured) |
+/// | `atan2` | select-free reduction to atan on [−1, 1] + [5/4] minimax rational | < 1e-6 rad (absolute; 5.5e-7 measured) |
 /// | `asin` | `atan2(x, sqrt((1 − x)(1 + x)))` as in [`Libm`] | as atan2 + the input's conditioning |
 /// | `sqrt` | bit-trick guess, two Newton steps, one correction (hardware `libm::sqrtf` on x86 SSE2 and AArch64) | ≤ 1 ulp |
 /// | `inv_sqrt` | bit-trick guess, two Newton steps, one correction | ≤ 1 ulp over [1, 4) |

@@ -4,11 +4,12 @@
 //! The first-quadrant angle of (|y|, |x|) is φ = π/4 + atan(u) with u = (|y| − |x|)/(|y| + |x|),
 //! which always lies in [−1, 1], so no comparison or swap is needed before the one division.
 //! atan(u) ≈ u·(a0 + a1·u² + a2·u⁴)/(1 + b1·u² + b2·u⁴), coefficients from
-//! `tools/fit_fast_poly.py` (linear-programming minimax, 1.6e-7 rad before rounding to f32;
-//! a0 is nudged so that atan(±1) is exactly ±π/4 in f32 and atan2(0, x) is exactly 0). The
-//! quadrant is then π − φ for x < 0 and the sign of y. The error is absolute (≈ 1 ulp of π/4
-//! also for tiny angles, which lose their relative accuracy); its maximum against the f64
-//! atan2 of the same inputs is measured in `tests/backend_fast.rs`.
+//! `tools/fit_fast_poly.py` (linear-programming minimax, 1.8e-7 rad before rounding to f32,
+//! 3.4e-7 rad as evaluated in f32; atan(±1) is pinned to exactly ±π/4 in f32 so that atan2(0, x)
+//! is exactly 0). The quadrant is then π − φ for x < 0 and the sign of y. The error is
+//! absolute (a few 1e-7 rad also for tiny angles, which lose their relative accuracy); its
+//! maximum against the f64 atan2 of the same inputs, 5.5e-7 rad over every f32 ratio, is
+//! measured in `tests/backend_fast.rs`.
 
 /// Numerator coefficients a0, a1, a2.
 const ATAN_P: [f32; 3] = [0.999_996_7, 0.652_736_3, 0.039_997_2];
