@@ -86,6 +86,10 @@ fn main() {
     f64_rows::<Libm>(step, "libm");
     ano_region(&qs);
     println!(
+        "\nFor ANO, the heading/yaw & roll columns use max(|asin T31|, |asin T13|) in place of \
+         |pitch|: ANO's yaw = atan2(T12, T11) has its own singularity where T13 → ±1."
+    );
+    println!(
         "\n`Fast` and `Micromath` delegate `f64` to libm, so their f64 rows equal libm's. \
          ANO has no rebuilt rotation (its three angles are not one rotation sequence)."
     );

@@ -123,7 +123,8 @@ pub fn rebuild(a: [f64; 3], order: Order) -> Option<Quaternion<f64>> {
     }
 }
 
-/// Worst errors (radians) of one order × backend over a set of quaternions.
+/// Worst errors (radians) of one order × backend over a set of quaternions. For ANO the
+/// first/third-angle columns are conditioned on [`ano_singularity_deg`] instead of pitch.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct Worst {
     /// pitch, everywhere
@@ -148,12 +149,20 @@ pub fn measure_f32<M: Math<f32>>(qs: &[Quaternion<f32>], order: Order) -> Worst 
         let dp = (got[0] - want[0]).abs();
         let dout = angle_diff(got[1], want[1]).max(angle_diff(got[2], want[2]));
         let pitch_deg = want[0].abs().to_degrees();
+        // ANO's yaw has a second singularity (|T13| → 1) besides pitch ±90°.
+        let outer_deg = if order == Order::Ano {
+            ano_singularity_deg(q)
+        } else {
+            pitch_deg
+        };
         w.pitch = w.pitch.max(dp);
         if pitch_deg <= 85.0 {
-            w.outer_85 = w.outer_85.max(dout);
             w.pitch_85 = w.pitch_85.max(dp);
         }
-        if pitch_deg < 90.0 - 1e-4 {
+        if outer_deg <= 85.0 {
+            w.outer_85 = w.outer_85.max(dout);
+        }
+        if outer_deg < 90.0 - 1e-4 {
             w.outer_all = w.outer_all.max(dout);
         }
         if let Some(r) = rebuild(got, order) {
