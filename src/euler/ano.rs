@@ -63,18 +63,6 @@ impl<F: Real> AnoEuler<F> {
         self.yaw_rad * F::DEG_PER_RAD
     }
 
-    /// The unit quaternion whose ANO angles these are; [`Quaternion::IDENTITY`] for a NaN or
-    /// infinite angle (see [`AnoEuler::try_to_quaternion`]).
-    pub fn to_quaternion(&self) -> Quaternion<F> {
-        self.to_quaternion_with::<F::DefaultMath>()
-    }
-
-    /// [`AnoEuler::to_quaternion`] with the math backend `M`.
-    pub fn to_quaternion_with<M: Math<F>>(&self) -> Quaternion<F> {
-        self.try_to_quaternion_with::<M>()
-            .unwrap_or(Quaternion::IDENTITY)
-    }
-
     /// The unit quaternion whose ANO angles these are, or [`AttitudeError::NonFinite`].
     ///
     /// Roll and pitch fix the third row of C_b^n; the Z-Y-X yaw ψ is then the one solution of
@@ -88,11 +76,8 @@ impl<F: Real> AnoEuler<F> {
     /// assert!((back.yaw_deg() - 120.0).abs() < 1e-10);
     /// assert!((back.roll_deg() - 25.0).abs() < 1e-10);
     /// ```
-    pub fn try_to_quaternion(&self) -> Result<Quaternion<F>, AttitudeError> {
-        self.try_to_quaternion_with::<F::DefaultMath>()
-    }
-
-    /// [`AnoEuler::try_to_quaternion`] with the math backend `M`.
+    ///
+    /// With the math backend `M`.
     pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
         if !(self.roll_rad.is_finite() && self.pitch_rad.is_finite() && self.yaw_rad.is_finite()) {
             return Err(AttitudeError::NonFinite);
@@ -114,6 +99,8 @@ impl<F: Real> AnoEuler<F> {
         .try_to_quaternion_with::<M>()
     }
 }
+
+quaternion_conversions!(AnoEuler);
 
 impl<F: Real> Quaternion<F> {
     /// ANO's `to_euler`, formula for formula ([`AnoEuler`]), on q as it is (not normalized

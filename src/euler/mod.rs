@@ -21,6 +21,32 @@
 //! apart. A finite, nonzero, non-unit q yields the angles of q/|q| in the textbook and Z-Y-X
 //! orders (the extraction is scale-free); the ANO order evaluates ANO's formulas on q as it is.
 
+/// The three conversions every angle type offers on top of its own `try_to_quaternion_with`:
+/// the default backend, and the infallible form that falls back to the identity.
+macro_rules! quaternion_conversions {
+    ($ty:ident) => {
+        impl<F: Real> $ty<F> {
+            /// The unit quaternion of these angles; [`Quaternion::IDENTITY`] if an angle is NaN
+            #[doc = concat!("or infinite (see [`", stringify!($ty), "::try_to_quaternion`]).")]
+            pub fn to_quaternion(&self) -> Quaternion<F> {
+                self.to_quaternion_with::<F::DefaultMath>()
+            }
+
+            #[doc = concat!("[`", stringify!($ty), "::to_quaternion`] with the math backend `M`.")]
+            pub fn to_quaternion_with<M: Math<F>>(&self) -> Quaternion<F> {
+                self.try_to_quaternion_with::<M>()
+                    .unwrap_or(Quaternion::IDENTITY)
+            }
+
+            /// The unit quaternion, or [`AttitudeError::NonFinite`] if an angle is NaN or
+            /// infinite.
+            pub fn try_to_quaternion(&self) -> Result<Quaternion<F>, AttitudeError> {
+                self.try_to_quaternion_with::<F::DefaultMath>()
+            }
+        }
+    };
+}
+
 mod ano;
 mod half_angle;
 mod safe_asin;

@@ -74,23 +74,6 @@ impl<F: Real> TextbookEuler<F> {
         self.roll_rad * F::DEG_PER_RAD
     }
 
-    /// The unit quaternion of C_b^n = Rz(−Ψ)·Rx(θ)·Ry(γ); [`Quaternion::IDENTITY`] if an angle is
-    /// NaN or infinite (see [`TextbookEuler::try_to_quaternion`]).
-    pub fn to_quaternion(&self) -> Quaternion<F> {
-        self.to_quaternion_with::<F::DefaultMath>()
-    }
-
-    /// [`TextbookEuler::to_quaternion`] with the math backend `M`.
-    pub fn to_quaternion_with<M: Math<F>>(&self) -> Quaternion<F> {
-        self.try_to_quaternion_with::<M>()
-            .unwrap_or(Quaternion::IDENTITY)
-    }
-
-    /// The unit quaternion, or [`AttitudeError::NonFinite`] if an angle is NaN or infinite.
-    pub fn try_to_quaternion(&self) -> Result<Quaternion<F>, AttitudeError> {
-        self.try_to_quaternion_with::<F::DefaultMath>()
-    }
-
     /// [`TextbookEuler::try_to_quaternion`] with the math backend `M`.
     pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
         if !(self.heading_rad.is_finite()
@@ -111,6 +94,8 @@ impl<F: Real> TextbookEuler<F> {
         ))
     }
 }
+
+quaternion_conversions!(TextbookEuler);
 
 impl<F: Real> Quaternion<F> {
     /// Heading, pitch and roll in the textbook's order and frames ([`TextbookEuler`]).

@@ -56,23 +56,6 @@ impl<F: Real> ZyxEuler<F> {
         self.yaw_rad * F::DEG_PER_RAD
     }
 
-    /// The unit quaternion of Rz(ψ)·Ry(θ)·Rx(φ); [`Quaternion::IDENTITY`] if an angle is NaN or
-    /// infinite (see [`ZyxEuler::try_to_quaternion`]).
-    pub fn to_quaternion(&self) -> Quaternion<F> {
-        self.to_quaternion_with::<F::DefaultMath>()
-    }
-
-    /// [`ZyxEuler::to_quaternion`] with the math backend `M`.
-    pub fn to_quaternion_with<M: Math<F>>(&self) -> Quaternion<F> {
-        self.try_to_quaternion_with::<M>()
-            .unwrap_or(Quaternion::IDENTITY)
-    }
-
-    /// The unit quaternion, or [`AttitudeError::NonFinite`] if an angle is NaN or infinite.
-    pub fn try_to_quaternion(&self) -> Result<Quaternion<F>, AttitudeError> {
-        self.try_to_quaternion_with::<F::DefaultMath>()
-    }
-
     /// [`ZyxEuler::try_to_quaternion`] with the math backend `M`.
     pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
         if !(self.roll_rad.is_finite() && self.pitch_rad.is_finite() && self.yaw_rad.is_finite()) {
@@ -90,6 +73,8 @@ impl<F: Real> ZyxEuler<F> {
         ))
     }
 }
+
+quaternion_conversions!(ZyxEuler);
 
 impl<F: Real> Quaternion<F> {
     /// Roll, pitch and yaw in the aerospace Z-Y-X order ([`ZyxEuler`]).
