@@ -72,6 +72,9 @@ pub trait Real:
     fn from_f64(v: f64) -> Self;
     /// Converts to `f64` (exact for both implementations).
     fn to_f64(self) -> f64;
+    /// Converts a count, rounding to nearest; one hardware instruction on an FPU, never
+    /// through `f64` (which the Cortex-M4F would emulate in software).
+    fn from_u32(n: u32) -> Self;
     /// Absolute value.
     fn abs(self) -> Self;
     /// `true` unless NaN or ±∞.
@@ -113,6 +116,10 @@ impl Real for f32 {
     #[inline]
     fn to_f64(self) -> f64 {
         self as f64
+    }
+    #[inline]
+    fn from_u32(n: u32) -> Self {
+        n as f32
     }
     #[inline]
     fn abs(self) -> Self {
@@ -176,6 +183,10 @@ impl Real for f64 {
     #[inline]
     fn to_f64(self) -> f64 {
         self
+    }
+    #[inline]
+    fn from_u32(n: u32) -> Self {
+        n as f64
     }
     #[inline]
     fn abs(self) -> Self {

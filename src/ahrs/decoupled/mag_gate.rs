@@ -96,7 +96,7 @@ impl<F: Real> MagGate<F> {
         if current.close_to(reference, p) && sample.close_to(reference, p) {
             // Undisturbed: refine the reference, as a running mean at first, then with the
             // slow time constant so that a gradual change of the place is followed.
-            let n = F::from_f64(f64::from(self.reference_samples) + 1.0);
+            let n = F::from_u32(self.reference_samples) + F::ONE;
             let k = lowpass_gain(p.tau_mag_ref_s, dt_s).max(F::ONE / n);
             reference.follow(current, k);
             self.reference_samples = self.reference_samples.saturating_add(1);

@@ -155,7 +155,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// filter starts as a running mean of what it has seen and needs no separate
     /// initialisation phase.
     fn startup_gain(tau_s: F, dt_s: F, samples: u32) -> F {
-        let n = F::from_f64(f64::from(samples) + 1.0);
+        let n = F::from_u32(samples) + F::ONE;
         lowpass_gain(tau_s, dt_s).max(F::ONE / n)
     }
 
