@@ -79,16 +79,16 @@ done
 step "soft-double check on the Cortex-M4F"
 graph="$TARGET_DIR/callgraph-proof-$M4F.tsv"
 python3 tools/callgraph.py "$LLVM/llvm-objdump" "$LLVM/llvm-nm" "$(elf "$M4F" proof)" >"$graph"
-# Roots that must be clean: every f32 to_euler order, normalization, the DCM and DCM ->
-# quaternion with every backend, and from_euler with the backends whose sin/cos is f32-only
-# (fast, micromath). Reported, not failed: from_euler with libm (`libm::sincosf` works in f64),
-# and the ahrs filters, integration and initialization (findings for their authors).
+# Every f32 root must be clean: the to_euler orders, normalization, the DCM both ways, the
+# filters, integration and initialization, with every backend. Reported, not failed: whatever
+# reaches `libm::sincosf` (it works in f64) with the libm backend — from_euler, and the
+# decoupled filter's large-step fallback of the exponential map.
 must_be_clean() { # function backend
     case "$1/$2" in
         */*/f64) return 1 ;;
-        from_*/libm) return 1 ;;
-        to_*/* | normalize*/* | dcm_to_quaternion/* | from_*/*) return 0 ;;
-        *) return 1 ;;
+        from_*/libm | decoupled_update/libm) return 1 ;;
+        "all f32 hot functions"/*) return 1 ;;
+        *) return 0 ;;
     esac
 }
 fail=0

@@ -47,7 +47,8 @@ impl<F: Real> Dcm<F> {
 
     /// Eq. 9.2.34, the homogeneous form: every element is a quadratic form in q, so the matrix
     /// is |q|² times a rotation for any q. This is the form the textbook's Euler formulas
-    /// (eq. 9.2.41) are written against.
+    /// (eq. 9.2.41) are written against. The elements are |q|²-sized, so they overflow to ±∞
+    /// (or NaN) past |q| ≈ 1.8e19 in `f32`: normalize such a q first.
     ///
     /// ```
     /// use attitude::Dcm;

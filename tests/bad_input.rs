@@ -107,8 +107,11 @@ fn ano_keeps_the_formulas_for_non_unit_input() {
         .unwrap();
     let big = Quaternion::new(q.q0 * 1.1, q.q1 * 1.1, q.q2 * 1.1, q.q3 * 1.1);
     let (a, b) = (q.to_ano_euler(), big.to_ano_euler());
-    let roll = (2.0 * (big.q0 * big.q1 + big.q2 * big.q3))
-        .atan2(1.0 - 2.0 * (big.q1 * big.q1 + big.q2 * big.q2));
+    // libm, the default backend, so the comparison can be exact (std's atan2 may round differently).
+    let roll = libm::atan2(
+        2.0 * (big.q0 * big.q1 + big.q2 * big.q3),
+        1.0 - 2.0 * (big.q1 * big.q1 + big.q2 * big.q2),
+    );
     assert_eq!(b.roll_rad, roll);
     assert!(
         (a.roll_rad - b.roll_rad).abs() > 1e-3,
