@@ -110,7 +110,8 @@ impl<F: Real> Quaternion<F> {
     /// The Euclidean norm |q|, without overflow or underflow for any finite input.
     ///
     /// ```
-    /// assert_eq!(attitude::Quaternion::new(0.0f32, 3e30, 4e30, 0.0).norm(), 5e30);
+    /// let n = attitude::Quaternion::new(0.0f32, 3e30, 4e30, 0.0).norm();
+    /// assert!((n / 5e30 - 1.0).abs() < 1e-6);
     /// ```
     pub fn norm(&self) -> F {
         self.norm_with::<F::DefaultMath>()

@@ -1,7 +1,7 @@
 //! Zero, NaN, infinite, tiny and huge input: every public function gives its documented answer,
 //! never a panic and never NaN.
 
-use attitude::{AttitudeError, Dcm, Quaternion, TextbookEuler, ZyxEuler};
+use attitude::{AttitudeError, Dcm, Libm, Quaternion, TextbookEuler, ZyxEuler};
 
 fn bad_quaternions() -> Vec<(Quaternion<f32>, AttitudeError)> {
     let (n, i) = (f32::NAN, f32::INFINITY);
@@ -57,20 +57,21 @@ fn tiny_and_huge_quaternions_normalize_exactly_like_unit_ones() {
         f32::MAX / 2.0,
     ] {
         let q = Quaternion::new(unit.q0 * s, unit.q1 * s, unit.q2 * s, unit.q3 * s);
-        let n = q.try_normalize().unwrap();
+        // Libm named: exactness is a property of the rescaling plus correctly rounded sqrt.
+        let n = q.try_normalize_with::<Libm>().unwrap();
         assert_eq!(n, unit, "scale {s:e}");
-        let e = q.to_zyx_euler();
-        assert_eq!(e, unit.to_zyx_euler(), "scale {s:e}");
+        let e = q.to_zyx_euler_with::<Libm>();
+        assert_eq!(e, unit.to_zyx_euler_with::<Libm>(), "scale {s:e}");
         assert_eq!(
-            q.to_textbook_euler(),
-            unit.to_textbook_euler(),
+            q.to_textbook_euler_with::<Libm>(),
+            unit.to_textbook_euler_with::<Libm>(),
             "scale {s:e}"
         );
     }
     // A single subnormal component is still a direction.
     let q = Quaternion::new(0.0f32, f32::from_bits(3), 0.0, 0.0);
     assert_eq!(
-        q.try_normalize().unwrap(),
+        q.try_normalize_with::<Libm>().unwrap(),
         Quaternion::new(0.0, 1.0, 0.0, 0.0)
     );
 }

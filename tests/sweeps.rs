@@ -3,7 +3,7 @@
 
 mod common;
 
-use attitude::{safe_asin, Quaternion, TextbookEuler, ZyxEuler};
+use attitude::{safe_asin, safe_asin_with, Libm, Quaternion, TextbookEuler, ZyxEuler};
 use common::{rotation_error, to_f32, to_f64};
 
 #[test]
@@ -12,7 +12,7 @@ fn safe_asin_every_f32_near_plus_minus_one() {
     // All 2^20 floats below 1 (down to ≈0.94), 1 itself, and 2^16 above it, both signs.
     for bits in one - (1 << 20)..=one + (1 << 16) {
         for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
-            let got = safe_asin(x);
+            let got = safe_asin_with::<f32, Libm>(x);
             assert!(got.is_finite());
             let want = (x as f64).clamp(-1.0, 1.0).asin();
             let ulp = f32::EPSILON as f64 * want.abs();
