@@ -1,6 +1,6 @@
 //! The crate's own fast backend: f32-only polynomial kernels with a proven (swept) error.
 
-use super::{fast_atan2, fast_sincos, fast_sqrt, Libm, Math};
+use super::{fast_atan2, fast_sincos, fast_sqrt, Math};
 
 /// Fast f32 kernels written for the Cortex-M4F: only f32 multiplies, adds, one division per
 /// atan2 and integer bit operations, so nothing in them needs double precision (which the
@@ -67,21 +67,5 @@ impl Math<f32> for Fast {
     }
 }
 
-impl Math<f64> for Fast {
-    #[inline]
-    fn sqrt(x: f64) -> f64 {
-        <Libm as Math<f64>>::sqrt(x)
-    }
-    #[inline]
-    fn atan2(y: f64, x: f64) -> f64 {
-        <Libm as Math<f64>>::atan2(y, x)
-    }
-    #[inline]
-    fn asin(x: f64) -> f64 {
-        <Libm as Math<f64>>::asin(x)
-    }
-    #[inline]
-    fn sin_cos(x: f64) -> (f64, f64) {
-        <Libm as Math<f64>>::sin_cos(x)
-    }
-}
+// The f32-only kernels have nothing to offer in f64: reference accuracy there.
+f64_through_libm!(Fast);

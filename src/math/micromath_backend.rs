@@ -1,6 +1,6 @@
 //! The `micromath` crate's approximations, as they are.
 
-use super::{Libm, Math};
+use super::Math;
 use micromath::F32Ext;
 
 /// The `micromath` crate's `F32Ext` approximations, unchanged: small and fast, but far from
@@ -53,21 +53,5 @@ impl Math<f32> for Micromath {
     }
 }
 
-impl Math<f64> for Micromath {
-    #[inline]
-    fn sqrt(x: f64) -> f64 {
-        <Libm as Math<f64>>::sqrt(x)
-    }
-    #[inline]
-    fn atan2(y: f64, x: f64) -> f64 {
-        <Libm as Math<f64>>::atan2(y, x)
-    }
-    #[inline]
-    fn asin(x: f64) -> f64 {
-        <Libm as Math<f64>>::asin(x)
-    }
-    #[inline]
-    fn sin_cos(x: f64) -> (f64, f64) {
-        <Libm as Math<f64>>::sin_cos(x)
-    }
-}
+// The f32-only kernels have nothing to offer in f64: reference accuracy there.
+f64_through_libm!(Micromath);

@@ -6,6 +6,30 @@
 //! [`Quaternion::to_zyx_euler`](crate::Quaternion::to_zyx_euler). Each method that computes a
 //! transcendental also has a `_with::<M>()` twin that takes the backend as a type parameter.
 
+/// `Math<f64>` for a backend whose own kernels are f32-only: every call goes to [`Libm`].
+macro_rules! f64_through_libm {
+    ($backend:ty) => {
+        impl $crate::math::Math<f64> for $backend {
+            #[inline]
+            fn sqrt(x: f64) -> f64 {
+                <$crate::math::Libm as $crate::math::Math<f64>>::sqrt(x)
+            }
+            #[inline]
+            fn atan2(y: f64, x: f64) -> f64 {
+                <$crate::math::Libm as $crate::math::Math<f64>>::atan2(y, x)
+            }
+            #[inline]
+            fn asin(x: f64) -> f64 {
+                <$crate::math::Libm as $crate::math::Math<f64>>::asin(x)
+            }
+            #[inline]
+            fn sin_cos(x: f64) -> (f64, f64) {
+                <$crate::math::Libm as $crate::math::Math<f64>>::sin_cos(x)
+            }
+        }
+    };
+}
+
 mod fast;
 mod fast_atan2;
 mod fast_sincos;
