@@ -12,15 +12,15 @@ use super::{fast_atan2, fast_sincos, fast_sqrt, Math};
 /// | function | method | max error |
 /// |---|---|---|
 /// | `atan2` | select-free reduction to atan on [−1, 1] + [5/4] minimax rational | < 1e-6 rad (absolute; 5.5e-7 measured) |
-/// | `asin` | `atan2(x, sqrt((1 − x)(1 + x)))` as in [`Libm`] | as atan2 + the input's conditioning |
+/// | `asin` | `atan2(x, sqrt((1 − x)(1 + x)))` as in [`Libm`](crate::Libm) | as atan2 + the input's conditioning |
 /// | `sqrt` | bit-trick guess, two Newton steps, one correction (hardware `libm::sqrtf` on x86 SSE2 and AArch64) | ≤ 1 ulp |
 /// | `inv_sqrt` | bit-trick guess, two Newton steps, one correction | ≤ 1 ulp over [1, 4) |
 /// | `sin_cos` | Cody–Waite reduction by π/2 + minimax polynomials | ≈ 1e-7 for \|x\| ≤ 6433 rad |
 ///
 /// The Euler extractions built on it stay within 2e-6 rad of the `f64` reference in every order
-/// (the ANO pitch where |pitch| ≤ 85°), with the same gimbal-lock behaviour as [`Libm`].
+/// (the ANO pitch where |pitch| ≤ 85°), with the same gimbal-lock behaviour as [`Libm`](crate::Libm).
 ///
-/// `Math<f64>` delegates to [`Libm`]: the f64 path is for host-side reference work, where
+/// `Math<f64>` delegates to [`Libm`](crate::Libm): the f64 path is for host-side reference work, where
 /// a fast approximation would only lose accuracy.
 ///
 /// ```

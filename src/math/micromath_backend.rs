@@ -14,7 +14,7 @@ use micromath::F32Ext;
 /// (∞, ∞) beyond about 1e9 rad, which made `to_quaternion` of such finite angles a zero or NaN
 /// quaternion.
 ///
-/// `Math<f64>` delegates to [`Libm`]: micromath has no `f64` functions.
+/// `Math<f64>` delegates to [`Libm`](crate::Libm): micromath has no `f64` functions.
 ///
 /// ```
 /// use attitude::{Micromath, Quaternion};
