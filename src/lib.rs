@@ -18,6 +18,10 @@
 //! assert!(enu.pitch_rad.is_finite() && zyx.yaw_rad.is_finite() && ano.roll_rad.is_finite());
 //! ```
 //!
+//! [`ahrs`] computes the quaternion itself from gyroscope, accelerometer and magnetometer
+//! samples (gyro integration, Mahony, Madgwick, and the recommended
+//! [`ahrs::DecoupledFilter`]).
+//!
 //! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`] and the README.
 #![no_std]
 #![forbid(unsafe_code)]
