@@ -4,23 +4,15 @@
 //! Uses the example binary that `cargo test` builds next to the test binaries
 //! (`target/<profile>/examples/broad`); run the whole `cargo test` so that it exists.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::{Command, Output};
 
 const SAMPLE: &str = "examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
 
 fn binary() -> PathBuf {
-    // target/<profile>/deps/broad_cli-HASH -> target/<profile>/examples/broad
-    let exe = std::env::current_exe().unwrap();
-    let profile_dir = exe.parent().unwrap().parent().unwrap();
-    let bin = profile_dir
-        .join("examples")
-        .join(format!("broad{}", std::env::consts::EXE_SUFFIX));
-    assert!(
-        bin.exists(),
-        "{bin:?} not built: run the whole `cargo test`"
-    );
-    bin
+    common::example_binary("broad")
 }
 
 fn run(args: &[&str]) -> Output {

@@ -1,5 +1,6 @@
 //! The `euler` example as its users call it: the interface other tools depend on.
 
+mod common;
 #[path = "../examples/euler/line.rs"]
 mod line;
 
@@ -9,15 +10,8 @@ use std::process::{Command, Stdio};
 
 use line::{parse_line, Line};
 
-/// `cargo test` builds the examples next to the test binaries (target/<profile>/examples).
 fn example() -> PathBuf {
-    let exe = std::env::current_exe().unwrap();
-    let dir = exe.parent().unwrap().parent().unwrap();
-    let path = dir
-        .join("examples")
-        .join(format!("euler{}", std::env::consts::EXE_SUFFIX));
-    assert!(path.exists(), "example not built at {path:?}");
-    path
+    common::example_binary("euler")
 }
 
 fn run(args: &[&str], input: &str) -> (i32, String, String) {
@@ -155,4 +149,52 @@ fn parse_line_cases() {
     assert!(matches!(parse_line::<f32>("1,,3,4"), Line::Malformed(_)));
     assert!(matches!(parse_line::<f64>("1;2;3;4"), Line::Malformed(_)));
     assert!(matches!(parse_line::<f64>("0x1,2,3,4"), Line::Malformed(_)));
+}
+
+// The --backend flag: each backend answers, close to libm within its own accuracy.
+
+fn degrees(line: &str) -> Vec<f64> {
+    line.trim().split(',').map(|v| v.parse().unwrap()).collect()
+}
+
+const INPUT: &str = "0.9,0.1,0.3,-0.2\n0.5,0.5,0.5,0.5\n0.70710678,0,0.70710678,0\n";
+
+#[test]
+fn every_backend_answers_within_its_accuracy_of_libm() {
+    for order in ["textbook", "ano", "zyx"] {
+        let (code, libm, _) = run(&["--order", order, "--backend", "libm"], INPUT);
+        assert_eq!(code, 0);
+        for (backend, tol_deg) in [("fast", 1e-4), ("micromath", 2.0)] {
+            let (code, out, _) = run(&["--order", order, "--backend", backend], INPUT);
+            assert_eq!(code, 0, "{backend}");
+            assert_eq!(out.lines().count(), 3);
+            for (a, b) in out.lines().zip(libm.lines()) {
+                for (x, y) in degrees(a).iter().zip(degrees(b)) {
+                    let d = (x - y).abs().min(360.0 - (x - y).abs());
+                    assert!(d <= tol_deg, "{order} {backend}: {a} vs {b}");
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn fast_is_not_libm_bit_for_bit_but_the_default_is() {
+    let (_, default, _) = run(&["--order", "zyx"], INPUT);
+    let (_, libm, _) = run(&["--order", "zyx", "--backend=libm"], INPUT);
+    let (_, fast, _) = run(&["--order", "zyx", "--backend=fast"], INPUT);
+    if cfg!(not(any(
+        feature = "default-fast",
+        feature = "default-micromath"
+    ))) {
+        assert_eq!(default, libm);
+    }
+    // Different kernels: the flag really switches the backend.
+    assert_ne!(fast, libm);
+}
+
+#[test]
+fn an_unknown_backend_is_a_usage_error() {
+    let (code, out, _) = run(&["--order", "zyx", "--backend", "cordic"], INPUT);
+    assert_eq!((code, out.as_str()), (2, ""));
 }

@@ -1,7 +1,24 @@
 //! Helpers shared by the integration tests: the scipy reference vectors and angle comparison.
 #![allow(dead_code)]
 
+use std::path::PathBuf;
+
 use attitude::{Quaternion, Real};
+
+/// The binary of example `name`: `cargo test` builds the examples next to the test binaries
+/// (target/<profile>/examples). Run the whole `cargo test` so that it exists.
+pub fn example_binary(name: &str) -> PathBuf {
+    let exe = std::env::current_exe().unwrap();
+    let profile_dir = exe.parent().unwrap().parent().unwrap();
+    let path = profile_dir
+        .join("examples")
+        .join(format!("{name}{}", std::env::consts::EXE_SUFFIX));
+    assert!(
+        path.exists(),
+        "{path:?} not built: run the whole `cargo test`"
+    );
+    path
+}
 
 /// One row of tests/data/reference_vectors.csv (angles in radians, f64 from the f32 quaternion).
 #[derive(Clone, Debug)]
