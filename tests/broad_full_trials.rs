@@ -1,5 +1,6 @@
 //! The judge on the four BROAD development trials in `../shared/data/broad/` (next to the
-//! repository, as in CI; the test says so and checks nothing when the folder is absent):
+//! repository, as in CI; absent, the test fails when `CI` is set and says loudly that it
+//! checked nothing otherwise):
 //!
 //! - Mahony (kp 0.74, ki 0.0012) and Madgwick as BROAD's C copy ran it (β 0.12, halved
 //!   reference field) reproduce the data README's reference figures within 10 % per trial;
