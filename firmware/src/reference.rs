@@ -54,14 +54,7 @@ impl Bounded for attitude::Libm {
 /// The crate's fast f32 kernels, held to the same bounds as the reference backend (worst seen:
 /// ANO angles 2.4e-6, everything else below 5e-7).
 impl Bounded for attitude::Fast {
-    const BOUNDS: Bounds = Bounds {
-        pitch: 2e-6,
-        angles: 3e-6,
-        round_trip: 3e-6,
-        ano_round_trip_times_cond: 1e-6,
-        dcm_round_trip: 3e-6,
-        normalize_norm: 4.0 * f32::EPSILON as f64,
-    };
+    const BOUNDS: Bounds = <attitude::Libm as Bounded>::BOUNDS;
 }
 
 /// The `micromath` crate as it is (documented: atan2 within 0.002 rad, sqrt within about 5 %).
