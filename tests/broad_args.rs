@@ -126,3 +126,22 @@ fn unknown_filter_or_parameter_and_invalid_values_are_refused() {
     ))
     .is_ok());
 }
+
+#[test]
+fn start_fraction_is_read_and_checked() {
+    let Ok(Command::Run(a)) = p(&["a.csv"]) else {
+        panic!()
+    };
+    assert_eq!(a.start_fraction, 0.0);
+    let Ok(Command::Run(a)) = p(&["--start-fraction", "0.5", "a.csv"]) else {
+        panic!()
+    };
+    assert_eq!(a.start_fraction, 0.5);
+    for bad in ["1", "1.5", "-0.1", "nan", "inf", "half", ""] {
+        let e = p(&["--start-fraction", bad, "a.csv"]).unwrap_err();
+        assert!(e.contains("--start-fraction"), "{bad}: {e}");
+    }
+    assert!(p(&["a.csv", "--start-fraction"])
+        .unwrap_err()
+        .contains("needs a value"));
+}

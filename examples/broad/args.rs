@@ -43,6 +43,8 @@ pub struct Args {
     pub math: Backend,
     /// `--stats`: also print how many updates were corrected, gyro-only or rejected.
     pub stats: bool,
+    /// `--start-fraction F`: the share of each trial's rows skipped before the start, in [0, 1).
+    pub start_fraction: f64,
 }
 
 /// What the command line wants.
@@ -58,10 +60,11 @@ pub enum Command {
 pub const USAGE: &str = "\
 usage: broad [--filter NAME] [--param KEY=VALUE]... [--write-quaternions DIR] [--plot FILE.svg]
              [--precision f32|f64] [--math libm|micromath|fast] [--time] [--stats]
-             FILE.csv[.gz]...
+             [--start-fraction F] FILE.csv[.gz]...
 
 Runs an orientation filter over BROAD trials (started from the first sample's accelerometer and
-magnetometer) and prints, per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in
+magnetometer; with --start-fraction F, 0 <= F < 1, the first F of the rows are skipped and the
+filter starts from the first remaining one, a cold start in mid-motion) and prints, per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in
 degrees over the movement samples with a reference), then the mean over the files.";
 
 /// Parses the arguments after the program name.
@@ -75,6 +78,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
     let mut stats = false;
     let mut math = Backend::Libm;
     let mut precision = Precision::F32;
+    let mut start_fraction = 0.0;
     let mut it = args.into_iter();
     while let Some(arg) = it.next() {
         let mut value = |flag: &str| it.next().ok_or_else(|| format!("{flag} needs a value"));
@@ -90,6 +94,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
             "--plot" => plot = Some(PathBuf::from(value(&arg)?)),
             "--time" => time = true,
             "--stats" => stats = true,
+            "--start-fraction" => start_fraction = parse_fraction(&value(&arg)?)?,
             "--math" => {
                 math = match value(&arg)?.as_str() {
                     "libm" => Backend::Libm,
@@ -126,7 +131,16 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
         precision,
         stats,
         math,
+        start_fraction,
     }))
+}
+
+/// A start fraction: a number in [0, 1) (1 would leave nothing to score).
+pub fn parse_fraction(s: &str) -> Result<f64, String> {
+    match s.trim().parse::<f64>() {
+        Ok(f) if (0.0..1.0).contains(&f) => Ok(f),
+        _ => Err(format!("--start-fraction: `{s}` is not a number in [0, 1)")),
+    }
 }
 
 /// `KEY=VALUE` with a finite number as value.

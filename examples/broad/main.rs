@@ -71,6 +71,7 @@ fn run_all(a: &Args) -> Result<(), String> {
     let mut ns = Vec::new();
     for (i, path) in a.files.iter().enumerate() {
         let trial = trial::load(path).map_err(|e| e.to_string())?;
+        let trial = run::skip_start(trial, a.start_fraction);
         let r = match (a.precision, a.math) {
             (Precision::F32, Backend::Libm) => run::run::<f32, Libm>(&a.filter, &trial)?,
             (Precision::F32, Backend::Micromath) => run::run::<f32, Micromath>(&a.filter, &trial)?,

@@ -1,6 +1,7 @@
 //! Running one filter over one trial, the way BROAD's own evaluation does: start from the
 //! accelerometer and magnetometer of the first sample, then update with every sample (the
 //! first one included) at the trial's fixed rate, and keep the estimate after each update.
+//! [`skip_start`] makes a cold start: the same run from a sample in the middle of the trial.
 
 use std::time::Instant;
 
@@ -70,4 +71,13 @@ pub fn run<F: Real, M: Math<F> + 'static>(spec: &FilterSpec, trial: &Trial) -> R
         rmse,
         outcomes,
     })
+}
+
+/// The trial without its first `fraction` (in [0, 1)) of rows, so that a run starts from the
+/// sample there: moving, tilted, perhaps inside a disturbance. At least one sample is kept.
+pub fn skip_start(mut trial: Trial, fraction: f64) -> Trial {
+    let n = trial.samples.len();
+    let skip = ((n as f64 * fraction.clamp(0.0, 1.0)).floor() as usize).min(n.saturating_sub(1));
+    trial.samples.drain(..skip);
+    trial
 }

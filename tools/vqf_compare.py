@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""VQF (PyPI `vqf`, default parameters, 9D, f64) beside this crate's filter on BROAD trials,
+from the first sample and from cold starts part-way in, scored with BROAD's metric.
+
+    pip install vqf numpy
+    python3 tools/vqf_compare.py ../shared/data/broad/*.csv.gz
+    python3 tools/vqf_compare.py --vqf-only --starts 0,0.5 FILE.csv.gz...
+
+A start fraction F drops the first F of each trial's rows (header lines kept) and starts both
+filters from the first remaining sample; the score covers the remaining movement samples that
+have an optical reference (the same rows for both filters). The crate's figures come from
+`cargo run --release --example broad -- --start-fraction F` (f32, its default backend),
+so the two columns always see the same data in one run.
+"""
+
+import argparse
+import gzip
+import math
+import os
+import re
+import subprocess
+import sys
+
+import numpy as np
+
+DEFAULT_STARTS = "0,0.25,0.3333333333333333,0.5"
+DEFAULT_RATE_HZ = 285.7142857
+REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def load(path):
+    """(name, rate_hz, float array of the 14 columns, empty cells as NaN)."""
+    opener = gzip.open if path.endswith(".gz") else open
+    rate = DEFAULT_RATE_HZ
+    rows = []
+    with opener(path, "rt") as f:
+        for line in f:
+            if line.startswith("#"):
+                m = re.search(r"sampling_rate_hz=([0-9.eE+-]+)", line)
+                if m:
+                    rate = float(m.group(1))
+                continue
+            if line.startswith("gyr_x"):
+                continue
+            rows.append([float(c) if c else math.nan for c in line.rstrip("\n").split(",")])
+    name = os.path.basename(path)
+    for ext in (".gz", ".csv"):
+        if name.endswith(ext):
+            name = name[: -len(ext)]
+    return name, rate, np.array(rows, dtype=float)
+
+
+def rmse_deg(est, data):
+    """BROAD's metric: e = est ⊗ ref⁻¹, total/heading/inclination RMSE in degrees."""
+    ref = data[:, 9:13]
+    scored = (data[:, 13] == 1) & np.all(np.isfinite(ref), axis=1)
+    a = est[scored] / np.linalg.norm(est[scored], axis=1, keepdims=True)
+    b = ref[scored] / np.linalg.norm(ref[scored], axis=1, keepdims=True)
+    w1, x1, y1, z1 = a.T
+    w2, x2, y2, z2 = b[:, 0], -b[:, 1], -b[:, 2], -b[:, 3]
+    e = np.stack(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ],
+        axis=1,
+    )
+    e /= np.linalg.norm(e, axis=1, keepdims=True)
+    total = 2 * np.arccos(np.minimum(np.abs(e[:, 0]), 1))
+    with np.errstate(divide="ignore"):
+        heading = np.where(e[:, 0] == 0, math.pi, 2 * np.arctan(np.abs(e[:, 3] / e[:, 0])))
+    incl = 2 * np.arccos(np.minimum(np.sqrt(e[:, 0] ** 2 + e[:, 3] ** 2), 1))
+    return [math.degrees(math.sqrt(np.mean(x**2))) for x in (total, heading, incl)]
+
+
+def skip(data, fraction):
+    """The rows after the first `fraction`, the rule of the broad example's --start-fraction."""
+    n = len(data)
+    k = min(int(math.floor(n * fraction)), n - 1)
+    return data[k:]
+
+
+def vqf_rmse(data, rate):
+    from vqf import VQF
+
+    f = VQF(1.0 / rate)
+    c = lambda a: np.ascontiguousarray(a, dtype=float)
+    out = f.updateBatch(c(data[:, 0:3]), c(data[:, 3:6]), c(data[:, 6:9]))
+    return rmse_deg(out["quat9D"], data)
+
+
+def crate_rmse(files, fraction, filt):
+    """{trial name: [total, heading, inclination]} from the broad example."""
+    cmd = ["cargo", "run", "-q", "--release", "--example", "broad", "--",
+           "--filter", filt, "--start-fraction", repr(fraction)] + files
+    out = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
+    if out.returncode != 0:
+        sys.exit(f"vqf_compare: {' '.join(cmd)} failed:\n{out.stderr}")
+    res = {}
+    pat = re.compile(r"^(\S+) \S+ total=([0-9.]+) heading=([0-9.]+) inclination=([0-9.]+)")
+    for line in out.stdout.splitlines():
+        m = pat.match(line)
+        if m and m.group(1) != "mean":
+            res[m.group(1)] = [float(m.group(i)) for i in (2, 3, 4)]
+    return res
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("files", nargs="+")
+    ap.add_argument("--starts", default=DEFAULT_STARTS, help="comma-separated start fractions")
+    ap.add_argument("--filter", default="decoupled", help="the crate's filter (broad --filter)")
+    ap.add_argument("--vqf-only", action="store_true", help="do not run the crate")
+    a = ap.parse_args()
+    try:
+        starts = [float(s) for s in a.starts.split(",")]
+    except ValueError:
+        ap.error("--starts: comma-separated numbers in [0, 1)")
+    if not all(0 <= s < 1 for s in starts):
+        ap.error("--starts: every fraction must be in [0, 1)")
+    files = [os.path.abspath(p) for p in a.files]
+    trials = [load(p) for p in files]
+
+    print(f"{'start':>6} {'trial':<36} {'VQF tot/head/incl':>20} {a.filter + ' tot/head/incl':>22}")
+    for s in starts:
+        ours = {} if a.vqf_only else crate_rmse(files, s, a.filter)
+        v_tot, o_tot = [], []
+        for name, rate, data in trials:
+            d = skip(data, s)
+            v = vqf_rmse(d, rate)
+            v_tot.append(v[0])
+            o = ours.get(name)
+            o_txt = "-" if o is None else "{:6.2f} {:6.2f} {:6.2f}".format(*o)
+            if o is not None:
+                o_tot.append(o[0])
+            print(f"{s:6.3f} {name:<36} {v[0]:6.2f} {v[1]:6.2f} {v[2]:6.2f} {o_txt:>22}")
+        o_mean = f"{sum(o_tot) / len(o_tot):6.2f}" if o_tot else "-"
+        print(f"{s:6.3f} {'mean total':<36} {sum(v_tot) / len(v_tot):6.2f} {'':13} {o_mean:>8}")
+
+
+if __name__ == "__main__":
+    main()
