@@ -15,6 +15,8 @@ pub const HELP: &str = "\
              frame, heading from the magnetometer with disturbance rejection, gyro bias at rest.
              params: tau_acc_s=3 tau_mag_s=9 rest_gyro_deg_s=2 rest_acc_m_s2=0.5 rest_min_s=1.5
                      tau_bias_s=3 bias_max_deg_s=2 mag_norm_rel=0.1 mag_dip_deg=10 mag_new_s=20
+                     mag_new_first_s=5 mag_min_undisturbed_s=0.5 mag_max_rejection_s=60
+                     mag_fallback_gain=0.5
                      mag_new_gyro_deg_s=20 tau_mag_ref_s=30 max_dt_s=0.5
   mahony     the x-io Mahony complementary filter as BROAD ran it (no accelerometer gate, no
              integral clamp). params: kp=0.74 ki=0.0012 (BROAD's reference parameters)
@@ -68,6 +70,10 @@ fn build_decoupled<F: Real, M: Math<F> + 'static>(
             "mag_norm_rel" => p.mag_norm_rel = v,
             "mag_dip_deg" => p.mag_dip_rad = deg,
             "mag_new_s" => p.mag_new_s = v,
+            "mag_new_first_s" => p.mag_new_first_s = v,
+            "mag_min_undisturbed_s" => p.mag_min_undisturbed_s = v,
+            "mag_max_rejection_s" => p.mag_max_rejection_s = v,
+            "mag_fallback_gain" => p.mag_fallback_gain = v,
             "mag_new_gyro_deg_s" => p.mag_new_gyro_rad_s = deg,
             "tau_mag_ref_s" => p.tau_mag_ref_s = v,
             "max_dt_s" => p.max_dt_s = v,

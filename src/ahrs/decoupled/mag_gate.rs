@@ -1,11 +1,27 @@
-//! Magnetic disturbance detection: is this magnetometer sample Earth's field?
+//! Magnetic disturbance detection: is this magnetometer sample Earth's field, and how much may
+//! it correct the heading?
 //!
 //! Earth's field is the same vector everywhere in a room, so its norm and its dip angle (the
 //! angle below the horizontal, seen in the inclination-corrected frame) are constant. A nearby
-//! magnet or steel changes at least one of them. The gate keeps a reference norm and dip and
-//! passes a sample only when both are close to it. A different field that stays consistent
-//! while the sensor keeps turning for `mag_new_s` is adopted as the new reference (the start
-//! may have been disturbed, or the sensor was carried to another place).
+//! magnet or steel changes at least one of them. The gate compares both with a *reference*
+//! and answers with a [`MagUse`].
+//!
+//! Where the reference comes from is the heart of a cold start: the first sample may well be
+//! disturbed (a car roof, a laptop, a steel bench), so it is never trusted by itself. A
+//! *candidate* field is followed instead, and becomes the reference only once it has stayed
+//! consistent for `mag_new_first_s` (later: `mag_new_s`) of rotation faster than
+//! `mag_new_gyro_rad_s`: a homogeneous field looks the same from every attitude, a local
+//! disturbance does not stay consistent while the sensor turns and moves.
+//!
+//! A sample that matches the reference is trusted only after the match has lasted
+//! `mag_min_undisturbed_s`: a disturbance that turns with the sensor sweeps its norm and dip
+//! through Earth's values by chance, for a moment at a time, and must not pass at full gain.
+//!
+//! While there is no reference, or while the field has been refused for longer than
+//! `mag_max_rejection_s` in total (a budget that refills at twice the rate while undisturbed),
+//! the magnetometer still corrects the heading at `mag_fallback_gain` times the normal gain:
+//! then the gyro alone would let the heading drift without bound, and a field that is wrong
+//! only part of the time still averages towards north.
 
 use super::params::DecoupledParams;
 use super::vec3::{dot, lowpass_gain};
@@ -15,8 +31,28 @@ use crate::real::Real;
 /// Time constant of the low-pass on the norm and dip that the gate compares: just enough to
 /// keep magnetometer noise from toggling the decision.
 const MAG_LOWPASS_TAU_S: f64 = 0.05;
-/// Time constant with which a candidate reference follows the field it is watching.
-const CANDIDATE_TAU_S: f64 = 1.0;
+
+/// What the gate lets a magnetometer sample do.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum MagUse {
+    /// Earth's field, undisturbed for long enough: the full heading gain.
+    Used,
+    /// No reference has been confirmed yet (start-up): the reduced gain.
+    Unconfirmed,
+    /// Disturbed, but refused for so long that the reduced gain is the lesser evil.
+    Fallback,
+    /// Disturbed (or a match too short to trust): the heading is left to the gyro.
+    Disturbed,
+    /// The field is (almost) vertical in the inclination-corrected frame: it has no bearing.
+    NoHorizontal,
+}
+
+impl MagUse {
+    /// `true` when the sample corrected the heading.
+    pub(crate) fn is_used(self) -> bool {
+        matches!(self, MagUse::Used | MagUse::Unconfirmed | MagUse::Fallback)
+    }
+}
 
 #[derive(Clone, Copy, Debug)]
 struct NormDip<F: Real> {
@@ -40,86 +76,126 @@ impl<F: Real> NormDip<F> {
 pub(super) struct MagGate<F: Real> {
     current: Option<NormDip<F>>,
     reference: Option<NormDip<F>>,
-    /// Samples that have updated the reference (for the running-mean start).
-    reference_samples: u32,
-    candidate: NormDip<F>,
+    /// How long the field has matched the reference without a break.
+    undisturbed_s: F,
+    /// `false` once the match has lasted `mag_min_undisturbed_s`.
+    disturbed: bool,
+    candidate: Option<NormDip<F>>,
+    /// Rotation time during which the candidate has stayed consistent.
     candidate_s: F,
+    /// Rejection time spent from the budget `mag_max_rejection_s`; starts spent, so that the
+    /// start-up (no reference yet) runs at the reduced gain rather than on the gyro alone.
+    rejected_s: F,
 }
 
 impl<F: Real> MagGate<F> {
-    pub(super) fn new() -> Self {
-        let zero = NormDip {
-            norm: F::ZERO,
-            dip_rad: F::ZERO,
-        };
+    pub(super) fn new(p: &DecoupledParams<F>) -> Self {
         Self {
             current: None,
             reference: None,
-            reference_samples: 0,
-            candidate: zero,
+            undisturbed_s: F::ZERO,
+            disturbed: true,
+            candidate: None,
             candidate_s: F::ZERO,
+            rejected_s: p.mag_max_rejection_s,
         }
     }
 
+    /// `true` while the last sample was not trusted at full gain.
+    pub(super) fn disturbed(&self) -> bool {
+        self.disturbed
+    }
+
     /// Judges one sample `mag_nav` (already rotated into the inclination-corrected frame,
-    /// finite, nonzero). Returns `true` when it may correct the heading.
-    pub(super) fn accept<M: Math<F>>(
+    /// finite, nonzero). `rate2_rad2_s2` is the squared low-passed rotation rate.
+    pub(super) fn judge<M: Math<F>>(
         &mut self,
         mag_nav: [F; 3],
-        rate_rad_s: F,
+        rate2_rad2_s2: F,
         dt_s: F,
         p: &DecoupledParams<F>,
-    ) -> bool {
-        let horizontal = M::sqrt(mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1]);
+    ) -> MagUse {
+        let horizontal2 = mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1];
+        if !horizontal2.is_finite() || horizontal2 <= F::ZERO {
+            return MagUse::NoHorizontal;
+        }
         let sample = NormDip {
             norm: M::sqrt(dot(mag_nav, mag_nav)),
-            dip_rad: M::atan2(mag_nav[2], horizontal),
+            dip_rad: M::atan2(mag_nav[2], M::sqrt(horizontal2)),
         };
         let current = match self.current.as_mut() {
             Some(c) => {
                 c.follow(sample, lowpass_gain(F::from_f64(MAG_LOWPASS_TAU_S), dt_s));
                 *c
             }
-            None => {
-                self.current = Some(sample);
-                sample
-            }
+            None => *self.current.insert(sample),
         };
-        let Some(reference) = self.reference.as_mut() else {
-            self.reference = Some(current);
-            self.reference_samples = 1;
-            return true;
-        };
+        let k_ref = lowpass_gain(p.tau_mag_ref_s, dt_s);
 
         // Both the smoothed value and the sample itself must agree with the reference: the
         // low-pass alone would let the first samples of a sudden disturbance through.
-        if current.close_to(reference, p) && sample.close_to(reference, p) {
-            // Undisturbed: refine the reference, as a running mean at first, then with the
-            // slow time constant so that a gradual change of the place is followed.
-            let n = F::from_u32(self.reference_samples) + F::ONE;
-            let k = lowpass_gain(p.tau_mag_ref_s, dt_s).max(F::ONE / n);
-            reference.follow(current, k);
-            self.reference_samples = self.reference_samples.saturating_add(1);
-            self.candidate_s = F::ZERO;
-            return true;
-        }
-
-        if current.close_to(&self.candidate, p) {
-            self.candidate
-                .follow(current, lowpass_gain(F::from_f64(CANDIDATE_TAU_S), dt_s));
-            if rate_rad_s > p.mag_new_gyro_rad_s {
-                self.candidate_s += dt_s;
+        let matches = self
+            .reference
+            .as_ref()
+            .is_some_and(|r| current.close_to(r, p) && sample.close_to(r, p));
+        if matches {
+            self.undisturbed_s = (self.undisturbed_s + dt_s).min(p.mag_min_undisturbed_s);
+            if self.undisturbed_s >= p.mag_min_undisturbed_s {
+                self.disturbed = false;
+                if let Some(r) = self.reference.as_mut() {
+                    // Follow a slow change of the place (walking to another room).
+                    r.follow(current, k_ref);
+                }
             }
         } else {
-            self.candidate = current;
-            self.candidate_s = F::ZERO;
+            self.undisturbed_s = F::ZERO;
+            self.disturbed = true;
         }
-        if self.candidate_s >= p.mag_new_s {
-            *reference = self.candidate;
-            self.reference_samples = 1;
-            self.candidate_s = F::ZERO;
-            return true;
+
+        self.watch_candidate(current, rate2_rad2_s2, dt_s, k_ref, p);
+
+        if !self.disturbed {
+            self.rejected_s = (self.rejected_s - F::TWO * dt_s).max(F::ZERO);
+            MagUse::Used
+        } else if self.rejected_s < p.mag_max_rejection_s {
+            self.rejected_s += dt_s;
+            MagUse::Disturbed
+        } else if self.reference.is_none() {
+            MagUse::Unconfirmed
+        } else {
+            MagUse::Fallback
         }
-        false
+    }
+
+    /// Follows a field that differs from the reference and adopts it once it has stayed
+    /// consistent during enough rotation.
+    fn watch_candidate(
+        &mut self,
+        current: NormDip<F>,
+        rate2_rad2_s2: F,
+        dt_s: F,
+        k_ref: F,
+        p: &DecoupledParams<F>,
+    ) {
+        let Some(c) = self.candidate.as_mut().filter(|c| current.close_to(c, p)) else {
+            self.candidate = Some(current);
+            self.candidate_s = F::ZERO;
+            return;
+        };
+        if rate2_rad2_s2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
+            // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
+            self.candidate_s = (self.candidate_s + dt_s).min(p.mag_new_s.max(p.mag_new_first_s));
+        }
+        c.follow(current, k_ref);
+        let needed_s = if self.reference.is_none() {
+            p.mag_new_first_s
+        } else {
+            p.mag_new_s
+        };
+        if self.disturbed && self.candidate_s >= needed_s {
+            self.reference = Some(*c);
+            self.disturbed = false;
+            self.undisturbed_s = p.mag_min_undisturbed_s;
+        }
     }
 }

@@ -61,7 +61,7 @@ use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
-use mag_gate::MagGate;
+use mag_gate::{MagGate, MagUse};
 use rest::RestBias;
 use vec3::{
     dot, is_finite3, lowpass, lowpass_gain, norm, renormalize, small_sin_cos, sub, tilt_to_up, V3,
@@ -123,7 +123,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             heading_half: [F::ONE, F::ZERO],
             mag_samples: 0,
             rest: RestBias::new(),
-            mag_gate: MagGate::new(),
+            mag_gate: MagGate::new(&params),
             estimate: Quaternion::IDENTITY,
             _math: core::marker::PhantomData,
         })
@@ -178,19 +178,19 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     }
 
     /// The heading the magnetometer asks for: the angle by which the horizontal field, seen
-    /// in the inclination-corrected frame, must turn about the vertical to point north (+y).
-    fn feed_magnetometer(&mut self, mag: V3<F>, rate_rad_s: F, dt_s: F) -> bool {
+    /// in the inclination-corrected frame, must turn about the vertical to point north (+y),
+    /// applied with the gain the disturbance gate allows.
+    fn feed_magnetometer(&mut self, mag: V3<F>, dt_s: F) -> MagUse {
         let mag_nav = (self.q_inc * self.q_gyr).rotate_body_to_nav(mag);
-        if !self
+        let rate = self.rest.gyro_lp_rad_s();
+        let verdict = self
             .mag_gate
-            .accept::<M>(mag_nav, rate_rad_s, dt_s, &self.params)
-        {
-            return false;
-        }
-        let horizontal2 = mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1];
-        if !horizontal2.is_finite() || horizontal2 <= F::ZERO {
-            return false;
-        }
+            .judge::<M>(mag_nav, dot(rate, rate), dt_s, &self.params);
+        let gain = match verdict {
+            MagUse::Used => F::ONE,
+            MagUse::Unconfirmed | MagUse::Fallback => self.params.mag_fallback_gain.min(F::ONE),
+            MagUse::Disturbed | MagUse::NoHorizontal => return verdict,
+        };
         // The field as the full estimate sees it: turned by the current heading δ. Its
         // bearing (clockwise from north) is the heading error, already within ±π.
         let [c, s] = self.heading_half;
@@ -198,7 +198,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let east = cos_d * mag_nav[0] - sin_d * mag_nav[1];
         let north = sin_d * mag_nav[0] + cos_d * mag_nav[1];
         let error_rad = M::atan2(east, north);
-        let k = Self::startup_gain(self.params.tau_mag_s, dt_s, self.mag_samples);
+        // The running-mean start stays at full weight: the first samples must set the heading
+        // even when they cannot be confirmed yet.
+        let n = F::from_u32(self.mag_samples) + F::ONE;
+        let k = (gain * lowpass_gain(self.params.tau_mag_s, dt_s)).max(F::ONE / n);
         // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
         let (sp, cp) = small_sin_cos::<F, M>(k * error_rad * F::HALF);
         let (c, s) = (c * cp - s * sp, s * cp + c * sp);
@@ -207,7 +210,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.heading_half = [c / n, s / n];
         }
         self.mag_samples = self.mag_samples.saturating_add(1);
-        true
+        verdict
     }
 
     fn refresh_estimate(&mut self) {
@@ -242,7 +245,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         let r = F::from_f64(STANDARD_GRAVITY_M_S2) / norm::<F, M>(accel_m_s2);
         self.feed_accelerometer(accel_m_s2.map(|x| x * r), F::ONE);
         if let Some(m) = mag {
-            self.feed_magnetometer(m, F::ZERO, F::ONE);
+            self.feed_magnetometer(m, F::ONE);
         }
         self.refresh_estimate();
         Ok(())
@@ -280,7 +283,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
             self.feed_accelerometer(a, dt_s);
         }
         let mag_used = match mag.filter(|m| Self::usable(*m)) {
-            Some(m) => self.feed_magnetometer(m, M::sqrt(dot(omega, omega)), dt_s),
+            Some(m) => self.feed_magnetometer(m, dt_s).is_used(),
             None => false,
         };
         self.refresh_estimate();

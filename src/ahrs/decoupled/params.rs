@@ -38,10 +38,27 @@ pub struct DecoupledParams<F: Real> {
     /// Magnetic disturbance: largest deviation of the dip angle from the reference
     /// (default 10°).
     pub mag_dip_rad: F,
-    /// Time a new, different but steady field must be seen during rotation before it becomes
+    /// Time a new, different but steady field must be seen during rotation before it replaces
     /// the reference (default 20 s): a homogeneous field looks the same from every attitude, a
     /// local disturbance does not stay consistent while the sensor turns and moves.
     pub mag_new_s: F,
+    /// The same for the first reference after a start (default 5 s): there is nothing better
+    /// to keep meanwhile, so a shorter confirmation (a few turns of a hand-held sensor) is
+    /// worth the risk.
+    pub mag_new_first_s: F,
+    /// How long a field must match the reference without a break before it corrects the
+    /// heading at full gain again (default 0.5 s): a disturbance turning with the sensor
+    /// crosses Earth's norm and dip only for moments (a few tens of ms at 100 °/s through a
+    /// 10° band), a return to the undisturbed field lasts.
+    pub mag_min_undisturbed_s: F,
+    /// Total time the field may be refused before the heading falls back to the reduced gain
+    /// (default 60 s; the budget refills at twice the rate while undisturbed). A MEMS gyro
+    /// drifts ≈ 0.1–1 °/s before bias correction, so after a minute on the gyro alone a field
+    /// that is right part of the time is the better heading source.
+    pub mag_max_rejection_s: F,
+    /// The heading gain, as a fraction of the normal one, while no reference is confirmed
+    /// (start-up) or after `mag_max_rejection_s` (default 0.5); values above 1 act as 1.
+    pub mag_fallback_gain: F,
     /// Rotation rate above which that new field counts as confirmed (default 20 °/s).
     pub mag_new_gyro_rad_s: F,
     /// Time constant with which the reference norm and dip follow an undisturbed field
@@ -66,6 +83,10 @@ impl<F: Real> Default for DecoupledParams<F> {
             mag_norm_rel: F::from_f64(0.1),
             mag_dip_rad: F::from_f64(10.0) * deg,
             mag_new_s: F::from_f64(20.0),
+            mag_new_first_s: F::from_f64(5.0),
+            mag_min_undisturbed_s: F::HALF,
+            mag_max_rejection_s: F::from_f64(60.0),
+            mag_fallback_gain: F::HALF,
             mag_new_gyro_rad_s: F::from_f64(20.0) * deg,
             tau_mag_ref_s: F::from_f64(30.0),
             max_dt_s: F::from_f64(0.5),
@@ -87,6 +108,10 @@ impl<F: Real> DecoupledParams<F> {
             ("mag_norm_rel", self.mag_norm_rel),
             ("mag_dip_rad", self.mag_dip_rad),
             ("mag_new_s", self.mag_new_s),
+            ("mag_new_first_s", self.mag_new_first_s),
+            ("mag_min_undisturbed_s", self.mag_min_undisturbed_s),
+            ("mag_max_rejection_s", self.mag_max_rejection_s),
+            ("mag_fallback_gain", self.mag_fallback_gain),
             ("mag_new_gyro_rad_s", self.mag_new_gyro_rad_s),
             ("tau_mag_ref_s", self.tau_mag_ref_s),
             ("max_dt_s", self.max_dt_s),

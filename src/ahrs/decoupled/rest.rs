@@ -36,6 +36,11 @@ impl<F: Real> RestBias<F> {
         }
     }
 
+    /// The gyro low-passed with 0.5 s, sensor frame: how fast the sensor keeps turning.
+    pub(super) fn gyro_lp_rad_s(&self) -> V3<F> {
+        self.gyro_lp_rad_s
+    }
+
     /// `true` while the sensor is considered at rest.
     pub(super) fn at_rest(&self, p: &DecoupledParams<F>) -> bool {
         self.still_s >= p.rest_min_s
