@@ -103,6 +103,8 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     /// applying nor correcting it needs a sin/cos call in steady state.
     heading_half: [F; 2],
     mag_samples: u32,
+    /// The running mean of the magnetometer in the gyro frame during the heading start.
+    mag_mean_gyr: V3<F>,
     rest: RestBias<F>,
     mag_gate: MagGate<F>,
     estimate: Quaternion<F>,
@@ -119,6 +121,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_lp1_m_s2: [F::ZERO; 3],
             acc_lp2_m_s2: [F::ZERO; 3],
             acc_samples: 0,
+            mag_mean_gyr: [F::ZERO; 3],
             q_inc: Quaternion::IDENTITY,
             heading_half: [F::ONE, F::ZERO],
             mag_samples: 0,
@@ -151,22 +154,22 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         is_finite3(v) && n.is_finite() && n > F::from_f64(MIN_VECTOR_NORM)
     }
 
-    /// The gain of a first-order filter, raised to 1/(n+1) for the first samples so that the
-    /// filter starts as a running mean of what it has seen and needs no separate
-    /// initialisation phase.
-    fn startup_gain(tau_s: F, dt_s: F, samples: u32) -> F {
-        let n = F::from_u32(samples) + F::ONE;
-        lowpass_gain(tau_s, dt_s).max(F::ONE / n)
-    }
-
     fn feed_accelerometer(&mut self, acc_m_s2: V3<F>, dt_s: F) {
         let acc_gyr = self.q_gyr.rotate_body_to_nav(acc_m_s2);
         // Two equal stages of half the time constant: critically damped, no overshoot, and
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
-        let k = Self::startup_gain(self.params.tau_acc_s * F::HALF, dt_s, self.acc_samples);
-        lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k);
-        let stage1 = self.acc_lp1_m_s2;
-        lowpass(&mut self.acc_lp2_m_s2, stage1, k);
+        let k_lp = lowpass_gain(self.params.tau_acc_s * F::HALF, dt_s);
+        let k_mean = F::ONE / (F::from_u32(self.acc_samples) + F::ONE);
+        if k_mean > k_lp {
+            // Start: one running mean, the best estimate of gravity from what was seen (a
+            // second running-mean stage would weight the first, least averaged samples most).
+            lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_mean);
+            self.acc_lp2_m_s2 = self.acc_lp1_m_s2;
+        } else {
+            lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_lp);
+            let stage1 = self.acc_lp1_m_s2;
+            lowpass(&mut self.acc_lp2_m_s2, stage1, k_lp);
+        }
         self.acc_samples = self.acc_samples.saturating_add(1);
 
         let n = norm::<F, M>(self.acc_lp2_m_s2);
@@ -181,7 +184,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// in the inclination-corrected frame, must turn about the vertical to point north (+y),
     /// applied with the gain the disturbance gate allows.
     fn feed_magnetometer(&mut self, mag: V3<F>, dt_s: F) -> MagUse {
-        let mag_nav = (self.q_inc * self.q_gyr).rotate_body_to_nav(mag);
+        let mag_gyr = self.q_gyr.rotate_body_to_nav(mag);
+        let mag_nav = self.q_inc.rotate_body_to_nav(mag_gyr);
         let rate = self.rest.gyro_lp_rad_s();
         let verdict = self
             .mag_gate
@@ -191,17 +195,29 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             MagUse::Unconfirmed | MagUse::Fallback => self.params.mag_fallback_gain.min(F::ONE),
             MagUse::Disturbed | MagUse::NoHorizontal => return verdict,
         };
+        let k_lp = gain * lowpass_gain(self.params.tau_mag_s, dt_s);
+        let k_mean = F::ONE / (F::from_u32(self.mag_samples) + F::ONE);
+        self.mag_samples = self.mag_samples.saturating_add(1);
+        // Start: the heading is set from the running mean of the field in the gyro frame
+        // (almost inertial, like the accelerometer's), projected with today's inclination. A
+        // mean of heading *errors* would keep those measured while the inclination was still
+        // wrong, and averages ±179° to 0; the mean vector has neither fault.
+        let (field_nav, k) = if k_mean > k_lp {
+            lowpass(&mut self.mag_mean_gyr, mag_gyr, k_mean);
+            (self.q_inc.rotate_body_to_nav(self.mag_mean_gyr), F::ONE)
+        } else {
+            (mag_nav, k_lp)
+        };
         // The field as the full estimate sees it: turned by the current heading δ. Its
         // bearing (clockwise from north) is the heading error, already within ±π.
         let [c, s] = self.heading_half;
         let (cos_d, sin_d) = (c * c - s * s, F::TWO * c * s);
-        let east = cos_d * mag_nav[0] - sin_d * mag_nav[1];
-        let north = sin_d * mag_nav[0] + cos_d * mag_nav[1];
+        let east = cos_d * field_nav[0] - sin_d * field_nav[1];
+        let north = sin_d * field_nav[0] + cos_d * field_nav[1];
         let error_rad = M::atan2(east, north);
-        // The running-mean start stays at full weight: the first samples must set the heading
-        // even when they cannot be confirmed yet.
-        let n = F::from_u32(self.mag_samples) + F::ONE;
-        let k = (gain * lowpass_gain(self.params.tau_mag_s, dt_s)).max(F::ONE / n);
+        if verdict == MagUse::Used && k < F::ONE {
+            self.learn_vertical_bias(k * error_rad);
+        }
         // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
         let (sp, cp) = small_sin_cos::<F, M>(k * error_rad * F::HALF);
         let (c, s) = (c * cp - s * sp, s * cp + c * sp);
@@ -209,8 +225,18 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         if n.is_finite() && n > F::ZERO {
             self.heading_half = [c / n, s / n];
         }
-        self.mag_samples = self.mag_samples.saturating_add(1);
         verdict
+    }
+
+    /// With a gyro bias error ε about the vertical, the heading correction settles at a
+    /// rate of −ε: its integral is the bias, and the heading loop becomes a PI loop. The
+    /// integral time 4·`tau_mag_s` makes that loop critically damped (characteristic
+    /// s² + s/τ + 1/(τ·T_i), ζ = ½·√(T_i/τ) = 1), so no new parameter is needed.
+    fn learn_vertical_bias(&mut self, step_rad: F) {
+        let tau_i = self.params.tau_mag_s * F::TWO * F::TWO;
+        let rate_nav = [F::ZERO, F::ZERO, step_rad / tau_i];
+        let rate_sensor = (self.q_inc * self.q_gyr).rotate_nav_to_body(rate_nav);
+        self.rest.learn_in_motion(rate_sensor, &self.params);
     }
 
     fn refresh_estimate(&mut self) {

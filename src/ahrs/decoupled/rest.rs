@@ -91,4 +91,16 @@ impl<F: Real> RestBias<F> {
             }
         }
     }
+
+    /// Outside rest: subtracts `step_rad_s` (sensor frame), an integral step of a correction
+    /// rate that in steady state equals minus the bias error, clipped to `bias_max_rad_s`.
+    pub(super) fn learn_in_motion(&mut self, step_rad_s: V3<F>, p: &DecoupledParams<F>) {
+        if self.at_rest(p) {
+            return;
+        }
+        let max = p.bias_max_rad_s;
+        for (b, d) in self.bias_rad_s.iter_mut().zip(step_rad_s) {
+            *b = (*b - d).max(-max).min(max);
+        }
+    }
 }
