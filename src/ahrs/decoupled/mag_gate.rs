@@ -83,13 +83,14 @@ pub(super) struct MagGate<F: Real> {
     candidate: Option<NormDip<F>>,
     /// Rotation time during which the candidate has stayed consistent.
     candidate_s: F,
-    /// Rejection time spent from the budget `mag_max_rejection_s`; starts spent, so that the
-    /// start-up (no reference yet) runs at the reduced gain rather than on the gyro alone.
+    /// Time (rotating or not, saturated at `mag_min_undisturbed_s`) it has stayed consistent.
+    candidate_age_s: F,
+    /// Rejection time spent from the budget `mag_max_rejection_s`.
     rejected_s: F,
 }
 
 impl<F: Real> MagGate<F> {
-    pub(super) fn new(p: &DecoupledParams<F>) -> Self {
+    pub(super) fn new() -> Self {
         Self {
             current: None,
             reference: None,
@@ -97,7 +98,8 @@ impl<F: Real> MagGate<F> {
             disturbed: true,
             candidate: None,
             candidate_s: F::ZERO,
-            rejected_s: p.mag_max_rejection_s,
+            candidate_age_s: F::ZERO,
+            rejected_s: F::ZERO,
         }
     }
 
@@ -154,14 +156,18 @@ impl<F: Real> MagGate<F> {
 
         self.watch_candidate(current, rate2_rad2_s2, dt_s, k_ref, p);
 
+        // A field that has not even stayed the same for `mag_min_undisturbed_s` is certainly
+        // not Earth's (that one changes only with the place): never used. A steady one is, at
+        // the reduced gain, when nothing better exists.
+        let steady = self.candidate_age_s >= p.mag_min_undisturbed_s;
         if !self.disturbed {
             self.rejected_s = (self.rejected_s - F::TWO * dt_s).max(F::ZERO);
             MagUse::Used
-        } else if self.rejected_s < p.mag_max_rejection_s {
-            self.rejected_s += dt_s;
-            MagUse::Disturbed
-        } else if self.reference.is_none() {
+        } else if steady && self.reference.is_none() {
             MagUse::Unconfirmed
+        } else if self.rejected_s < p.mag_max_rejection_s || !steady {
+            self.rejected_s = (self.rejected_s + dt_s).min(p.mag_max_rejection_s);
+            MagUse::Disturbed
         } else {
             MagUse::Fallback
         }
@@ -180,8 +186,10 @@ impl<F: Real> MagGate<F> {
         let Some(c) = self.candidate.as_mut().filter(|c| current.close_to(c, p)) else {
             self.candidate = Some(current);
             self.candidate_s = F::ZERO;
+            self.candidate_age_s = F::ZERO;
             return;
         };
+        self.candidate_age_s = (self.candidate_age_s + dt_s).min(p.mag_min_undisturbed_s);
         if rate2_rad2_s2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
             self.candidate_s = (self.candidate_s + dt_s).min(p.mag_new_s.max(p.mag_new_first_s));

@@ -105,6 +105,8 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     mag_samples: u32,
     /// The running mean of the magnetometer in the gyro frame during the heading start.
     mag_mean_gyr: V3<F>,
+    /// Whether a steady field (not only doubtful ones) has set the heading since the start.
+    heading_steady: bool,
     rest: RestBias<F>,
     mag_gate: MagGate<F>,
     estimate: Quaternion<F>,
@@ -122,11 +124,12 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_lp2_m_s2: [F::ZERO; 3],
             acc_samples: 0,
             mag_mean_gyr: [F::ZERO; 3],
+            heading_steady: false,
             q_inc: Quaternion::IDENTITY,
             heading_half: [F::ONE, F::ZERO],
             mag_samples: 0,
             rest: RestBias::new(),
-            mag_gate: MagGate::new(&params),
+            mag_gate: MagGate::new(),
             estimate: Quaternion::IDENTITY,
             _math: core::marker::PhantomData,
         })
@@ -190,11 +193,20 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let verdict = self
             .mag_gate
             .judge::<M>(mag_nav, dot(rate, rate), dt_s, &self.params);
-        let gain = match verdict {
-            MagUse::Used => F::ONE,
-            MagUse::Unconfirmed | MagUse::Fallback => self.params.mag_fallback_gain.min(F::ONE),
+        let (verdict, gain) = match verdict {
+            MagUse::Used => (verdict, F::ONE),
+            MagUse::Unconfirmed | MagUse::Fallback => {
+                (verdict, self.params.mag_fallback_gain.min(F::ONE))
+            }
+            // Until a steady field is seen, even doubtful ones are a better guess than an
+            // arbitrary heading: they feed the start's running mean (never the low-pass),
+            // which the first steady sample then restarts.
+            MagUse::Disturbed if !self.heading_steady => (MagUse::Unconfirmed, F::ZERO),
             MagUse::Disturbed | MagUse::NoHorizontal => return verdict,
         };
+        if gain > F::ZERO {
+            self.heading_steady = true;
+        }
         let k_lp = gain * lowpass_gain(self.params.tau_mag_s, dt_s);
         let k_mean = F::ONE / (F::from_u32(self.mag_samples) + F::ONE);
         self.mag_samples = self.mag_samples.saturating_add(1);
