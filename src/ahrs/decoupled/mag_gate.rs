@@ -43,6 +43,9 @@ pub(crate) enum MagUse {
     Fallback,
     /// Disturbed (or a match too short to trust): the heading is left to the gyro.
     Disturbed,
+    /// Disturbed, but the field minus the learned sensor-fixed offset matches the reference
+    /// (see `mag_offset`): the reduced gain.
+    Offset,
     /// The field is (almost) vertical in the inclination-corrected frame: it has no bearing.
     NoHorizontal,
 }
@@ -50,7 +53,10 @@ pub(crate) enum MagUse {
 impl MagUse {
     /// `true` when the sample corrected the heading.
     pub(crate) fn is_used(self) -> bool {
-        matches!(self, MagUse::Used | MagUse::Unconfirmed | MagUse::Fallback)
+        matches!(
+            self,
+            MagUse::Used | MagUse::Unconfirmed | MagUse::Fallback | MagUse::Offset
+        )
     }
 }
 
@@ -87,6 +93,8 @@ pub(super) struct MagGate<F: Real> {
     candidate_age_s: F,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
     rejected_s: F,
+    /// Before a reference is confirmed: the last steady field the heading used.
+    provisional: Option<NormDip<F>>,
 }
 
 impl<F: Real> MagGate<F> {
@@ -100,12 +108,33 @@ impl<F: Real> MagGate<F> {
             candidate_s: F::ZERO,
             candidate_age_s: F::ZERO,
             rejected_s: F::ZERO,
+            provisional: None,
         }
     }
 
-    /// `true` while the last sample was not trusted at full gain.
-    pub(super) fn disturbed(&self) -> bool {
-        self.disturbed
+    /// The confirmed reference, else the provisional one.
+    fn best_reference(&self) -> Option<NormDip<F>> {
+        self.reference.or(self.provisional)
+    }
+
+    /// The best reference as a field vector in ENU (pointing north and down).
+    pub(super) fn reference_nav<M: Math<F>>(&self) -> Option<[F; 3]> {
+        let r = self.best_reference()?;
+        let (s, c) = M::sin_cos(r.dip_rad);
+        Some([F::ZERO, r.norm * c, r.norm * s])
+    }
+
+    /// Whether one field vector (inclination-corrected frame) matches the best reference.
+    pub(super) fn matches<M: Math<F>>(&self, mag_nav: [F; 3], p: &DecoupledParams<F>) -> bool {
+        let Some(r) = self.best_reference() else {
+            return false;
+        };
+        let horizontal = M::sqrt(mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1]);
+        let sample = NormDip {
+            norm: M::sqrt(dot(mag_nav, mag_nav)),
+            dip_rad: M::atan2(mag_nav[2], horizontal),
+        };
+        sample.close_to(&r, p)
     }
 
     /// Judges one sample `mag_nav` (already rotated into the inclination-corrected frame,
@@ -164,8 +193,9 @@ impl<F: Real> MagGate<F> {
             self.rejected_s = (self.rejected_s - F::TWO * dt_s).max(F::ZERO);
             MagUse::Used
         } else if steady && self.reference.is_none() {
+            self.provisional = self.candidate;
             MagUse::Unconfirmed
-        } else if self.rejected_s < p.mag_max_rejection_s || !steady {
+        } else if self.rejected_s < p.mag_max_rejection_s {
             self.rejected_s = (self.rejected_s + dt_s).min(p.mag_max_rejection_s);
             MagUse::Disturbed
         } else {

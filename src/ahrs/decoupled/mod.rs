@@ -49,6 +49,7 @@
 //! never become NaN.
 
 mod mag_gate;
+mod mag_offset;
 mod params;
 mod rest;
 mod vec3;
@@ -62,6 +63,7 @@ use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use mag_gate::{MagGate, MagUse};
+use mag_offset::MagOffset;
 use rest::RestBias;
 use vec3::{
     dot, is_finite3, lowpass, lowpass_gain, norm, renormalize, small_sin_cos, sub, tilt_to_up, V3,
@@ -109,6 +111,7 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     heading_steady: bool,
     rest: RestBias<F>,
     mag_gate: MagGate<F>,
+    mag_offset: MagOffset<F>,
     estimate: Quaternion<F>,
     _math: core::marker::PhantomData<M>,
 }
@@ -130,6 +133,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             mag_samples: 0,
             rest: RestBias::new(),
             mag_gate: MagGate::new(),
+            mag_offset: MagOffset::new(),
             estimate: Quaternion::IDENTITY,
             _math: core::marker::PhantomData,
         })
@@ -187,15 +191,21 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// in the inclination-corrected frame, must turn about the vertical to point north (+y),
     /// applied with the gain the disturbance gate allows.
     fn feed_magnetometer(&mut self, mag: V3<F>, dt_s: F) -> MagUse {
-        let mag_gyr = self.q_gyr.rotate_body_to_nav(mag);
-        let mag_nav = self.q_inc.rotate_body_to_nav(mag_gyr);
+        let mut mag_gyr = self.q_gyr.rotate_body_to_nav(mag);
+        let mut mag_nav = self.q_inc.rotate_body_to_nav(mag_gyr);
         let rate = self.rest.gyro_lp_rad_s();
-        let verdict = self
-            .mag_gate
-            .judge::<M>(mag_nav, dot(rate, rate), dt_s, &self.params);
+        let rate2 = dot(rate, rate);
+        let mut verdict = self.mag_gate.judge::<M>(mag_nav, rate2, dt_s, &self.params);
+        if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
+            if let Some(corrected) = self.without_sensor_offset(mag, rate2, dt_s) {
+                mag_gyr = self.q_gyr.rotate_body_to_nav(corrected);
+                mag_nav = self.q_inc.rotate_body_to_nav(mag_gyr);
+                verdict = MagUse::Offset;
+            }
+        }
         let (verdict, gain) = match verdict {
             MagUse::Used => (verdict, F::ONE),
-            MagUse::Unconfirmed | MagUse::Fallback => {
+            MagUse::Unconfirmed | MagUse::Fallback | MagUse::Offset => {
                 (verdict, self.params.mag_fallback_gain.min(F::ONE))
             }
             // Until a steady field is seen, even doubtful ones are a better guess than an
@@ -238,6 +248,21 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.heading_half = [c / n, s / n];
         }
         verdict
+    }
+
+    /// For a refused field: learns the sensor-fixed offset while the sensor turns, and gives
+    /// the field without it once that matches the reference (see `mag_offset`).
+    fn without_sensor_offset(&mut self, mag: V3<F>, rate2: F, dt_s: F) -> Option<V3<F>> {
+        let p = &self.params;
+        let reference_nav = self.mag_gate.reference_nav::<M>()?;
+        if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
+            let predicted = self.estimate.rotate_nav_to_body(reference_nav);
+            self.mag_offset.learn(mag, predicted, dt_s, p);
+        }
+        let corrected = self.mag_offset.corrected(mag, p)?;
+        let nav = (self.q_inc * self.q_gyr).rotate_body_to_nav(corrected);
+        let matches = self.mag_gate.matches::<M>(nav, p);
+        self.mag_offset.confirm(matches, dt_s, p).then_some(corrected)
     }
 
     /// With a gyro bias error ε about the vertical, the heading correction settles at a
