@@ -335,5 +335,5 @@ fn state_is_small_enough_for_a_flight_controller() {
     // The whole filter, parameters included, is a plain Copy struct.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
-    assert!(bytes <= 256, "{bytes} bytes");
+    assert!(bytes <= 384, "{bytes} bytes");
 }

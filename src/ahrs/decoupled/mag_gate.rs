@@ -112,6 +112,14 @@ impl<F: Real> MagGate<F> {
         }
     }
 
+    /// Before any confirmation, the first steady field stays the provisional reference: a
+    /// different steady field, at rest, is just as unproven, and a sudden change is more
+    /// likely a magnet coming close than Earth's field coming back. Rotation decides.
+    fn like_provisional(&self, current: NormDip<F>, sample: NormDip<F>, p: &DecoupledParams<F>) -> bool {
+        self.provisional
+            .map_or(true, |r| current.close_to(&r, p) && sample.close_to(&r, p))
+    }
+
     /// The confirmed reference, else the provisional one.
     fn best_reference(&self) -> Option<NormDip<F>> {
         self.reference.or(self.provisional)
@@ -192,7 +200,7 @@ impl<F: Real> MagGate<F> {
         if !self.disturbed {
             self.rejected_s = (self.rejected_s - F::TWO * dt_s).max(F::ZERO);
             MagUse::Used
-        } else if steady && self.reference.is_none() {
+        } else if steady && self.reference.is_none() && self.like_provisional(current, sample, p) {
             self.provisional = self.candidate;
             MagUse::Unconfirmed
         } else if self.rejected_s < p.mag_max_rejection_s {
