@@ -204,8 +204,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             }
         }
         let (verdict, gain) = match verdict {
-            MagUse::Used => (verdict, F::ONE),
-            MagUse::Unconfirmed | MagUse::Fallback | MagUse::Offset => {
+            MagUse::Used | MagUse::Offset => (verdict, F::ONE),
+            MagUse::Unconfirmed | MagUse::Fallback => {
                 (verdict, self.params.mag_fallback_gain.min(F::ONE))
             }
             // Until a steady field is seen, even doubtful ones are a better guess than an
