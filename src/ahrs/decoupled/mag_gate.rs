@@ -115,7 +115,12 @@ impl<F: Real> MagGate<F> {
     /// Before any confirmation, the first steady field stays the provisional reference: a
     /// different steady field, at rest, is just as unproven, and a sudden change is more
     /// likely a magnet coming close than Earth's field coming back. Rotation decides.
-    fn like_provisional(&self, current: NormDip<F>, sample: NormDip<F>, p: &DecoupledParams<F>) -> bool {
+    fn like_provisional(
+        &self,
+        current: NormDip<F>,
+        sample: NormDip<F>,
+        p: &DecoupledParams<F>,
+    ) -> bool {
         self.provisional
             .map_or(true, |r| current.close_to(&r, p) && sample.close_to(&r, p))
     }

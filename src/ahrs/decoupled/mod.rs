@@ -262,7 +262,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let corrected = self.mag_offset.corrected(mag, p)?;
         let nav = (self.q_inc * self.q_gyr).rotate_body_to_nav(corrected);
         let matches = self.mag_gate.matches::<M>(nav, p);
-        self.mag_offset.confirm(matches, dt_s, p).then_some(corrected)
+        self.mag_offset
+            .confirm(matches, dt_s, p)
+            .then_some(corrected)
     }
 
     /// With a gyro bias error ε about the vertical, the heading correction settles at a
