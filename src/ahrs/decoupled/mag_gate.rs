@@ -24,13 +24,13 @@
 //! only part of the time still averages towards north.
 
 use super::params::DecoupledParams;
-use super::vec3::{dot, lowpass_gain};
+use super::vec3::lowpass_gain;
 use crate::math::Math;
 use crate::real::Real;
 
-/// Time constant of the low-pass on the norm and dip that the gate compares: just enough to
-/// keep magnetometer noise from toggling the decision.
-const MAG_LOWPASS_TAU_S: f64 = 0.05;
+/// 1/τ of the low-pass on the norm and dip that the gate compares (τ = 0.05 s): just enough
+/// to keep magnetometer noise from toggling the decision.
+const MAG_LOWPASS_PER_S: u32 = 20;
 
 /// What the gate lets a magnetometer sample do.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -64,12 +64,28 @@ impl MagUse {
 struct NormDip<F: Real> {
     norm: F,
     dip_rad: F,
+    /// The horizontal and vertical components, kept beside norm and dip so that the field
+    /// vector of a reference needs no sin/cos.
+    horizontal: F,
+    vertical: F,
 }
 
 impl<F: Real> NormDip<F> {
+    fn of<M: Math<F>>(mag_nav: [F; 3], horizontal2: F) -> Self {
+        let horizontal = M::sqrt(horizontal2);
+        Self {
+            norm: M::sqrt(horizontal2 + mag_nav[2] * mag_nav[2]),
+            dip_rad: M::atan2(mag_nav[2], horizontal),
+            horizontal,
+            vertical: mag_nav[2],
+        }
+    }
+
     fn follow(&mut self, x: NormDip<F>, k: F) {
         self.norm += k * (x.norm - self.norm);
         self.dip_rad += k * (x.dip_rad - self.dip_rad);
+        self.horizontal += k * (x.horizontal - self.horizontal);
+        self.vertical += k * (x.vertical - self.vertical);
     }
 
     fn close_to(&self, r: &NormDip<F>, p: &DecoupledParams<F>) -> bool {
@@ -133,8 +149,7 @@ impl<F: Real> MagGate<F> {
     /// The best reference as a field vector in ENU (pointing north and down).
     pub(super) fn reference_nav<M: Math<F>>(&self) -> Option<[F; 3]> {
         let r = self.best_reference()?;
-        let (s, c) = M::sin_cos(r.dip_rad);
-        Some([F::ZERO, r.norm * c, r.norm * s])
+        Some([F::ZERO, r.horizontal, r.vertical])
     }
 
     /// Whether one field vector (inclination-corrected frame) matches the best reference.
@@ -142,12 +157,8 @@ impl<F: Real> MagGate<F> {
         let Some(r) = self.best_reference() else {
             return false;
         };
-        let horizontal = M::sqrt(mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1]);
-        let sample = NormDip {
-            norm: M::sqrt(dot(mag_nav, mag_nav)),
-            dip_rad: M::atan2(mag_nav[2], horizontal),
-        };
-        sample.close_to(&r, p)
+        let horizontal2 = mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1];
+        NormDip::of::<M>(mag_nav, horizontal2).close_to(&r, p)
     }
 
     /// Judges one sample `mag_nav` (already rotated into the inclination-corrected frame,
@@ -163,13 +174,12 @@ impl<F: Real> MagGate<F> {
         if !horizontal2.is_finite() || horizontal2 <= F::ZERO {
             return MagUse::NoHorizontal;
         }
-        let sample = NormDip {
-            norm: M::sqrt(dot(mag_nav, mag_nav)),
-            dip_rad: M::atan2(mag_nav[2], M::sqrt(horizontal2)),
-        };
+        let sample = NormDip::of::<M>(mag_nav, horizontal2);
         let current = match self.current.as_mut() {
             Some(c) => {
-                c.follow(sample, lowpass_gain(F::from_f64(MAG_LOWPASS_TAU_S), dt_s));
+                // dt/(τ + dt) with τ = 1/20 s, as 20·dt/(1 + 20·dt): no f64 constant.
+                let x = dt_s * F::from_u32(MAG_LOWPASS_PER_S);
+                c.follow(sample, x / (F::ONE + x));
                 *c
             }
             None => *self.current.insert(sample),

@@ -24,21 +24,43 @@
 //!
 //! Around them:
 //!
-//! - *Gyro bias*: learned only while the sensor rests (gyro and accelerometer steady for
-//!   `rest_min_s`), where the gyro reads nothing but its bias; it is subtracted before
-//!   integration and clipped to `bias_max_rad_s`.
-//! - *Magnetic gate*: the field's norm and dip angle are compared with a reference learned
-//!   while undisturbed; a sample that differs by more than `mag_norm_rel` or `mag_dip_rad`
-//!   does not touch the heading (see `mag_new_s` for how a new field is adopted).
-//! - *Start*: every low-pass starts as a running mean (gain max(k, 1/(n+1)) for its n-th
-//!   sample), so the first seconds average the data instead of trusting the first sample,
-//!   and calling [`update`](AttitudeFilter::update) without
+//! - *Gyro bias*: learned while the sensor rests (gyro and accelerometer steady for
+//!   `rest_min_s`), where the gyro reads nothing but its bias, and, about the vertical, while
+//!   it moves: with a bias error ε the heading correction settles at the rate −ε, so its
+//!   integral is the bias (a PI heading loop, integral time 4·`tau_mag_s`, which makes it
+//!   critically damped). Subtracted before integration, clipped to `bias_max_rad_s`.
+//! - *Magnetic gate* (`mag_gate`): the field's norm and dip angle are compared with a
+//!   reference; the sample corrects the heading at full gain only after it has matched for
+//!   `mag_min_undisturbed_s`, because a disturbance that turns with the sensor sweeps through
+//!   Earth's norm and dip for moments at a time.
+//! - *Where the reference comes from*: never from a single sample. A start on a car roof,
+//!   beside a laptop or on a steel bench sees a disturbed field, and taking it as Earth's
+//!   would keep the heading wrong for as long as the sensor stays away from it. A field
+//!   becomes the reference only after it stayed consistent during `mag_new_first_s` (later
+//!   `mag_new_s`) of rotation faster than `mag_new_gyro_rad_s`: Earth's field is the same
+//!   from every attitude, a local one changes as the sensor turns and moves. Until then a
+//!   steady field is used at `mag_fallback_gain` (and the first steady one stays the
+//!   provisional reference: a different one, at rest, is a magnet coming close as likely as
+//!   Earth's field coming back); a field that changes within `mag_min_undisturbed_s` is not
+//!   used at all. After `mag_max_rejection_s` of refusal the reduced gain resumes, so the
+//!   heading cannot drift on the gyro alone forever.
+//! - *A magnet that turns with the sensor* (`mag_offset`): in the sensor frame it is a
+//!   constant offset, estimated (like a hard-iron offset) from the difference between the
+//!   reading and the reference at the estimated attitude while the sensor turns; the reading
+//!   without it is used once it passes the same gate.
+//! - *Start*: the accelerometer low-pass starts as one running mean (gain 1/(n+1)) until its
+//!   own gain is larger, so inclination is right within about `tau_acc_s`/2 from any start,
+//!   moving or tilted. The heading starts from the running mean of the field in the gyro
+//!   frame, projected with the current inclination: a mean of heading *errors* would keep
+//!   the ones measured while the inclination was still wrong, and average ±179° to 0.
+//!   Until a steady field is seen, even doubtful samples feed that mean (an arbitrary heading
+//!   is worse). Calling [`update`](AttitudeFilter::update) without
 //!   [`initialize`](AttitudeFilter::initialize) starts from the first sample.
 //!
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: 224 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: 304 bytes in `f32`, parameters
 //! included.
 //!
 //! Bad samples: a non-finite gyro or one above 100 rad/s, or a dt that is not finite, ≤ 0 or
@@ -66,7 +88,8 @@ use mag_gate::{MagGate, MagUse};
 use mag_offset::MagOffset;
 use rest::RestBias;
 use vec3::{
-    dot, is_finite3, lowpass, lowpass_gain, norm, renormalize, small_sin_cos, sub, tilt_to_up, V3,
+    dot, inv_norm_near_one, is_finite3, lowpass, lowpass_gain, norm, renormalize, small_sin_cos,
+    sub, tilt_to_up, V3,
 };
 
 /// Below this norm (m/s², or the magnetometer's unit) a vector has no usable direction.
@@ -166,8 +189,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         // Two equal stages of half the time constant: critically damped, no overshoot, and
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
         let k_lp = lowpass_gain(self.params.tau_acc_s * F::HALF, dt_s);
-        let k_mean = F::ONE / (F::from_u32(self.acc_samples) + F::ONE);
-        if k_mean > k_lp {
+        let count = F::from_u32(self.acc_samples) + F::ONE;
+        // 1/count > k_lp without the division, which the start alone needs.
+        if k_lp * count < F::ONE {
+            let k_mean = F::ONE / count;
             // Start: one running mean, the best estimate of gravity from what was seen (a
             // second running-mean stage would weight the first, least averaged samples most).
             lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_mean);
@@ -179,10 +204,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         self.acc_samples = self.acc_samples.saturating_add(1);
 
-        let n = norm::<F, M>(self.acc_lp2_m_s2);
-        if n > F::from_f64(MIN_VECTOR_NORM) && n.is_finite() {
-            let r = F::ONE / n;
-            let v = self.acc_lp2_m_s2;
+        let v = self.acc_lp2_m_s2;
+        let n2 = dot(v, v);
+        if n2 > F::EPSILON && n2.is_finite() {
+            let r = M::inv_sqrt(n2);
             self.q_inc = tilt_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
         }
     }
@@ -191,15 +216,16 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// in the inclination-corrected frame, must turn about the vertical to point north (+y),
     /// applied with the gain the disturbance gate allows.
     fn feed_magnetometer(&mut self, mag: V3<F>, dt_s: F) -> MagUse {
-        let mut mag_gyr = self.q_gyr.rotate_body_to_nav(mag);
-        let mut mag_nav = self.q_inc.rotate_body_to_nav(mag_gyr);
+        let q_6d = self.q_inc * self.q_gyr;
+        let mut mag = mag;
+        let mut mag_nav = q_6d.rotate_body_to_nav(mag);
         let rate = self.rest.gyro_lp_rad_s();
         let rate2 = dot(rate, rate);
         let mut verdict = self.mag_gate.judge::<M>(mag_nav, rate2, dt_s, &self.params);
         if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
-            if let Some(corrected) = self.without_sensor_offset(mag, rate2, dt_s) {
-                mag_gyr = self.q_gyr.rotate_body_to_nav(corrected);
-                mag_nav = self.q_inc.rotate_body_to_nav(mag_gyr);
+            if let Some(corrected) = self.without_sensor_offset(mag, &q_6d, rate2, dt_s) {
+                mag = corrected;
+                mag_nav = q_6d.rotate_body_to_nav(mag);
                 verdict = MagUse::Offset;
             }
         }
@@ -218,14 +244,15 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.heading_steady = true;
         }
         let k_lp = gain * lowpass_gain(self.params.tau_mag_s, dt_s);
-        let k_mean = F::ONE / (F::from_u32(self.mag_samples) + F::ONE);
+        let count = F::from_u32(self.mag_samples) + F::ONE;
         self.mag_samples = self.mag_samples.saturating_add(1);
         // Start: the heading is set from the running mean of the field in the gyro frame
         // (almost inertial, like the accelerometer's), projected with today's inclination. A
         // mean of heading *errors* would keep those measured while the inclination was still
         // wrong, and averages ±179° to 0; the mean vector has neither fault.
-        let (field_nav, k) = if k_mean > k_lp {
-            lowpass(&mut self.mag_mean_gyr, mag_gyr, k_mean);
+        let (field_nav, k) = if k_lp * count < F::ONE {
+            let mag_gyr = self.q_gyr.rotate_body_to_nav(mag);
+            lowpass(&mut self.mag_mean_gyr, mag_gyr, F::ONE / count);
             (self.q_inc.rotate_body_to_nav(self.mag_mean_gyr), F::ONE)
         } else {
             (mag_nav, k_lp)
@@ -238,21 +265,28 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let north = sin_d * field_nav[0] + cos_d * field_nav[1];
         let error_rad = M::atan2(east, north);
         if verdict == MagUse::Used && k < F::ONE {
-            self.learn_vertical_bias(k * error_rad);
+            self.learn_vertical_bias(k * error_rad, &q_6d);
         }
         // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
         let (sp, cp) = small_sin_cos::<F, M>(k * error_rad * F::HALF);
         let (c, s) = (c * cp - s * sp, s * cp + c * sp);
-        let n = M::sqrt(c * c + s * s);
-        if n.is_finite() && n > F::ZERO {
-            self.heading_half = [c / n, s / n];
+        let n2 = c * c + s * s;
+        if n2.is_finite() && n2 > F::EPSILON {
+            let r = inv_norm_near_one::<F, M>(n2);
+            self.heading_half = [c * r, s * r];
         }
         verdict
     }
 
     /// For a refused field: learns the sensor-fixed offset while the sensor turns, and gives
     /// the field without it once that matches the reference (see `mag_offset`).
-    fn without_sensor_offset(&mut self, mag: V3<F>, rate2: F, dt_s: F) -> Option<V3<F>> {
+    fn without_sensor_offset(
+        &mut self,
+        mag: V3<F>,
+        q_6d: &Quaternion<F>,
+        rate2: F,
+        dt_s: F,
+    ) -> Option<V3<F>> {
         let p = &self.params;
         let reference_nav = self.mag_gate.reference_nav::<M>()?;
         if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
@@ -260,7 +294,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.mag_offset.learn(mag, predicted, dt_s, p);
         }
         let corrected = self.mag_offset.corrected(mag, p)?;
-        let nav = (self.q_inc * self.q_gyr).rotate_body_to_nav(corrected);
+        let nav = q_6d.rotate_body_to_nav(corrected);
         let matches = self.mag_gate.matches::<M>(nav, p);
         self.mag_offset
             .confirm(matches, dt_s, p)
@@ -271,17 +305,31 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// rate of −ε: its integral is the bias, and the heading loop becomes a PI loop. The
     /// integral time 4·`tau_mag_s` makes that loop critically damped (characteristic
     /// s² + s/τ + 1/(τ·T_i), ζ = ½·√(T_i/τ) = 1), so no new parameter is needed.
-    fn learn_vertical_bias(&mut self, step_rad: F) {
+    fn learn_vertical_bias(&mut self, step_rad: F, q_6d: &Quaternion<F>) {
         let tau_i = self.params.tau_mag_s * F::TWO * F::TWO;
-        let rate_nav = [F::ZERO, F::ZERO, step_rad / tau_i];
-        let rate_sensor = (self.q_inc * self.q_gyr).rotate_nav_to_body(rate_nav);
-        self.rest.learn_in_motion(rate_sensor, &self.params);
+        // The vertical in the sensor frame: the third row of C_b^n (eq. 9.2.34), no full
+        // rotation needed.
+        let Quaternion { q0, q1, q2, q3 } = *q_6d;
+        let up = [
+            F::TWO * (q1 * q3 - q0 * q2),
+            F::TWO * (q2 * q3 + q0 * q1),
+            q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3,
+        ];
+        let z = step_rad / tau_i;
+        self.rest
+            .learn_in_motion([up[0] * z, up[1] * z, up[2] * z], &self.params);
     }
 
     fn refresh_estimate(&mut self) {
         let [c, s] = self.heading_half;
-        let heading = Quaternion::new(c, F::ZERO, F::ZERO, s);
-        let q = heading * self.q_inc * self.q_gyr;
+        let p = self.q_inc * self.q_gyr;
+        // (c, 0, 0, s) ⊗ p, written out: half the products of a full Hamilton product.
+        let q = Quaternion::new(
+            c * p.q0 - s * p.q3,
+            c * p.q1 - s * p.q2,
+            c * p.q2 + s * p.q1,
+            c * p.q3 + s * p.q0,
+        );
         self.estimate = renormalize::<F, M>(q, self.estimate);
     }
 }

@@ -10,8 +10,8 @@ use super::params::DecoupledParams;
 use super::vec3::{dot, lowpass, lowpass_gain, sub, V3};
 use crate::real::Real;
 
-/// Time constant of the low-pass values the deviations are measured from.
-const REST_LOWPASS_TAU_S: f64 = 0.5;
+/// 1/τ of the low-pass values the deviations are measured from (τ = 0.5 s).
+const REST_LOWPASS_PER_S: u32 = 2;
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct RestBias<F: Real> {
@@ -64,7 +64,9 @@ impl<F: Real> RestBias<F> {
             self.acc_lp_m_s2 = acc;
             self.seeded = true;
         }
-        let k = lowpass_gain(F::from_f64(REST_LOWPASS_TAU_S), dt_s);
+        // dt/(τ + dt) with τ = 1/2 s, as 2·dt/(1 + 2·dt): no f64 constant per sample.
+        let x = dt_s * F::from_u32(REST_LOWPASS_PER_S);
+        let k = x / (F::ONE + x);
         lowpass(&mut self.gyro_lp_rad_s, gyro_rad_s, k);
         lowpass(&mut self.acc_lp_m_s2, acc, k);
 

@@ -43,6 +43,22 @@ pub(super) fn lowpass_gain<F: Real>(tau_s: F, dt_s: F) -> F {
     dt_s / (tau_s + dt_s)
 }
 
+/// 1/|v| for a squared norm `n2` known to be close to 1: one Newton step from 1 when
+/// |n2 − 1| < 2⁻¹⁰ (error below 3(n2 − 1)²/8 < 4e-7, and the next call corrects it again),
+/// else the backend's root. Per-sample renormalisations almost always take the first branch,
+/// which costs three flops instead of a square root and a division.
+#[inline]
+pub(super) fn inv_norm_near_one<F: Real, M: Math<F>>(n2: F) -> F {
+    let d = n2 - F::ONE;
+    // 2⁻¹⁰, built exactly without an f64 constant (no conversion at run time in debug).
+    let near = F::ONE / F::from_u32(1024);
+    if d.abs() < near {
+        F::ONE - F::HALF * d
+    } else {
+        M::inv_sqrt(n2)
+    }
+}
+
 /// Normalises a quaternion that is known to be close to unit length; a degenerate result
 /// (zero or non-finite) gives `fallback`, so the state can never become NaN.
 #[inline]
@@ -54,7 +70,7 @@ pub(super) fn renormalize<F: Real, M: Math<F>>(
     if !n2.is_finite() || n2 <= F::EPSILON {
         return fallback;
     }
-    let r = F::ONE / M::sqrt(n2);
+    let r = inv_norm_near_one::<F, M>(n2);
     Quaternion::new(q.q0 * r, q.q1 * r, q.q2 * r, q.q3 * r)
 }
 
@@ -62,10 +78,11 @@ pub(super) fn renormalize<F: Real, M: Math<F>>(
 /// where the error of x⁷/5040 < 2e-11 only changes a feedback gain by that fraction), the
 /// backend's sin_cos above (the first samples, when the heading jumps to its start value).
 pub(super) fn small_sin_cos<F: Real, M: Math<F>>(x: F) -> (F, F) {
-    if x.abs() < F::from_f64(0.1) {
+    // Integer constants convert exactly with a single instruction, unlike an f64 constant.
+    if x.abs() * F::from_u32(10) < F::ONE {
         let x2 = x * x;
-        let s = x * (F::ONE - x2 / F::from_f64(6.0) * (F::ONE - x2 / F::from_f64(20.0)));
-        let c = F::ONE - x2 * F::HALF * (F::ONE - x2 / F::from_f64(12.0));
+        let s = x * (F::ONE - x2 / F::from_u32(6) * (F::ONE - x2 / F::from_u32(20)));
+        let c = F::ONE - x2 * F::HALF * (F::ONE - x2 / F::from_u32(12));
         (s, c)
     } else {
         M::sin_cos(x)
@@ -77,7 +94,7 @@ pub(super) fn small_sin_cos<F: Real, M: Math<F>>(x: F) -> (F, F) {
 /// the half turn about x is taken.
 pub(super) fn tilt_to_up<F: Real, M: Math<F>>(v: V3<F>) -> Quaternion<F> {
     let one_plus_z = F::ONE + v[2];
-    if !one_plus_z.is_finite() || one_plus_z <= F::from_f64(1e-6) {
+    if !one_plus_z.is_finite() || one_plus_z <= F::EPSILON {
         return Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO);
     }
     // q = (cos(α/2), sin(α/2)·axis) with cos α = v_z: cos(α/2) = sqrt((1+v_z)/2) and
