@@ -325,6 +325,21 @@ fn main() -> ! {
                         &marg,
                         hot::decoupled_update::<f32, $backend>,
                     );
+                    // The rows above time the first second after a start (running means,
+                    // no confirmed magnetic reference); this one the steady state that a
+                    // flight spends nearly all its updates in.
+                    let warm = warmed_up_decoupled(
+                        f.clone(),
+                        &marg,
+                        hot::decoupled_update::<f32, $backend>,
+                    );
+                    bench.report_mut(
+                        $name,
+                        "decoupled_marg_steady",
+                        &warm,
+                        &marg,
+                        hot::decoupled_update::<f32, $backend>,
+                    );
                 }
                 Err(_) => hprintln!("bench {} decoupled: default params rejected", $name),
             }
@@ -340,6 +355,22 @@ fn main() -> ! {
 /// A slowly turning, nearly level sensor at 1 kHz: gyro, accelerometer (+g on z when flat) and
 /// a magnetometer reading of a field with 60° dip, with small deterministic variations so the
 /// samples are not all alike.
+/// `f` after 30 s of the MARG samples turned at 1 rad/s about the vertical: past every
+/// start-up running mean, with the magnetic reference confirmed (a field that stays the same
+/// while the sensor turns faster than 20 °/s).
+fn warmed_up_decoupled<S, O>(
+    mut f: S,
+    marg: &[hot::ImuSample<f32>],
+    step: fn(&mut S, &hot::ImuSample<f32>) -> O,
+) -> S {
+    for i in 0..30_000 {
+        let mut s = marg[i % marg.len()].clone();
+        s.gyro_rad_s[2] = 1.0;
+        let _ = step(&mut f, &s);
+    }
+    f
+}
+
 fn samples(with_mag: bool) -> [hot::ImuSample<f32>; INPUTS] {
     let mut out = [hot::ImuSample {
         gyro_rad_s: [0.0; 3],

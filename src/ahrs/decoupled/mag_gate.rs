@@ -24,7 +24,7 @@
 //! only part of the time still averages towards north.
 
 use super::params::DecoupledParams;
-use super::vec3::lowpass_gain;
+use super::vec3::{at_least, at_most, lowpass_gain};
 use crate::math::Math;
 use crate::real::Real;
 
@@ -193,7 +193,7 @@ impl<F: Real> MagGate<F> {
             .as_ref()
             .is_some_and(|r| current.close_to(r, p) && sample.close_to(r, p));
         if matches {
-            self.undisturbed_s = (self.undisturbed_s + dt_s).min(p.mag_min_undisturbed_s);
+            self.undisturbed_s = at_most(self.undisturbed_s + dt_s, p.mag_min_undisturbed_s);
             if self.undisturbed_s >= p.mag_min_undisturbed_s {
                 self.disturbed = false;
                 if let Some(r) = self.reference.as_mut() {
@@ -213,13 +213,13 @@ impl<F: Real> MagGate<F> {
         // the reduced gain, when nothing better exists.
         let steady = self.candidate_age_s >= p.mag_min_undisturbed_s;
         if !self.disturbed {
-            self.rejected_s = (self.rejected_s - F::TWO * dt_s).max(F::ZERO);
+            self.rejected_s = at_least(self.rejected_s - F::TWO * dt_s, F::ZERO);
             MagUse::Used
         } else if steady && self.reference.is_none() && self.like_provisional(current, sample, p) {
             self.provisional = self.candidate;
             MagUse::Unconfirmed
         } else if self.rejected_s < p.mag_max_rejection_s {
-            self.rejected_s = (self.rejected_s + dt_s).min(p.mag_max_rejection_s);
+            self.rejected_s = at_most(self.rejected_s + dt_s, p.mag_max_rejection_s);
             MagUse::Disturbed
         } else {
             MagUse::Fallback
@@ -242,10 +242,13 @@ impl<F: Real> MagGate<F> {
             self.candidate_age_s = F::ZERO;
             return;
         };
-        self.candidate_age_s = (self.candidate_age_s + dt_s).min(p.mag_min_undisturbed_s);
+        self.candidate_age_s = at_most(self.candidate_age_s + dt_s, p.mag_min_undisturbed_s);
         if rate2_rad2_s2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
-            self.candidate_s = (self.candidate_s + dt_s).min(p.mag_new_s.max(p.mag_new_first_s));
+            self.candidate_s = at_most(
+                self.candidate_s + dt_s,
+                at_least(p.mag_new_s, p.mag_new_first_s),
+            );
         }
         c.follow(current, k_ref);
         let needed_s = if self.reference.is_none() {

@@ -10,7 +10,7 @@
 //! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
 
 use super::params::DecoupledParams;
-use super::vec3::{is_finite3, lowpass, lowpass_gain, sub, V3};
+use super::vec3::{at_least, at_most, is_finite3, lowpass, lowpass_gain, sub, V3};
 use crate::real::Real;
 
 #[derive(Clone, Copy, Debug)]
@@ -41,9 +41,9 @@ impl<F: Real> MagOffset<F> {
         }
         // Running mean first, so that a fresh disturbance is estimated within a few turns.
         let n = self.learned_s / dt_s + F::ONE;
-        let k = lowpass_gain(p.tau_mag_s, dt_s).max(F::ONE / n);
+        let k = at_least(lowpass_gain(p.tau_mag_s, dt_s), F::ONE / n);
         lowpass(&mut self.offset, d, k);
-        self.learned_s = (self.learned_s + dt_s).min(p.tau_mag_s);
+        self.learned_s = at_most(self.learned_s + dt_s, p.tau_mag_s);
     }
 
     /// The reading without the estimated offset, once the estimate has seen `tau_mag_s` of
@@ -56,7 +56,7 @@ impl<F: Real> MagOffset<F> {
     /// `mag_min_undisturbed_s` without a break.
     pub(super) fn confirm(&mut self, matches: bool, dt_s: F, p: &DecoupledParams<F>) -> bool {
         self.matched_s = if matches {
-            (self.matched_s + dt_s).min(p.mag_min_undisturbed_s)
+            at_most(self.matched_s + dt_s, p.mag_min_undisturbed_s)
         } else {
             F::ZERO
         };

@@ -88,8 +88,8 @@ use mag_gate::{MagGate, MagUse};
 use mag_offset::MagOffset;
 use rest::RestBias;
 use vec3::{
-    dot, inv_norm_near_one, is_finite3, lowpass, lowpass_gain, norm, renormalize, small_sin_cos,
-    sub, tilt_to_up, V3,
+    at_most, dot, inv_norm_near_one, is_finite3, lowpass, lowpass_gain, norm, renormalize,
+    small_sin_cos, sub, tilt_to_up, V3,
 };
 
 /// Below this norm (m/s², or the magnetometer's unit) a vector has no usable direction.
@@ -232,7 +232,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let (verdict, gain) = match verdict {
             MagUse::Used | MagUse::Offset => (verdict, F::ONE),
             MagUse::Unconfirmed | MagUse::Fallback => {
-                (verdict, self.params.mag_fallback_gain.min(F::ONE))
+                (verdict, at_most(self.params.mag_fallback_gain, F::ONE))
             }
             // Until a steady field is seen, even doubtful ones are a better guess than an
             // arbitrary heading: they feed the start's running mean (never the low-pass),

@@ -7,7 +7,7 @@
 //! is not rest).
 
 use super::params::DecoupledParams;
-use super::vec3::{dot, lowpass, lowpass_gain, sub, V3};
+use super::vec3::{at_least, at_most, dot, is_finite3, lowpass, lowpass_gain, sub, V3};
 use crate::real::Real;
 
 /// 1/τ of the low-pass values the deviations are measured from (τ = 0.5 s).
@@ -79,7 +79,7 @@ impl<F: Real> RestBias<F> {
             && dot(da, da) < th_a2;
         self.still_s = if still {
             // Saturate so the timer cannot grow without bound (f32 would stop counting).
-            (self.still_s + dt_s).min(p.rest_min_s + p.rest_min_s)
+            at_most(self.still_s + dt_s, p.rest_min_s + p.rest_min_s)
         } else {
             F::ZERO
         };
@@ -89,7 +89,7 @@ impl<F: Real> RestBias<F> {
             lowpass(&mut self.bias_rad_s, self.gyro_lp_rad_s, kb);
             let max = p.bias_max_rad_s;
             for b in self.bias_rad_s.iter_mut() {
-                *b = b.max(-max).min(max);
+                *b = at_most(at_least(*b, -max), max);
             }
         }
     }
@@ -97,12 +97,13 @@ impl<F: Real> RestBias<F> {
     /// Outside rest: subtracts `step_rad_s` (sensor frame), an integral step of a correction
     /// rate that in steady state equals minus the bias error, clipped to `bias_max_rad_s`.
     pub(super) fn learn_in_motion(&mut self, step_rad_s: V3<F>, p: &DecoupledParams<F>) {
-        if self.at_rest(p) {
+        // The clamps below are comparisons, which would pass a NaN on: refuse it here.
+        if self.at_rest(p) || !is_finite3(step_rad_s) {
             return;
         }
         let max = p.bias_max_rad_s;
         for (b, d) in self.bias_rad_s.iter_mut().zip(step_rad_s) {
-            *b = (*b - d).max(-max).min(max);
+            *b = at_most(at_least(*b - d, -max), max);
         }
     }
 }

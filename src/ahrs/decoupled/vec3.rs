@@ -25,6 +25,27 @@ pub(super) fn lowpass<F: Real>(state: &mut V3<F>, x: V3<F>, k: F) {
     state[2] += k * (x[2] - state[2]);
 }
 
+/// The smaller of `x` and `limit`, by a comparison: `f32::min` is a library call (`fminf`) on
+/// a Cortex-M4F, and per-sample timers and clamps need no NaN rule (their inputs are finite).
+#[inline]
+pub(super) fn at_most<F: Real>(x: F, limit: F) -> F {
+    if x > limit {
+        limit
+    } else {
+        x
+    }
+}
+
+/// The larger of `x` and `limit`, by a comparison (see [`at_most`]).
+#[inline]
+pub(super) fn at_least<F: Real>(x: F, limit: F) -> F {
+    if x < limit {
+        limit
+    } else {
+        x
+    }
+}
+
 #[inline]
 pub(super) fn is_finite3<F: Real>(v: V3<F>) -> bool {
     v[0].is_finite() && v[1].is_finite() && v[2].is_finite()
