@@ -147,7 +147,7 @@ impl<F: Real> MagGate<F> {
     }
 
     /// The best reference as a field vector in ENU (pointing north and down).
-    pub(super) fn reference_nav<M: Math<F>>(&self) -> Option<[F; 3]> {
+    pub(super) fn reference_nav(&self) -> Option<[F; 3]> {
         let r = self.best_reference()?;
         Some([F::ZERO, r.horizontal, r.vertical])
     }

@@ -288,7 +288,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         dt_s: F,
     ) -> Option<V3<F>> {
         let p = &self.params;
-        let reference_nav = self.mag_gate.reference_nav::<M>()?;
+        let reference_nav = self.mag_gate.reference_nav()?;
         if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             let predicted = self.estimate.rotate_nav_to_body(reference_nav);
             self.mag_offset.learn(mag, predicted, dt_s, p);
