@@ -235,8 +235,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 (verdict, at_most(self.params.mag_fallback_gain, F::ONE))
             }
             // Until a steady field is seen, even doubtful ones are a better guess than an
-            // arbitrary heading: they feed the start's running mean (never the low-pass),
-            // which the first steady sample then restarts.
+            // arbitrary heading: they feed the start's running mean (never the low-pass).
             MagUse::Disturbed if !self.heading_steady => (MagUse::Unconfirmed, F::ZERO),
             MagUse::Disturbed | MagUse::NoHorizontal => return verdict,
         };
