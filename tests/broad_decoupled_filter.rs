@@ -337,3 +337,33 @@ fn state_is_small_enough_for_a_flight_controller() {
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
     assert!(bytes <= 384, "{bytes} bytes");
 }
+
+#[test]
+fn a_start_inside_a_disturbance_is_not_kept_as_earths_field() {
+    // At rest for 3 s beside a magnet (the field 1.5× stronger and turned 120° about the
+    // vertical), then carried away and turned at 60 °/s in Earth's field for 42 s. Taking the
+    // first sample as the reference, the filter refused Earth's field until 20 s of rotation
+    // had confirmed it, and still pointed ~10° off at the end; confirming only after 5 s of
+    // consistent turning, it ends within 3°.
+    let disturbed_enu = q([0.0, 0.0, 1.0], 120.0)
+        .rotate_body_to_nav(MAG_ENU)
+        .map(|x| 1.5 * x);
+    let rate_rad_s = 60f64.to_radians();
+    const TURN_S: f64 = 42.0;
+    let mut f = filter::<f64>();
+    let (acc, mag) = sense(Quaternion::IDENTITY, [0.0; 3], disturbed_enu);
+    f.initialize(acc, Some(mag)).unwrap();
+    for _ in 0..(3.0 / DT) as usize {
+        f.update([0.0; 3], acc, Some(mag), DT);
+    }
+    let mut truth = Quaternion::IDENTITY;
+    let turn = q([0.0, 0.0, 1.0], (rate_rad_s * DT).to_degrees());
+    for _ in 0..(TURN_S / DT) as usize {
+        truth = truth * turn;
+        let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+        f.update([0.0, 0.0, rate_rad_s], acc, Some(mag), DT);
+    }
+    let (heading, incl) = split_error(f.quaternion(), truth);
+    assert!(heading < 3.0, "heading {heading:.2}° off");
+    assert!(incl < 0.5, "inclination {incl:.2}°");
+}

@@ -263,7 +263,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let east = cos_d * field_nav[0] - sin_d * field_nav[1];
         let north = sin_d * field_nav[0] + cos_d * field_nav[1];
         let error_rad = M::atan2(east, north);
-        if verdict == MagUse::Used && k < F::ONE {
+        // Only the small residual of steady tracking says something about the bias; a large
+        // error is the transient of a start or a new reference, and integrating it would
+        // wind the bias up (to its clip) for minutes.
+        if verdict == MagUse::Used && k < F::ONE && error_rad.abs() * F::from_u32(10) < F::ONE {
             self.learn_vertical_bias(k * error_rad, &q_6d);
         }
         // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
