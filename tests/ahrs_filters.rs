@@ -1,8 +1,9 @@
-//! Mahony and Madgwick: ENU frames, initialization, convergence, bias learning, bad samples.
+//! Mahony and Madgwick: ENU frames, initialization, convergence, bias learning. The answers to
+//! bad samples, shared with the decoupled filter, are in `filter_contract.rs`.
 
 use attitude::ahrs::{
-    initial_attitude, integrate, nav_frame, AttitudeFilter, ConfigError, Madgwick, MadgwickConfig,
-    Mahony, MahonyConfig, SampleGate, UpdateOutcome,
+    initial_attitude, nav_frame, AccelStatus, AttitudeFilter, ConfigError, Madgwick,
+    MadgwickConfig, MagStatus, Mahony, MahonyConfig, SampleGate,
 };
 use attitude::{Quaternion, TextbookEuler};
 
@@ -62,14 +63,13 @@ fn flat_sensor_with_field_along_y_is_identity_and_rotated_90_is_heading_90() {
         f1.initialize(a, Some(m)).unwrap();
         f2.initialize(a, Some(m)).unwrap();
         for _ in 0..2000 {
-            assert_eq!(
+            for r in [
                 f1.update([0.0; 3], a, Some(m), DT),
-                UpdateOutcome::Corrected
-            );
-            assert_eq!(
                 f2.update([0.0; 3], a, Some(m), DT),
-                UpdateOutcome::Corrected
-            );
+            ] {
+                assert_eq!((r.accel, r.mag), (AccelStatus::Used, MagStatus::Used));
+                assert!(r.is_reliable());
+            }
         }
         assert!(f1.quaternion().angle_to(&truth) < 1e-9);
         // Madgwick's normalized step chatters at the β·dt level around the optimum.
@@ -171,124 +171,6 @@ fn mahony_integral_learns_a_constant_gyro_bias() {
     assert_eq!(f.integral_rad_s(), [0.0; 3]);
 }
 
-/// xorshift64: plain numbers mixed with NaN, ±∞, huge, tiny and subnormal values.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn pick(&mut self) -> f64 {
-        const SPECIALS: [f64; 8] = [
-            0.0,
-            -0.0,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            1e300,
-            -1e-300,
-            5e-324,
-        ];
-        let r = self.next();
-        if r % 4 == 0 {
-            SPECIALS[(r >> 8) as usize % SPECIALS.len()]
-        } else {
-            ((r >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 40.0
-        }
-    }
-}
-
-/// Runs `f` through one bad sample and checks the documented answer.
-fn check_bad_samples<F: AttitudeFilter<f64> + Clone>(make: impl Fn() -> F) {
-    let truth = TextbookEuler::<f64>::from_degrees(30.0, 20.0, -10.0).to_quaternion();
-    let (a, m) = measure(&truth);
-    let mut base = make();
-    base.initialize(a, Some(m)).unwrap();
-    let gyro = [0.1, -0.2, 0.3];
-    let nan = f64::NAN;
-    let inf = f64::INFINITY;
-
-    // Rejected, state unchanged.
-    for (g, dt) in [
-        ([nan, 0.0, 0.0], DT),
-        ([0.0, inf, 0.0], DT),
-        ([0.0, 0.0, -inf], DT),
-        (gyro, 0.0),
-        (gyro, -DT),
-        (gyro, nan),
-        (gyro, inf),
-        (gyro, 2.0),
-        ([250.0, 0.0, 0.0], DT), // faster than SampleGate::max_rate_rad_s (200 rad/s)
-    ] {
-        let mut f = base.clone();
-        assert_eq!(
-            f.update(g, a, Some(m), dt),
-            UpdateOutcome::Rejected,
-            "{g:?} {dt}"
-        );
-        assert_eq!(f.quaternion(), base.quaternion());
-    }
-    // GyroOnly: a useless accelerometer, the gyro step still taken (and the magnetometer not
-    // used either).
-    let gyro_only = integrate::first_order(&base.quaternion(), gyro, DT).unwrap();
-    for acc in [[0.0; 3], [nan, 0.0, 9.8], [0.0, inf, 9.8]] {
-        let mut f = base.clone();
-        assert_eq!(
-            f.update(gyro, acc, Some(m), DT),
-            UpdateOutcome::GyroOnly,
-            "{acc:?}"
-        );
-        assert!(f.quaternion().angle_to(&gyro_only) < 1e-12);
-    }
-    // A useless magnetometer: the 6-axis correction.
-    let mut six = base.clone();
-    six.update(gyro, a, None, DT);
-    for mag in [[0.0; 3], [nan, 1.0, 1.0], [inf, 0.0, 0.0]] {
-        let mut f = base.clone();
-        assert_eq!(f.update(gyro, a, Some(mag), DT), UpdateOutcome::Corrected);
-        assert_eq!(f.quaternion(), six.quaternion(), "{mag:?}");
-    }
-    // Initialization with bad samples fails and leaves the state alone.
-    let mut f = base.clone();
-    assert!(f.initialize([0.0; 3], Some(m)).is_err());
-    assert!(f.initialize([nan, 0.0, 1.0], None).is_err());
-    assert!(f.initialize(a, Some([0.0; 3])).is_err());
-    assert!(f.initialize(a, Some(a)).is_err()); // field parallel to gravity: no heading
-    assert_eq!(f.quaternion(), base.quaternion());
-
-    // A stream of garbage never produces NaN or a non-unit state.
-    let mut f = base.clone();
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    for _ in 0..20_000 {
-        let g = [rng.pick() * 0.2, rng.pick() * 0.2, rng.pick() * 0.2];
-        let acc = [rng.pick(), rng.pick(), rng.pick()];
-        let mag = [rng.pick(), rng.pick(), rng.pick()];
-        let dt = match rng.next() % 5 {
-            0 => rng.pick(),
-            _ => DT,
-        };
-        f.update(g, acc, Some(mag), dt);
-        let q = f.quaternion();
-        assert!(q.to_array().iter().all(|c| c.is_finite()));
-        assert!((q.norm() - 1.0).abs() < 1e-12);
-    }
-}
-
-#[test]
-fn bad_samples_get_the_documented_answer_and_never_nan() {
-    check_bad_samples(mahony);
-    check_bad_samples(madgwick);
-    // Mahony's default config (integral limits, heading-only magnetometer) plus a band.
-    check_bad_samples(|| {
-        let mut c = MahonyConfig::default();
-        c.gate.accel_tolerance = Some(0.15);
-        Mahony::<f64>::new(c).unwrap()
-    });
-}
-
 #[test]
 fn accelerometer_outside_the_band_is_not_used() {
     let gate = SampleGate {
@@ -302,14 +184,22 @@ fn accelerometer_outside_the_band_is_not_used() {
     cfg.gate = gate;
     let mut m2 = Madgwick::<f32>::new(cfg).unwrap();
     for (acc, expected) in [
-        ([0.0, 0.0, 9.80665], UpdateOutcome::Corrected),
-        ([0.0, 0.0, 10.7], UpdateOutcome::Corrected),
-        ([0.0, 0.0, 10.9], UpdateOutcome::GyroOnly), // 1.11 g
-        ([0.0, 5.0, 6.0], UpdateOutcome::GyroOnly),  // 0.80 g
-        ([0.0, 0.0, 0.0], UpdateOutcome::GyroOnly),
+        ([0.0, 0.0, 9.80665], AccelStatus::Used),
+        ([0.0, 0.0, 10.7], AccelStatus::Used),
+        ([0.0, 0.0, 10.9], AccelStatus::OutsideBand), // 1.11 g
+        ([0.0, 5.0, 6.0], AccelStatus::OutsideBand),  // 0.80 g
+        ([0.0, 0.0, 0.0], AccelStatus::Zero),
     ] {
-        assert_eq!(m1.update([0.0; 3], acc, None, 0.01), expected, "{acc:?}");
-        assert_eq!(m2.update([0.0; 3], acc, None, 0.01), expected, "{acc:?}");
+        assert_eq!(
+            m1.update([0.0; 3], acc, None, 0.01).accel,
+            expected,
+            "{acc:?}"
+        );
+        assert_eq!(
+            m2.update([0.0; 3], acc, None, 0.01).accel,
+            expected,
+            "{acc:?}"
+        );
     }
 }
 

@@ -2,7 +2,7 @@
 //! linear acceleration, bias at rest, magnetic disturbance rejection), bad samples, and the
 //! parameter check.
 
-use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams, UpdateOutcome};
+use attitude::ahrs::{AccelStatus, AttitudeFilter, DecoupledFilter, DecoupledParams, MagStatus};
 use attitude::{Quaternion, Real};
 
 const G: f64 = 9.81;
@@ -61,7 +61,7 @@ fn starts_at_the_attitude_the_first_sample_shows_and_stays_there() {
             );
             for _ in 0..2000 {
                 let out = f.update([F::ZERO; 3], cast(acc), Some(cast(mag)), F::from_f64(DT));
-                assert_eq!(out, UpdateOutcome::Corrected);
+                assert_eq!((out.accel, out.mag), (AccelStatus::Used, MagStatus::Used));
             }
             assert!(
                 to_f64(f.quaternion()).angle_to(&truth) < 1e-3,
@@ -186,7 +186,7 @@ fn rejects_a_magnetic_disturbance() {
     };
     let (heading, outcomes) = run(DecoupledParams::default());
     assert!(heading < 0.5, "heading pulled {heading:.2}°");
-    assert!(outcomes.iter().all(|o| *o == UpdateOutcome::GyroOnly));
+    assert!(outcomes.iter().all(|o| o.mag == MagStatus::Disturbed));
     // The same field with the gate opened wide (thresholds far above the change) does pull:
     // the gate is what protects the heading.
     let open = DecoupledParams {
@@ -222,7 +222,7 @@ fn bad_samples_never_make_the_state_nan() {
             ([F::ZERO; 3], inf),
             ([F::ZERO; 3], F::from_f64(10.0)),
         ] {
-            assert_eq!(f.update(g, acc, Some(mag), d), UpdateOutcome::Rejected);
+            assert!(f.update(g, acc, Some(mag), d).is_rejected());
             assert_eq!(f.quaternion(), before);
         }
         // Correction skipped, gyro integrated.
@@ -234,14 +234,13 @@ fn bad_samples_never_make_the_state_nan() {
             (acc, Some([F::ZERO; 3])),
             (acc, Some([inf; 3])),
         ] {
-            assert_eq!(f.update([F::ZERO; 3], a, m, dt), UpdateOutcome::GyroOnly);
+            let r = f.update([F::ZERO; 3], a, m, dt);
+            assert!(!r.is_rejected() && (r.accel != AccelStatus::Used || r.mag != MagStatus::Used));
         }
         assert!(to_f64(f.quaternion()).angle_to(&truth) < 1e-3);
         // Without a magnetometer the sample is still fully used.
-        assert_eq!(
-            f.update([F::ZERO; 3], acc, None, dt),
-            UpdateOutcome::Corrected
-        );
+        let r = f.update([F::ZERO; 3], acc, None, dt);
+        assert_eq!((r.accel, r.mag), (AccelStatus::Used, MagStatus::Absent));
 
         // A storm of extreme values: the estimate stays a finite unit quaternion.
         let extremes = [
@@ -317,7 +316,7 @@ fn every_invalid_parameter_is_refused_by_name() {
         ("mag_new_s", |p, v| p.mag_new_s = v),
         ("mag_new_gyro_rad_s", |p, v| p.mag_new_gyro_rad_s = v),
         ("tau_mag_ref_s", |p, v| p.tau_mag_ref_s = v),
-        ("max_dt_s", |p, v| p.max_dt_s = v),
+        ("max_dt_s", |p, v| p.gate.max_dt_s = v),
     ];
     assert!(DecoupledFilter::<f64>::new(P::default()).is_ok());
     for (name, set) in setters {
@@ -335,5 +334,5 @@ fn state_is_small_enough_for_a_flight_controller() {
     // The whole filter, parameters included, is a plain Copy struct.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
-    assert!(bytes <= 256, "{bytes} bytes");
+    assert!(bytes <= 288, "{bytes} bytes");
 }

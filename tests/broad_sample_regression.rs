@@ -12,6 +12,9 @@ mod metric;
 #[path = "../examples/broad/run.rs"]
 #[allow(dead_code)]
 mod run;
+#[path = "../examples/broad/tally.rs"]
+#[allow(dead_code)]
+mod tally;
 #[path = "../examples/broad/trial.rs"]
 #[allow(dead_code)]
 mod trial;

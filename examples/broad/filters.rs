@@ -70,7 +70,7 @@ fn build_decoupled<F: Real, M: Math<F> + 'static>(
             "mag_new_s" => p.mag_new_s = v,
             "mag_new_gyro_deg_s" => p.mag_new_gyro_rad_s = deg,
             "tau_mag_ref_s" => p.tau_mag_ref_s = v,
-            "max_dt_s" => p.max_dt_s = v,
+            "max_dt_s" => p.gate.max_dt_s = v,
             _ => return Err(unknown_param("decoupled", key)),
         }
     }

@@ -9,14 +9,24 @@
 //! Prints one line per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in degrees,
 //! BROAD's metric, movement samples with a reference only), then the mean over the files.
 //! `--write-quaternions DIR` writes `DIR/NAME.csv` (`q0,q1,q2,q3` per sample, relative to ENU),
-//! `--plot FILE.svg` the heading, pitch, roll and error over time. Errors go to stderr with a
-//! non-zero exit status.
+//! `--plot FILE.svg` the heading, pitch, roll and error over time.
+//!
+//! Bad data: a NaN or infinite sensor value is a bad *sample*, answered by the filter's gate;
+//! a file with such samples, or one the filter rejected samples of, gets a line
+//! `samples NAME FILTER count=N non_finite=K rejected=R`. A file that cannot be read or parsed
+//! (wrong column count, a cell that is not a number, truncated gzip), or whose first sample
+//! cannot start the filter, is reported on stderr and skipped; the others are still scored and
+//! the mean is over them. A warning goes to stderr when the filter rejected more than 10 % of
+//! a file's samples. Exit status: 0 when every file was scored without such a warning, 1 for
+//! bad data (a skipped file or a warning), 2 for a usage error (unknown option or filter, a
+//! parameter the filter refuses).
 
 mod args;
 mod filters;
 mod metric;
 mod plot;
 mod run;
+mod tally;
 mod trial;
 
 use std::fs;
@@ -36,14 +46,22 @@ fn main() -> ExitCode {
             let _ = writeln!(out, "{}\n\nfilters:\n{}", args::USAGE, filters::HELP);
             ExitCode::SUCCESS
         }
-        Ok(Command::Run(a)) => match run_all(&a) {
-            Ok(()) => ExitCode::SUCCESS,
-            Err(e) if e == BROKEN_PIPE => ExitCode::SUCCESS,
-            Err(e) => {
-                eprintln!("broad: {e}");
-                ExitCode::FAILURE
+        Ok(Command::Run(a)) => {
+            // Build once up front so a bad name or parameter fails before any file is read.
+            if let Err(e) = filters::build::<f64, Libm>(&a.filter) {
+                eprintln!("broad: {e}\n\n{}", args::USAGE);
+                return ExitCode::from(2);
             }
-        },
+            match run_all(&a) {
+                Ok(Verdict::Clean) => ExitCode::SUCCESS,
+                Ok(Verdict::BadData) => ExitCode::FAILURE,
+                Err(e) if e == BROKEN_PIPE => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("broad: {e}");
+                    ExitCode::FAILURE
+                }
+            }
+        }
         Err(e) => {
             eprintln!("broad: {e}\n\n{}", args::USAGE);
             ExitCode::from(2)
@@ -63,28 +81,69 @@ fn say(line: &str) -> Result<(), String> {
     })
 }
 
-fn run_all(a: &Args) -> Result<(), String> {
-    // Build once up front so a bad name or parameter fails before any file is read.
-    filters::build::<f64, Libm>(&a.filter)?;
+/// How a run over the files ended (I/O errors on the outputs aside).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Verdict {
+    /// Every file scored, no warning.
+    Clean,
+    /// A file was skipped or the filter rejected too many samples of one.
+    BadData,
+}
+
+/// One file: loaded, run in the requested precision and backend.
+fn score(a: &Args, path: &Path) -> Result<(trial::Trial, run::Run), String> {
+    let trial = trial::load(path).map_err(|e| e.to_string())?;
+    let r = match (a.precision, a.math) {
+        (Precision::F32, Backend::Libm) => run::run::<f32, Libm>(&a.filter, &trial)?,
+        (Precision::F32, Backend::Micromath) => run::run::<f32, Micromath>(&a.filter, &trial)?,
+        (Precision::F32, Backend::Fast) => run::run::<f32, Fast>(&a.filter, &trial)?,
+        (Precision::F64, Backend::Libm) => run::run::<f64, Libm>(&a.filter, &trial)?,
+        (Precision::F64, Backend::Micromath) => run::run::<f64, Micromath>(&a.filter, &trial)?,
+        (Precision::F64, Backend::Fast) => run::run::<f64, Fast>(&a.filter, &trial)?,
+    };
+    Ok((trial, r))
+}
+
+fn run_all(a: &Args) -> Result<Verdict, String> {
     let name = &a.filter.name;
     let mut results = Vec::new();
     let mut ns = Vec::new();
+    let mut verdict = Verdict::Clean;
+    let mut skipped = 0usize;
     for (i, path) in a.files.iter().enumerate() {
-        let trial = trial::load(path).map_err(|e| e.to_string())?;
-        let r = match (a.precision, a.math) {
-            (Precision::F32, Backend::Libm) => run::run::<f32, Libm>(&a.filter, &trial)?,
-            (Precision::F32, Backend::Micromath) => run::run::<f32, Micromath>(&a.filter, &trial)?,
-            (Precision::F32, Backend::Fast) => run::run::<f32, Fast>(&a.filter, &trial)?,
-            (Precision::F64, Backend::Libm) => run::run::<f64, Libm>(&a.filter, &trial)?,
-            (Precision::F64, Backend::Micromath) => run::run::<f64, Micromath>(&a.filter, &trial)?,
-            (Precision::F64, Backend::Fast) => run::run::<f64, Fast>(&a.filter, &trial)?,
+        let (trial, r) = match score(a, path) {
+            Ok(scored) => scored,
+            Err(e) => {
+                eprintln!("broad: {e} (file skipped)");
+                skipped += 1;
+                verdict = Verdict::BadData;
+                continue;
+            }
         };
         say(&format!("{} {name} {}", trial.name, fmt_rmse(&r.rmse)))?;
-        if a.stats {
-            let [c, g, x] = r.outcomes;
+        let t = r.tally;
+        if t.non_finite > 0 || t.rejected > 0 {
             say(&format!(
-                "stats {} {name} corrected={c} gyro_only={g} rejected={x}",
-                trial.name
+                "samples {} {name} count={} non_finite={} rejected={}",
+                trial.name, t.samples, t.non_finite, t.rejected
+            ))?;
+        }
+        if t.too_many_rejected() {
+            eprintln!(
+                "broad: warning: {}: the filter rejected {} of {} samples ({:.1} %, more than {:.0} %): \
+                 its score means little",
+                trial.name,
+                t.rejected,
+                t.samples,
+                100.0 * t.rejected_fraction(),
+                100.0 * tally::MAX_REJECTED_FRACTION
+            );
+            verdict = Verdict::BadData;
+        }
+        if a.stats {
+            say(&format!(
+                "stats {} {name} corrected={} gyro_only={} rejected={} saturated={}",
+                trial.name, t.corrected, t.gyro_only, t.rejected, t.saturated
             ))?;
         }
         if let Some(dir) = &a.quaternion_dir {
@@ -98,6 +157,16 @@ fn run_all(a: &Args) -> Result<(), String> {
         }
         results.push(r.rmse);
         ns.push(r.ns_per_update);
+    }
+    if skipped > 0 {
+        eprintln!(
+            "broad: {skipped} of {} files skipped; the mean is over the other {}",
+            a.files.len(),
+            results.len()
+        );
+    }
+    if results.is_empty() {
+        return Err("no file could be scored".into());
     }
     let n = results.len() as f64;
     let mean = Rmse {
@@ -121,7 +190,7 @@ fn run_all(a: &Args) -> Result<(), String> {
             "cost {name} {precision} {math} ns_per_update={best:.1} (host, fastest trial, loop included)"
         ))?;
     }
-    Ok(())
+    Ok(verdict)
 }
 
 fn fmt_rmse(r: &Rmse) -> String {

@@ -4,11 +4,11 @@
 
 use std::time::Instant;
 
-use attitude::ahrs::UpdateOutcome;
 use attitude::{Math, Real};
 
 use crate::filters::{build, FilterSpec};
 use crate::metric::{rmse, Rmse};
+use crate::tally::Tally;
 use crate::trial::Trial;
 
 /// What one run produced.
@@ -19,8 +19,8 @@ pub struct Run {
     pub rmse: Rmse,
     /// Host wall time per `update` call, nanoseconds.
     pub ns_per_update: f64,
-    /// How many updates were [`UpdateOutcome::Corrected`], `GyroOnly` and `Rejected`.
-    pub outcomes: [usize; 3],
+    /// What the filter did with the samples.
+    pub tally: Tally,
 }
 
 fn v3<F: Real>(v: [f64; 3]) -> [F; 3] {
@@ -39,15 +39,11 @@ pub fn run<F: Real, M: Math<F> + 'static>(spec: &FilterSpec, trial: &Trial) -> R
         .map_err(|e| format!("{}: cannot start from the first sample: {e}", trial.name))?;
     let dt = F::from_f64(1.0 / trial.rate_hz);
     let mut out = Vec::with_capacity(trial.samples.len());
-    let mut outcomes = [0usize; 3];
+    let mut tally = Tally::default();
     let start = Instant::now();
     for s in &trial.samples {
         let o = filter.update(v3(s.gyro_rad_s), v3(s.acc_m_s2), Some(v3(s.mag_ut)), dt);
-        outcomes[match o {
-            UpdateOutcome::Corrected => 0,
-            UpdateOutcome::GyroOnly => 1,
-            UpdateOutcome::Rejected => 2,
-        }] += 1;
+        tally.add(&o, !s.is_finite());
         let q = filter.quaternion();
         out.push([q.q0.to_f64(), q.q1.to_f64(), q.q2.to_f64(), q.q3.to_f64()]);
     }
@@ -68,6 +64,6 @@ pub fn run<F: Real, M: Math<F> + 'static>(spec: &FilterSpec, trial: &Trial) -> R
         ns_per_update: elapsed * 1e9 / out.len() as f64,
         quaternions: out,
         rmse,
-        outcomes,
+        tally,
     })
 }

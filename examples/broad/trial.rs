@@ -4,6 +4,11 @@
 //! `sampling_rate_hz=…`), a column line, then one row per sample with the 14 columns
 //! `gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z,opt_w,opt_x,opt_y,opt_z,movement`.
 //! The four `opt_*` cells are all empty where the optical markers were lost.
+//!
+//! A sensor cell may hold `NaN` or `inf` (a real log has them): that is a bad *sample*, kept
+//! for the filter's gate to answer. Anything else that does not fit (a wrong column count, a
+//! cell that is not a number, a non-finite reference, a truncated gzip stream) makes the
+//! file unusable: an error naming the line.
 
 use std::fmt;
 use std::fs::File;
@@ -32,6 +37,17 @@ pub struct Sample {
     pub opt: Option<[f64; 4]>,
     /// Part of the movement phase (the only samples the metric scores).
     pub movement: bool,
+}
+
+impl Sample {
+    /// `true` when every gyro, accelerometer and magnetometer value is finite.
+    pub fn is_finite(&self) -> bool {
+        self.gyro_rad_s
+            .iter()
+            .chain(&self.acc_m_s2)
+            .chain(&self.mag_ut)
+            .all(|x| x.is_finite())
+    }
 }
 
 /// A loaded trial.
@@ -175,17 +191,21 @@ fn parse_row(line: &str) -> Result<Sample, String> {
             COLUMNS.len()
         ));
     }
-    let num = |j: usize| -> Result<f64, String> {
-        let v: f64 = cells[j]
+    // Sensor cells may be NaN or ±inf (bad samples); reference cells must be finite.
+    let any = |j: usize| -> Result<f64, String> {
+        cells[j]
             .parse()
-            .map_err(|_| format!("{}: `{}` is not a number", COLUMNS[j], cells[j]))?;
+            .map_err(|_| format!("{}: `{}` is not a number", COLUMNS[j], cells[j]))
+    };
+    let num = |j: usize| -> Result<f64, String> {
+        let v = any(j)?;
         if v.is_finite() {
             Ok(v)
         } else {
             Err(format!("{}: `{}` is not finite", COLUMNS[j], cells[j]))
         }
     };
-    let v3 = |j: usize| -> Result<[f64; 3], String> { Ok([num(j)?, num(j + 1)?, num(j + 2)?]) };
+    let v3 = |j: usize| -> Result<[f64; 3], String> { Ok([any(j)?, any(j + 1)?, any(j + 2)?]) };
     let opt_empty = cells[9..13].iter().filter(|c| c.is_empty()).count();
     let opt = match opt_empty {
         4 => None,

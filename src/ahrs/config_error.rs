@@ -8,6 +8,7 @@ use core::fmt;
 /// [`Madgwick::new`](crate::ahrs::Madgwick::new)): a filter never starts with a gain that
 /// would make it diverge or turn its state into NaN.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum ConfigError {
     /// The parameter is NaN or ±∞.
     NonFinite(&'static str),

@@ -13,9 +13,10 @@
 //! (trial 02: 2.97° against 2.86°; from BROAD's start this filter gives 2.966°, BROAD's value):
 //! Mahony needs tens of seconds to remove the initial heading error.
 
+use crate::ahrs::init_error::InitError;
+use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::vec3;
 use crate::dcm::Dcm;
-use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -28,23 +29,26 @@ use crate::real::Real;
 /// - Without: the smallest rotation that takes the measured up direction to ENU up, so the
 ///   heading is arbitrary but no rotation about the vertical is invented.
 ///
-/// Errors: [`AttitudeError::NonFinite`] for NaN or ±∞ in either input;
-/// [`AttitudeError::Zero`] for a zero accelerometer, a zero magnetometer, or a magnetometer
-/// parallel to the accelerometer (no horizontal field, no heading).
+/// Errors ([`InitError`]), judged as the filters' `initialize` does with the default
+/// [`SampleGate`]: NaN or ±∞ in either input, a zero accelerometer or magnetometer, or a
+/// magnetometer within [`SampleGate::mag_min_horizontal`] of the accelerometer's direction
+/// (no horizontal field, no heading).
 ///
 /// ```
-/// use attitude::ahrs::initial_attitude;
+/// use attitude::ahrs::{initial_attitude, InitError};
 /// // Flat, the field (dip 60° down) along the sensor's +x axis: sensor x points north, so
 /// // the sensor y axis (the nose, right-forward-up) points west: heading −90°.
 /// let q = initial_attitude::<f64>([0.0, 0.0, 9.81], Some([20.0, 0.0, -34.6])).unwrap();
 /// let nose_enu = q.rotate_body_to_nav([0.0, 1.0, 0.0]);
 /// assert!((nose_enu[0] + 1.0).abs() < 1e-12); // west
 /// assert!((q.to_textbook_euler().heading_deg() + 90.0).abs() < 1e-9);
+/// let vertical_field = initial_attitude::<f64>([0.0, 0.0, 9.81], Some([0.0, 0.0, -40.0]));
+/// assert_eq!(vertical_field, Err(InitError::MagParallelToGravity));
 /// ```
 pub fn initial_attitude<F: Real>(
     accel: [F; 3],
     mag: Option<[F; 3]>,
-) -> Result<Quaternion<F>, AttitudeError> {
+) -> Result<Quaternion<F>, InitError> {
     initial_attitude_with::<F, F::DefaultMath>(accel, mag)
 }
 
@@ -52,27 +56,27 @@ pub fn initial_attitude<F: Real>(
 pub fn initial_attitude_with<F: Real, M: Math<F>>(
     accel: [F; 3],
     mag: Option<[F; 3]>,
-) -> Result<Quaternion<F>, AttitudeError> {
-    let up_b = direction::<F, M>(accel)?;
-    match mag {
-        None => Ok(tilt_only::<F, M>(up_b)),
-        Some(m) => {
-            let m_b = direction::<F, M>(m)?;
-            let east_b = direction::<F, M>(vec3::cross(m_b, up_b))?;
-            let north_b = vec3::cross(up_b, east_b);
-            Dcm {
-                rows: [east_b, north_b, up_b],
-            }
-            .try_to_quaternion_with::<M>()
-        }
-    }
+) -> Result<Quaternion<F>, InitError> {
+    let (up_b, mag_b) = SampleGate::default().judge_start::<M>(accel, mag)?;
+    Ok(attitude_from_directions::<F, M>(up_b, mag_b))
 }
 
-fn direction<F: Real, M: Math<F>>(v: [F; 3]) -> Result<[F; 3], AttitudeError> {
-    if !vec3::is_finite(v) {
-        return Err(AttitudeError::NonFinite);
-    }
-    vec3::unit::<F, M>(v).ok_or(AttitudeError::Zero)
+/// The attitude from the unit up direction and the unit field direction (sensor frame) that
+/// [`SampleGate::judge_start`] or [`SampleGate::judge`] accepted (so not parallel).
+pub(crate) fn attitude_from_directions<F: Real, M: Math<F>>(
+    up_b: [F; 3],
+    mag_b: Option<[F; 3]>,
+) -> Quaternion<F> {
+    let with_heading = mag_b.and_then(|m_b| {
+        let east_b = vec3::unit::<F, M>(vec3::cross(m_b, up_b))?;
+        let north_b = vec3::cross(up_b, east_b);
+        Dcm {
+            rows: [east_b, north_b, up_b],
+        }
+        .try_to_quaternion_with::<M>()
+        .ok()
+    });
+    with_heading.unwrap_or_else(|| tilt_only::<F, M>(up_b))
 }
 
 /// The shortest-arc rotation taking the unit vector `up_b` (sensor frame) to (0, 0, 1).

@@ -40,10 +40,14 @@
 use core::marker::PhantomData;
 
 use crate::ahrs::config_error::{check_gain, ConfigError};
-use crate::ahrs::init::initial_attitude_with;
+use crate::ahrs::heading::turn_to_heading;
+use crate::ahrs::init::attitude_from_directions;
+use crate::ahrs::init_error::InitError;
 use crate::ahrs::nav_frame;
+use crate::ahrs::phase::Phase;
+use crate::ahrs::report::{GyroStatus, UpdateReport};
 use crate::ahrs::sample_gate::SampleGate;
-use crate::ahrs::{AttitudeFilter, UpdateOutcome};
+use crate::ahrs::AttitudeFilter;
 use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
@@ -87,6 +91,11 @@ impl<F: Real> Default for MadgwickConfig<F> {
     }
 }
 
+/// β during the recovery after gyro saturation (ramped down to `beta` over
+/// [`SampleGate::recovery_s`]), rad/s: the normalized gradient step then turns the estimate
+/// at up to 2.5 rad/s, so a 90° inclination error left by a clipped spin is gone in ≈ 0.6 s.
+const RECOVERY_BETA: f64 = 2.5;
+
 /// Madgwick's filter: the attitude plus its [`MadgwickConfig`]; `M` is the math backend.
 ///
 /// ```
@@ -104,16 +113,21 @@ pub struct Madgwick<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     config: MadgwickConfig<F>,
     /// The attitude relative to the report's earth frame, north-west-up (see the module docs).
     q_nwu: Quaternion<F>,
+    phase: Phase<F>,
+    /// `max(beta, RECOVERY_BETA)`, converted once.
+    recovery_beta: F,
     _math: PhantomData<fn() -> M>,
 }
 
 impl<F: Real, M: Math<F>> Madgwick<F, M> {
-    /// A filter at the identity attitude, or why `config` cannot work.
+    /// A filter at the identity attitude, not started, or why `config` cannot work.
     pub fn new(config: MadgwickConfig<F>) -> Result<Self, ConfigError> {
         config.validate()?;
         Ok(Self {
             config,
             q_nwu: nav_frame::enu_to_nwu(&Quaternion::IDENTITY),
+            phase: Phase::new(),
+            recovery_beta: config.beta.max(F::from_f64(RECOVERY_BETA)),
             _math: PhantomData,
         })
     }
@@ -123,15 +137,9 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         &self.config
     }
 
-    /// Sets the attitude (sensor relative to ENU, normalized); refuses a zero or non-finite q.
-    pub fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q_nwu = nav_frame::enu_to_nwu(&q.try_normalize_with::<M>()?);
-        Ok(())
-    }
-
     /// IMU form (gyro and accelerometer); bad input answered as in
     /// [`sample_gate`](crate::ahrs::sample_gate).
-    pub fn update_imu(&mut self, gyro_rad_s: [F; 3], accel: [F; 3], dt_s: F) -> UpdateOutcome {
+    pub fn update_imu(&mut self, gyro_rad_s: [F; 3], accel: [F; 3], dt_s: F) -> UpdateReport {
         self.step(gyro_rad_s, accel, None, dt_s)
     }
 
@@ -142,7 +150,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         accel: [F; 3],
         mag: [F; 3],
         dt_s: F,
-    ) -> UpdateOutcome {
+    ) -> UpdateReport {
         self.step(gyro_rad_s, accel, Some(mag), dt_s)
     }
 
@@ -152,12 +160,23 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         accel: [F; 3],
         mag: Option<[F; 3]>,
         dt_s: F,
-    ) -> UpdateOutcome {
+    ) -> UpdateReport {
         let c = &self.config;
-        if !c.gate.dt_ok(dt_s) || !c.gate.gyro_ok(gyro_rad_s) {
-            return UpdateOutcome::Rejected;
+        // Up is the same axis in NWU and ENU, so the gate may judge against q_nwu.
+        let judged = c.gate.judge::<M>(gyro_rad_s, accel, mag, dt_s, &self.q_nwu);
+        let mut report = judged.report;
+        if report.is_rejected() {
+            return report;
         }
-        let q = self.q_nwu;
+        let mut phase = self.phase;
+        let mut q = self.q_nwu;
+        if phase.step(&mut report, dt_s, &c.gate) {
+            if let Some(up_b) = judged.accel_b {
+                q = nav_frame::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, judged.mag_b));
+            }
+        }
+        let w = phase.recovery_weight(&c.gate);
+        let beta = c.beta + w * (self.recovery_beta - c.beta);
         let h = F::HALF;
         let (wx, wy, wz) = (gyro_rad_s[0] * h, gyro_rad_s[1] * h, gyro_rad_s[2] * h);
         let mut q_dot = Quaternion::new(
@@ -166,31 +185,28 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
             q.q0 * wy - q.q1 * wz + q.q3 * wx,
             q.q0 * wz + q.q1 * wy - q.q2 * wx,
         );
-        let outcome = match c.gate.accel_direction::<M>(accel) {
-            None => UpdateOutcome::GyroOnly,
-            Some(a_b) => {
-                let mut grad = gravity_gradient(&q, a_b);
-                if let Some(m_b) = c.gate.mag_direction::<M>(mag) {
-                    let g = field_gradient::<F, M>(&q, m_b, c.halve_mag_reference);
-                    grad = Quaternion::new(
-                        grad.q0 + g.q0,
-                        grad.q1 + g.q1,
-                        grad.q2 + g.q2,
-                        grad.q3 + g.q3,
-                    );
-                }
-                // A zero gradient means the estimate already fits the measurement: no step.
-                if let Ok(step) = grad.try_normalize_with::<M>() {
-                    q_dot = Quaternion::new(
-                        q_dot.q0 - c.beta * step.q0,
-                        q_dot.q1 - c.beta * step.q1,
-                        q_dot.q2 - c.beta * step.q2,
-                        q_dot.q3 - c.beta * step.q3,
-                    );
-                }
-                UpdateOutcome::Corrected
-            }
+        let grad_g = judged.accel_b.map(|a_b| gravity_gradient(&q, a_b));
+        let grad_b = judged
+            .mag_b
+            .map(|m_b| field_gradient::<F, M>(&q, m_b, c.halve_mag_reference));
+        let grad = match (grad_g, grad_b) {
+            (Some(g), Some(b)) => Some(Quaternion::new(
+                g.q0 + b.q0,
+                g.q1 + b.q1,
+                g.q2 + b.q2,
+                g.q3 + b.q3,
+            )),
+            (g, b) => g.or(b),
         };
+        // A zero gradient means the estimate already fits the measurement: no step.
+        if let Some(Ok(step)) = grad.map(|g| g.try_normalize_with::<M>()) {
+            q_dot = Quaternion::new(
+                q_dot.q0 - beta * step.q0,
+                q_dot.q1 - beta * step.q1,
+                q_dot.q2 - beta * step.q2,
+                q_dot.q3 - beta * step.q3,
+            );
+        }
         let next = Quaternion::new(
             q.q0 + q_dot.q0 * dt_s,
             q.q1 + q_dot.q1 * dt_s,
@@ -200,9 +216,10 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         match next.try_normalize_with::<M>() {
             Ok(n) => {
                 self.q_nwu = n;
-                outcome
+                self.phase = phase;
+                report
             }
-            Err(_) => UpdateOutcome::Rejected,
+            Err(_) => UpdateReport::rejected(report.dt, GyroStatus::StepNotFinite),
         }
     }
 }
@@ -258,10 +275,12 @@ fn field_gradient<F: Real, M: Math<F>>(q: &Quaternion<F>, m: [F; 3], halve: bool
 }
 
 impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
-    /// Tilt and heading from the sample ([`initial_attitude`](crate::ahrs::initial_attitude)).
-    /// On error the state is unchanged.
-    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), AttitudeError> {
-        self.q_nwu = nav_frame::enu_to_nwu(&initial_attitude_with::<F, M>(accel_m_s2, mag)?);
+    /// Tilt and heading from the sample ([`initial_attitude`](crate::ahrs::initial_attitude),
+    /// judged by this filter's gate). On error the state is unchanged.
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
+        let (up_b, mag_b) = self.config.gate.judge_start::<M>(accel_m_s2, mag)?;
+        self.q_nwu = nav_frame::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, mag_b));
+        self.phase.start();
         Ok(())
     }
 
@@ -271,12 +290,40 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
         accel_m_s2: [F; 3],
         mag: Option<[F; 3]>,
         dt_s: F,
-    ) -> UpdateOutcome {
+    ) -> UpdateReport {
         self.step(gyro_rad_s, accel_m_s2, mag, dt_s)
     }
 
     fn quaternion(&self) -> Quaternion<F> {
         nav_frame::nwu_to_enu(&self.q_nwu)
+    }
+
+    fn reset(&mut self) {
+        self.q_nwu = nav_frame::enu_to_nwu(&Quaternion::IDENTITY);
+        self.phase = Phase::new();
+    }
+
+    fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
+        self.q_nwu = nav_frame::enu_to_nwu(&q.try_normalize_with::<M>()?);
+        self.phase.start();
+        Ok(())
+    }
+
+    fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError> {
+        let q = self.quaternion();
+        let turn = turn_to_heading::<F, M>(&q, heading_rad)?;
+        let turned = (turn * q).try_normalize_with::<M>().unwrap_or(q);
+        self.q_nwu = nav_frame::enu_to_nwu(&turned);
+        Ok(())
+    }
+
+    /// Madgwick's filter estimates no gyro bias: zeros.
+    fn gyro_bias_rad_s(&self) -> [F; 3] {
+        [F::ZERO; 3]
+    }
+
+    fn sample_gate(&self) -> &SampleGate<F> {
+        &self.config.gate
     }
 }
 

@@ -31,11 +31,15 @@
 use core::marker::PhantomData;
 
 use crate::ahrs::config_error::{check_gain, check_positive, ConfigError};
-use crate::ahrs::init::initial_attitude_with;
+use crate::ahrs::heading::turn_to_heading;
+use crate::ahrs::init::attitude_from_directions;
+use crate::ahrs::init_error::InitError;
 use crate::ahrs::integrate::first_order_with;
+use crate::ahrs::phase::Phase;
+use crate::ahrs::report::{GyroStatus, UpdateReport};
 use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::vec3;
-use crate::ahrs::{AttitudeFilter, UpdateOutcome};
+use crate::ahrs::AttitudeFilter;
 use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
@@ -117,17 +121,22 @@ impl<F: Real> Default for MahonyConfig<F> {
     }
 }
 
+/// Mahony's proportional gain during the recovery after gyro saturation (ramped down to
+/// `kp` over [`SampleGate::recovery_s`]): x-io Fusion's start-up gain, the same feedback
+/// form, an inclination time constant of 0.1 s.
+const RECOVERY_KP: f64 = 10.0;
+
 /// The Mahony filter: state (attitude and integral term) plus its [`MahonyConfig`].
 ///
 /// `M` is the math backend (default: the crate's default). 6-axis: [`Mahony::update_imu`];
 /// 9-axis: [`Mahony::update_marg`]; or the [`AttitudeFilter`] trait.
 ///
 /// ```
-/// use attitude::ahrs::{AttitudeFilter, Mahony, MahonyConfig, UpdateOutcome};
+/// use attitude::ahrs::{AttitudeFilter, Mahony, MahonyConfig, AccelStatus, MagStatus};
 /// let mut f = Mahony::<f32>::new(MahonyConfig::classic(0.74, 0.0012)).unwrap();
 /// f.initialize([0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0])).unwrap();
-/// let out = f.update([0.0, 0.0, 0.01], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.0035);
-/// assert_eq!(out, UpdateOutcome::Corrected);
+/// let r = f.update([0.0, 0.0, 0.01], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.0035);
+/// assert_eq!((r.accel, r.mag), (AccelStatus::Used, MagStatus::Used));
 /// assert!(f.quaternion().angle_to(&attitude::Quaternion::IDENTITY) < 1e-3);
 /// // Negative gains are refused when configuring.
 /// assert!(Mahony::<f32>::new(MahonyConfig::classic(-1.0, 0.0)).is_err());
@@ -137,17 +146,23 @@ pub struct Mahony<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     config: MahonyConfig<F>,
     q: Quaternion<F>,
     integral_rad_s: [F; 3],
+    phase: Phase<F>,
+    /// `max(kp, RECOVERY_KP)`, converted once.
+    recovery_kp: F,
     _math: PhantomData<fn() -> M>,
 }
 
 impl<F: Real, M: Math<F>> Mahony<F, M> {
-    /// A filter at the identity attitude with a zero integral, or why `config` cannot work.
+    /// A filter at the identity attitude with a zero integral, not started, or why `config`
+    /// cannot work.
     pub fn new(config: MahonyConfig<F>) -> Result<Self, ConfigError> {
         config.validate()?;
         Ok(Self {
             config,
             q: Quaternion::IDENTITY,
             integral_rad_s: [F::ZERO; 3],
+            phase: Phase::new(),
+            recovery_kp: config.kp.max(F::from_f64(RECOVERY_KP)),
             _math: PhantomData,
         })
     }
@@ -162,15 +177,9 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         self.integral_rad_s
     }
 
-    /// Sets the attitude (normalized) and clears the integral; refuses a zero or non-finite q.
-    pub fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q = q.try_normalize_with::<M>()?;
-        self.integral_rad_s = [F::ZERO; 3];
-        Ok(())
-    }
-
-    /// 6-axis update (gyro and accelerometer): see the module docs for the answer to bad input.
-    pub fn update_imu(&mut self, gyro_rad_s: [F; 3], accel: [F; 3], dt_s: F) -> UpdateOutcome {
+    /// 6-axis update (gyro and accelerometer): see [`sample_gate`](crate::ahrs::sample_gate)
+    /// for the answer to bad input.
+    pub fn update_imu(&mut self, gyro_rad_s: [F; 3], accel: [F; 3], dt_s: F) -> UpdateReport {
         self.step(gyro_rad_s, accel, None, dt_s)
     }
 
@@ -181,7 +190,7 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         accel: [F; 3],
         mag: [F; 3],
         dt_s: F,
-    ) -> UpdateOutcome {
+    ) -> UpdateReport {
         self.step(gyro_rad_s, accel, Some(mag), dt_s)
     }
 
@@ -191,56 +200,64 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         accel: [F; 3],
         mag: Option<[F; 3]>,
         dt_s: F,
-    ) -> UpdateOutcome {
+    ) -> UpdateReport {
         let c = &self.config;
-        if !c.gate.dt_ok(dt_s) || !c.gate.gyro_ok(gyro_rad_s) {
-            return UpdateOutcome::Rejected;
+        let judged = c.gate.judge::<M>(gyro_rad_s, accel, mag, dt_s, &self.q);
+        let mut report = judged.report;
+        if report.is_rejected() {
+            return report;
         }
+        // Work on copies: a step that turns out not finite leaves everything as it was.
+        let mut phase = self.phase;
+        let mut q = self.q;
         let mut integral = self.integral_rad_s;
-        let (proportional, outcome) = match c.gate.accel_direction::<M>(accel) {
-            None => ([F::ZERO; 3], UpdateOutcome::GyroOnly),
-            Some(a_b) => {
-                let e = error_vector::<F, M>(
-                    &self.q,
-                    a_b,
-                    c.gate.mag_direction::<M>(mag),
-                    c.mag_heading_only,
-                );
-                if c.ki > F::ZERO {
-                    let spinning = match c.integral_spin_limit_rad_s {
-                        Some(limit) => vec3::dot(gyro_rad_s, gyro_rad_s) > limit * limit,
-                        None => false,
-                    };
-                    if !spinning {
-                        integral = vec3::add(integral, vec3::scale(e, c.ki * dt_s));
-                        if let Some(l) = c.integral_limit_rad_s {
-                            integral = integral.map(|i| i.max(-l).min(l));
-                        }
-                    }
-                } else {
-                    integral = [F::ZERO; 3];
-                }
-                (vec3::scale(e, c.kp), UpdateOutcome::Corrected)
+        if phase.step(&mut report, dt_s, &c.gate) {
+            if let Some(up_b) = judged.accel_b {
+                q = attitude_from_directions::<F, M>(up_b, judged.mag_b);
+                integral = [F::ZERO; 3];
             }
-        };
+        }
+        let w = phase.recovery_weight(&c.gate);
+        let kp = c.kp + w * (self.recovery_kp - c.kp);
+        let mut proportional = [F::ZERO; 3];
+        if judged.accel_b.is_some() || judged.mag_b.is_some() {
+            let e = error_vector::<F, M>(&q, judged.accel_b, judged.mag_b, c.mag_heading_only);
+            if c.ki > F::ZERO {
+                let spinning = match c.integral_spin_limit_rad_s {
+                    Some(limit) => vec3::dot(gyro_rad_s, gyro_rad_s) > limit * limit,
+                    None => false,
+                };
+                // While recovering the error is the attitude the clipped gyro lost, not bias.
+                if !spinning && w == F::ZERO {
+                    integral = vec3::add(integral, vec3::scale(e, c.ki * dt_s));
+                    if let Some(l) = c.integral_limit_rad_s {
+                        integral = integral.map(|i| i.max(-l).min(l));
+                    }
+                }
+            } else {
+                integral = [F::ZERO; 3];
+            }
+            proportional = vec3::scale(e, kp);
+        }
         // The integral (the bias estimate) keeps compensating the gyro while the accelerometer
         // is rejected; the classic code drops it then, which lets the bias back in.
         let omega = vec3::add(vec3::add(gyro_rad_s, integral), proportional);
-        match first_order_with::<F, M>(&self.q, omega, dt_s) {
-            Ok(q) if vec3::is_finite(integral) => {
-                self.q = q;
+        match first_order_with::<F, M>(&q, omega, dt_s) {
+            Ok(next) if vec3::is_finite(integral) => {
+                self.q = next;
                 self.integral_rad_s = integral;
-                outcome
+                self.phase = phase;
+                report
             }
-            _ => UpdateOutcome::Rejected,
+            _ => UpdateReport::rejected(report.dt, GyroStatus::StepNotFinite),
         }
     }
 }
 
-/// e = â × v + m̂ × w (see the module docs), sensor frame.
+/// e = â × v + m̂ × w (see the module docs), sensor frame; each term only for a sensor given.
 fn error_vector<F: Real, M: Math<F>>(
     q: &Quaternion<F>,
-    accel_b: [F; 3],
+    accel_b: Option<[F; 3]>,
     mag_b: Option<[F; 3]>,
     mag_heading_only: bool,
 ) -> [F; 3] {
@@ -251,7 +268,10 @@ fn error_vector<F: Real, M: Math<F>>(
         F::TWO * (q2 * q3 + q0 * q1),
         q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3,
     ];
-    let mut e = vec3::cross(accel_b, up_b);
+    let mut e = match accel_b {
+        Some(a_b) => vec3::cross(a_b, up_b),
+        None => [F::ZERO; 3],
+    };
     if let Some(m_b) = mag_b {
         let h_n = q.rotate_body_to_nav(m_b);
         // The measured field turned about the vertical onto magnetic north (+y in ENU): only
@@ -271,12 +291,13 @@ fn error_vector<F: Real, M: Math<F>>(
 }
 
 impl<F: Real, M: Math<F>> AttitudeFilter<F> for Mahony<F, M> {
-    /// Tilt and heading from the sample ([`initial_attitude`](crate::ahrs::initial_attitude));
-    /// clears the integral. On error the state is unchanged.
-    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), AttitudeError> {
-        let q = initial_attitude_with::<F, M>(accel_m_s2, mag)?;
-        self.q = q;
+    /// Tilt and heading from the sample ([`initial_attitude`](crate::ahrs::initial_attitude),
+    /// judged by this filter's gate); clears the integral. On error the state is unchanged.
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
+        let (up_b, mag_b) = self.config.gate.judge_start::<M>(accel_m_s2, mag)?;
+        self.q = attitude_from_directions::<F, M>(up_b, mag_b);
         self.integral_rad_s = [F::ZERO; 3];
+        self.phase.start();
         Ok(())
     }
 
@@ -286,11 +307,39 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Mahony<F, M> {
         accel_m_s2: [F; 3],
         mag: Option<[F; 3]>,
         dt_s: F,
-    ) -> UpdateOutcome {
+    ) -> UpdateReport {
         self.step(gyro_rad_s, accel_m_s2, mag, dt_s)
     }
 
     fn quaternion(&self) -> Quaternion<F> {
         self.q
+    }
+
+    fn reset(&mut self) {
+        self.q = Quaternion::IDENTITY;
+        self.integral_rad_s = [F::ZERO; 3];
+        self.phase = Phase::new();
+    }
+
+    /// Keeps the integral (the bias estimate).
+    fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
+        self.q = q.try_normalize_with::<M>()?;
+        self.phase.start();
+        Ok(())
+    }
+
+    fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError> {
+        let turn = turn_to_heading::<F, M>(&self.q, heading_rad)?;
+        self.q = (turn * self.q).try_normalize_with::<M>().unwrap_or(self.q);
+        Ok(())
+    }
+
+    /// Minus the integral term.
+    fn gyro_bias_rad_s(&self) -> [F; 3] {
+        self.integral_rad_s.map(|i| -i)
+    }
+
+    fn sample_gate(&self) -> &SampleGate<F> {
+        &self.config.gate
     }
 }

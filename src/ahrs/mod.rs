@@ -10,8 +10,9 @@
 //! - [`Mahony`] (the ANO / Betaflight / x-io complementary filter) and [`Madgwick`] (gradient
 //!   descent, from the report, with the factor 2 on the reference field).
 //! - [`initial_attitude`]: tilt and heading from one accelerometer and magnetometer sample.
-//! - [`sample_gate`]: the one policy for bad samples (NaN, zero vectors, bad dt) shared by
-//!   the filters; no input turns the state into NaN.
+//! - [`sample_gate`]: the one policy for bad samples (NaN, zero vectors, bad dt, gyro
+//!   saturation) shared by the filters, and the [`UpdateReport`] each update returns; no
+//!   input turns the state into NaN.
 //! - [`nav_frame`]: the same estimate relative to NED or NWU (sensor frame unchanged).
 //!
 //! Frames. Madgwick's and Mahony's papers (and the x-io codes) use an "earth" frame with
@@ -26,69 +27,122 @@
 //! Firmware use (f32, no allocation, no panic):
 //!
 //! ```
-//! use attitude::ahrs::{AttitudeFilter, Mahony, MahonyConfig, UpdateOutcome};
+//! use attitude::ahrs::{AttitudeFilter, Mahony, MahonyConfig};
 //! // Once, at start-up (configuration errors are caught here, not in flight).
-//! let mut ahrs = Mahony::<f32>::new(MahonyConfig::default()).unwrap();
+//! let mut config = MahonyConfig::default();
+//! config.gate.gyro_range_rad_s = Some(34.9); // a ±2000 °/s gyro: detect saturation
+//! let mut ahrs = Mahony::<f32>::new(config).unwrap();
 //! let (acc, mag) = ([0.1f32, -0.2, 9.8], [0.0f32, 20.0, -40.0]);
 //! ahrs.initialize(acc, Some(mag)).unwrap();
 //! // Every IMU sample:
 //! let gyro = [0.01f32, 0.0, -0.02];
-//! match ahrs.update(gyro, acc, Some(mag), 0.001) {
-//!     UpdateOutcome::Corrected | UpdateOutcome::GyroOnly => {}
-//!     UpdateOutcome::Rejected => { /* count it; re-initialize after a long gap */ }
+//! let report = ahrs.update(gyro, acc, Some(mag), 0.001);
+//! if report.is_rejected() {
+//!     // count it; re-initialize after a long gap
+//! } else if !report.is_reliable() {
+//!     // saturated or recovering: e.g. hold the last trusted attitude for the controller
 //! }
 //! let heading_deg = ahrs.quaternion().to_textbook_euler().heading_deg();
 //! assert!(heading_deg.is_finite());
+//! let linear = ahrs.linear_accel_enu_m_s2(acc).unwrap(); // gravity removed, ENU, m/s²
+//! assert!(linear[2].abs() < 0.5);
 //! ```
 
 use crate::error::AttitudeError;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 
-/// What one update did with the sample.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum UpdateOutcome {
-    /// Gyro integrated and the accelerometer (and magnetometer, if given) used for correction.
-    Corrected,
-    /// Gyro integrated; the correction was skipped (accelerometer/magnetometer invalid or rejected).
-    GyroOnly,
-    /// The sample was rejected as a whole (e.g. NaN gyro or invalid dt); the state is unchanged.
-    Rejected,
-}
-
 /// An orientation estimator. The estimate is the sensor (body) frame relative to ENU
 /// (x east, y north, z up); sensor convention: the accelerometer reads +g on z when flat.
+///
+/// Every filter judges its samples through its [`SampleGate`], so they answer bad input
+/// alike (the table is in [`sample_gate`]); none of these methods panics, and no input turns
+/// the state into NaN.
 pub trait AttitudeFilter<F: Real> {
     /// Starts the estimate from one sample: tilt from the accelerometer, heading from the
-    /// magnetometer (if `Some`).
-    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), AttitudeError>;
+    /// magnetometer (if `Some`); clears the learned state (bias estimate, integral, magnetic
+    /// reference). On error ([`InitError`]: NaN or ±∞, a zero vector, a magnetometer parallel to
+    /// the accelerometer) the filter is left as it was.
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError>;
     /// One step: gyro in rad/s (sensor frame), accelerometer in m/s², magnetometer in any unit
-    /// (µT), dt in seconds.
+    /// (µT), dt in seconds. The report says what was used and why (see [`UpdateReport`]).
+    /// Before any start ([`UpdateReport::initialising`]), the first update with a usable
+    /// accelerometer starts the filter from its sample, as `initialize` would.
     fn update(
         &mut self,
         gyro_rad_s: [F; 3],
         accel_m_s2: [F; 3],
         mag: Option<[F; 3]>,
         dt_s: F,
-    ) -> UpdateOutcome;
+    ) -> UpdateReport;
     /// The current estimate (unit quaternion, sensor relative to ENU).
     fn quaternion(&self) -> Quaternion<F>;
+    /// Back to the state of `new`: identity attitude, nothing learned, not started
+    /// (configuration kept).
+    fn reset(&mut self);
+    /// Sets the attitude (normalized first) and counts the filter as started (any recovery
+    /// ends); the bias estimate and the magnetic reference are kept. A zero or non-finite `q`
+    /// is refused (`AttitudeError`) and the state left unchanged.
+    fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError>;
+    /// Turns the estimate about the vertical to the ENU heading `heading_rad` (the textbook
+    /// order's Ψ, positive north-by-east: see `CONVENTIONS.md`), tilt unchanged. With a
+    /// magnetometer the filter keeps pulling the heading to magnetic north afterwards. A NaN
+    /// or ±∞ heading is refused (`AttitudeError::NonFinite`), state unchanged. At pitch ±90°
+    /// the heading is not observable and the split between heading and roll is arbitrary.
+    fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError>;
+    /// The gyro bias estimate, rad/s, sensor frame (what the filter subtracts from the gyro).
+    /// Mahony: minus its integral term; the decoupled filter: its estimate learned at rest;
+    /// Madgwick's filter estimates no bias and returns zeros.
+    fn gyro_bias_rad_s(&self) -> [F; 3];
+    /// The sample acceptance rules in use (gravity, ranges, bands).
+    fn sample_gate(&self) -> &SampleGate<F>;
+
+    /// The linear acceleration (gravity removed) in the sensor frame, in the accelerometer's
+    /// unit (m/s² with the default gate): `accel − gravity·up`, with up from the current
+    /// estimate. Pass the accelerometer sample of the last `update`. `None` when a component
+    /// of `accel_m_s2` is NaN or ±∞.
+    fn linear_accel_sensor_m_s2(&self, accel_m_s2: [F; 3]) -> Option<[F; 3]> {
+        if !vec3::is_finite(accel_m_s2) {
+            return None;
+        }
+        let g = self.sample_gate().gravity;
+        let up_b = self
+            .quaternion()
+            .rotate_nav_to_body([F::ZERO, F::ZERO, F::ONE]);
+        Some(vec3::sub(accel_m_s2, vec3::scale(up_b, g)))
+    }
+
+    /// The linear acceleration (gravity removed) in ENU, in the accelerometer's unit:
+    /// `C_b^n·accel − (0, 0, gravity)`. `None` when a component of `accel_m_s2` is NaN or ±∞.
+    fn linear_accel_enu_m_s2(&self, accel_m_s2: [F; 3]) -> Option<[F; 3]> {
+        if !vec3::is_finite(accel_m_s2) {
+            return None;
+        }
+        let a_n = self.quaternion().rotate_body_to_nav(accel_m_s2);
+        Some([a_n[0], a_n[1], a_n[2] - self.sample_gate().gravity])
+    }
 }
 
 pub mod decoupled;
 pub use decoupled::{DecoupledFilter, DecoupledParams};
 
 mod config_error;
+mod heading;
 pub mod init;
+mod init_error;
 pub mod integrate;
 pub mod madgwick;
 pub mod mahony;
 pub mod nav_frame;
+mod phase;
+pub mod report;
 pub mod sample_gate;
 mod vec3;
 
 pub use config_error::ConfigError;
 pub use init::{initial_attitude, initial_attitude_with};
+pub use init_error::InitError;
 pub use madgwick::{Madgwick, MadgwickConfig};
 pub use mahony::{Mahony, MahonyConfig};
+pub use report::{AccelStatus, DtStatus, GyroStatus, MagStatus, UpdateReport};
 pub use sample_gate::SampleGate;

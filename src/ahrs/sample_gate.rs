@@ -1,22 +1,49 @@
-//! Which samples an estimator trusts: the time step, the accelerometer norm band, finite values.
+//! Which samples an estimator trusts: the time step, the gyro range, the accelerometer band,
+//! finite values; and what each filter does with the rest.
 //!
-//! Every filter in [`ahrs`](crate::ahrs) answers bad input the same way:
+//! Every filter in [`ahrs`](crate::ahrs) judges its samples here, so the same sample gets the
+//! same [`UpdateReport`] from each of them:
 //!
-//! | input | answer |
-//! |---|---|
-//! | dt NaN, ±∞, ≤ 0, or > [`SampleGate::max_dt_s`] | [`Rejected`](crate::ahrs::UpdateOutcome::Rejected): state unchanged |
-//! | any gyro component NaN or ±∞, or above [`SampleGate::max_rate_rad_s`] | `Rejected`: state unchanged |
-//! | a step whose result would not be finite (e.g. a finite gyro so large the quaternion overflows) | `Rejected`: state unchanged |
-//! | accelerometer zero, NaN or ±∞, or its norm outside the band | [`GyroOnly`](crate::ahrs::UpdateOutcome::GyroOnly): gyro integrated, no correction (the magnetometer is not used either) |
-//! | magnetometer `None`, zero, NaN or ±∞ | 6-axis correction (accelerometer only), `Corrected` |
+//! | input | report | what the filter does |
+//! |---|---|---|
+//! | dt NaN or ±∞ / ≤ 0 / > [`max_dt_s`](SampleGate::max_dt_s) | `dt`: `NonFinite` / `NotPositive` / `TooLong`; gyro, accel, mag `Skipped` | rejects the sample: state unchanged |
+//! | a gyro component NaN or ±∞ | `gyro: NonFinite`, accel and mag `Skipped` | rejects the sample: state unchanged |
+//! | a gyro axis above [`max_rate_rad_s`](SampleGate::max_rate_rad_s) | `gyro: OverRange`, accel and mag `Skipped` | rejects the sample: state unchanged |
+//! | a gyro axis at or above [`gyro_range_rad_s`](SampleGate::gyro_range_rad_s) | `gyro: Saturated`, `recovering: true` | integrates the clipped rate, then recovers (below) |
+//! | accelerometer NaN or ±∞ / zero / above [`max_accel_g`](SampleGate::max_accel_g) / outside [`accel_tolerance`](SampleGate::accel_tolerance) | `accel`: `NonFinite` / `Zero` / `OverRange` / `OutsideBand` | gyro integrated, no inclination correction |
+//! | magnetometer `None` | `mag: Absent` | 6-axis update |
+//! | magnetometer NaN or ±∞ (or overflowing) / zero | `mag`: `NonFinite` / `Zero` | no heading correction |
+//! | magnetometer within [`mag_min_horizontal`](SampleGate::mag_min_horizontal) of the vertical | `mag: ParallelToGravity` | no heading correction |
+//! | magnetometer refused by a disturbance detector | `mag: Disturbed` | no heading correction ([`DecoupledFilter`](crate::ahrs::DecoupledFilter) only) |
 //!
-//! A long gap (dt above `max_dt_s`) is rejected rather than integrated, because one gyro
-//! sample says nothing about the rotation over seconds; after such a gap the caller should
-//! call `initialize` again.
+//! The accelerometer and the magnetometer are judged independently: a rejected accelerometer
+//! does not stop a good magnetometer from correcting the heading. "Vertical" for the
+//! magnetometer check is the measured accelerometer direction when it is usable, else the
+//! filter's estimate of up. A step whose result would not be finite (reachable only with
+//! absurd gains) is rejected too (`gyro: StepNotFinite`). No input turns the state into NaN.
+//!
+//! A long gap is rejected rather than integrated, because one gyro sample says nothing about
+//! the rotation over seconds; after such a gap the caller should call `initialize` again.
+//!
+//! Recovery after gyro saturation: for [`recovery_s`](SampleGate::recovery_s) after the last
+//! saturated sample the report says `recovering` and the filters re-converge their
+//! inclination fast: [`Mahony`](crate::ahrs::Mahony) and [`Madgwick`](crate::ahrs::Madgwick)
+//! raise their gain (ramped from their recovery gain back down to their own over the period)
+//! and Mahony freezes its integral (the error is then attitude error, not bias); the
+//! [`DecoupledFilter`](crate::ahrs::DecoupledFilter) restarts its accelerometer and
+//! magnetometer low-passes as running means, as at start-up.
+//!
+//! Initialisation: [`initialize`](crate::ahrs::AttitudeFilter::initialize) checks its sample
+//! with [`SampleGate::judge_start`] (finite, nonzero, magnetometer not parallel to the
+//! accelerometer; the band and range limits do not apply, a start may be in motion) and
+//! answers with an [`InitError`].
 
 use crate::ahrs::config_error::{check_positive, ConfigError};
+use crate::ahrs::init_error::InitError;
+use crate::ahrs::report::{AccelStatus, DtStatus, GyroStatus, MagStatus, UpdateReport};
 use crate::ahrs::vec3;
 use crate::math::Math;
+use crate::quaternion::Quaternion;
 use crate::real::Real;
 
 /// Standard gravity, m/s² (the accelerometer norm of a sensor at rest).
@@ -28,79 +55,212 @@ pub struct SampleGate<F: Real> {
     /// One g in the accelerometer's unit: 9.80665 for m/s² (the default), 1.0 for g.
     pub gravity: F,
     /// The accelerometer corrects the attitude only when | |a|/`gravity` − 1 | ≤ this value
-    /// (e.g. 0.1: between 0.9 g and 1.1 g). `None`: every finite nonzero sample is used, as in
-    /// the classic Mahony and Madgwick codes.
+    /// (e.g. 0.1: between 0.9 g and 1.1 g). `None` (the default): every finite nonzero sample
+    /// up to `max_accel_g` is used, as in the classic Mahony and Madgwick codes.
     pub accel_tolerance: Option<F>,
-    /// The longest time step integrated, seconds (default 1 s).
+    /// The largest believable accelerometer norm, in g (default 100 g, beyond the range of
+    /// MEMS accelerometers): larger readings are garbage and not used.
+    pub max_accel_g: F,
+    /// The longest time step integrated, seconds (default 0.5 s).
     pub max_dt_s: F,
-    /// The largest believable rate on any gyro axis, rad/s (default 200 rad/s ≈ 11 500°/s,
-    /// far above any MEMS gyro's range): larger readings are garbage, not motion.
+    /// The largest believable rate on any gyro axis, rad/s (default 100 rad/s ≈ 5700 °/s,
+    /// above any MEMS gyro's range): larger readings are garbage, and the sample is rejected.
     pub max_rate_rad_s: F,
+    /// The gyro's measurement range, rad/s (`None`, the default: not known, saturation is not
+    /// detected). A sample with any axis at or above it is `Saturated`: the sensor clipped.
+    /// Set it to the full scale (e.g. 2000 °/s = 34.9 rad/s), or a little below when the
+    /// sensor clips a few counts short of it.
+    pub gyro_range_rad_s: Option<F>,
+    /// How long the filter recovers after a saturated gyro sample, seconds (default 3 s:
+    /// several inclination time constants of the fast gains).
+    pub recovery_s: F,
+    /// The smallest horizontal part |m̂ × up| of the unit magnetometer direction that still
+    /// gives a heading (default 0.01: a field within 0.57° of the vertical is
+    /// `ParallelToGravity`).
+    pub mag_min_horizontal: F,
 }
 
 impl<F: Real> Default for SampleGate<F> {
-    /// m/s², no accelerometer band (classic behaviour), steps up to 1 s.
+    /// m/s², no accelerometer band (classic behaviour), at most 100 g, steps up to 0.5 s,
+    /// rates up to 100 rad/s, gyro range unknown, 3 s recovery, fields within 0.57° of the
+    /// vertical refused.
     fn default() -> Self {
         Self {
             gravity: F::from_f64(STANDARD_GRAVITY_M_S2),
             accel_tolerance: None,
-            max_dt_s: F::ONE,
-            max_rate_rad_s: F::from_f64(200.0),
+            max_accel_g: F::from_f64(100.0),
+            max_dt_s: F::HALF,
+            max_rate_rad_s: F::from_f64(100.0),
+            gyro_range_rad_s: None,
+            recovery_s: F::from_f64(3.0),
+            mag_min_horizontal: F::from_f64(0.01),
         }
     }
 }
 
+/// A sample as the gate judged it: the report (phase flags not yet set) and the unit
+/// directions of the sensors it found usable.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Judged<F: Real> {
+    pub(crate) report: UpdateReport,
+    /// Unit accelerometer direction (sensor frame) when `report.accel` is `Used`.
+    pub(crate) accel_b: Option<[F; 3]>,
+    /// Unit magnetometer direction (sensor frame) when `report.mag` is `Used`.
+    pub(crate) mag_b: Option<[F; 3]>,
+}
+
 impl<F: Real> SampleGate<F> {
-    /// `Ok` when every field can work: `gravity`, `max_dt_s`, `max_rate_rad_s` and the
-    /// tolerance (if any) finite and > 0.
+    /// `Ok` when every field can work: `gravity`, `max_accel_g`, `max_dt_s`,
+    /// `max_rate_rad_s`, `recovery_s`, `mag_min_horizontal` and the optional tolerance and
+    /// range finite and > 0.
     pub fn validate(&self) -> Result<(), ConfigError> {
         check_positive("gravity", self.gravity)?;
+        check_positive("max_accel_g", self.max_accel_g)?;
         check_positive("max_dt_s", self.max_dt_s)?;
         check_positive("max_rate_rad_s", self.max_rate_rad_s)?;
+        check_positive("recovery_s", self.recovery_s)?;
+        check_positive("mag_min_horizontal", self.mag_min_horizontal)?;
         if let Some(t) = self.accel_tolerance {
             check_positive("accel_tolerance", t)?;
+        }
+        if let Some(r) = self.gyro_range_rad_s {
+            check_positive("gyro_range_rad_s", r)?;
         }
         Ok(())
     }
 
-    /// `true` for a time step the filters integrate: finite, > 0 and ≤ `max_dt_s`.
+    /// The time step's status.
     #[inline]
-    pub fn dt_ok(&self, dt_s: F) -> bool {
-        // NaN fails both comparisons.
-        dt_s > F::ZERO && dt_s <= self.max_dt_s
-    }
-
-    /// `true` for a gyro sample the filters integrate: every axis finite and within
-    /// ±`max_rate_rad_s`.
-    #[inline]
-    pub fn gyro_ok(&self, gyro_rad_s: [F; 3]) -> bool {
-        // NaN fails the comparison, ±∞ exceeds any finite limit.
-        gyro_rad_s.iter().all(|w| w.abs() <= self.max_rate_rad_s)
-    }
-
-    /// The accelerometer direction (unit vector, sensor frame) when the sample may correct the
-    /// attitude: finite, nonzero and inside the band; otherwise `None`.
-    #[inline]
-    pub fn accel_direction<M: Math<F>>(&self, accel: [F; 3]) -> Option<[F; 3]> {
-        match self.accel_tolerance {
-            None => vec3::unit::<F, M>(accel),
-            Some(tol) => {
-                let (u, norm) = vec3::unit_and_norm::<F, M>(accel)?;
-                let deviation = (norm / self.gravity - F::ONE).abs();
-                // A NaN deviation (cannot happen for a finite norm) would also reject.
-                if deviation <= tol {
-                    Some(u)
-                } else {
-                    None
-                }
-            }
+    pub fn judge_dt(&self, dt_s: F) -> DtStatus {
+        if !dt_s.is_finite() {
+            DtStatus::NonFinite
+        } else if dt_s <= F::ZERO {
+            DtStatus::NotPositive
+        } else if dt_s > self.max_dt_s {
+            DtStatus::TooLong
+        } else {
+            DtStatus::Ok
         }
     }
 
-    /// The magnetometer direction (unit vector, sensor frame), or `None` when absent, zero or
-    /// not finite.
+    /// The gyro sample's status (`Integrated` or `Saturated` when it may be integrated).
     #[inline]
-    pub fn mag_direction<M: Math<F>>(&self, mag: Option<[F; 3]>) -> Option<[F; 3]> {
-        vec3::unit::<F, M>(mag?)
+    pub fn judge_gyro(&self, gyro_rad_s: [F; 3]) -> GyroStatus {
+        if !vec3::is_finite(gyro_rad_s) {
+            return GyroStatus::NonFinite;
+        }
+        let largest = gyro_rad_s[0]
+            .abs()
+            .max(gyro_rad_s[1].abs())
+            .max(gyro_rad_s[2].abs());
+        if largest > self.max_rate_rad_s {
+            GyroStatus::OverRange
+        } else if self.gyro_range_rad_s.is_some_and(|r| largest >= r) {
+            GyroStatus::Saturated
+        } else {
+            GyroStatus::Integrated
+        }
+    }
+
+    /// The accelerometer's status and, when `Used`, its unit direction.
+    #[inline]
+    pub fn judge_accel<M: Math<F>>(&self, accel: [F; 3]) -> (AccelStatus, Option<[F; 3]>) {
+        if !vec3::is_finite(accel) {
+            return (AccelStatus::NonFinite, None);
+        }
+        let Some((u, norm)) = vec3::unit_and_norm::<F, M>(accel) else {
+            return (AccelStatus::Zero, None);
+        };
+        let norm_g = norm / self.gravity;
+        if norm_g > self.max_accel_g {
+            return (AccelStatus::OverRange, None);
+        }
+        match self.accel_tolerance {
+            Some(tol) if (norm_g - F::ONE).abs() > tol => (AccelStatus::OutsideBand, None),
+            _ => (AccelStatus::Used, Some(u)),
+        }
+    }
+
+    /// The magnetometer's status and, when `Used`, its unit direction; `up_b` is the unit
+    /// vertical (sensor frame) it must not be parallel to.
+    #[inline]
+    pub fn judge_mag<M: Math<F>>(
+        &self,
+        mag: Option<[F; 3]>,
+        up_b: impl FnOnce() -> [F; 3],
+    ) -> (MagStatus, Option<[F; 3]>) {
+        let Some(m) = mag else {
+            return (MagStatus::Absent, None);
+        };
+        // A squared norm that overflows would turn a disturbance detector's state infinite.
+        if !vec3::is_finite(m) || !vec3::dot(m, m).is_finite() {
+            return (MagStatus::NonFinite, None);
+        }
+        let Some(u) = vec3::unit::<F, M>(m) else {
+            return (MagStatus::Zero, None);
+        };
+        let h = vec3::cross(u, up_b());
+        let limit = self.mag_min_horizontal;
+        if vec3::dot(h, h) < limit * limit {
+            return (MagStatus::ParallelToGravity, None);
+        }
+        (MagStatus::Used, Some(u))
+    }
+
+    /// Judges one update's sample; `estimate` is the filter's attitude (relative to any
+    /// navigation frame with z up), used for the vertical when the accelerometer is unusable.
+    pub(crate) fn judge<M: Math<F>>(
+        &self,
+        gyro_rad_s: [F; 3],
+        accel: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+        estimate: &Quaternion<F>,
+    ) -> Judged<F> {
+        let dt = self.judge_dt(dt_s);
+        let gyro = if dt == DtStatus::Ok {
+            self.judge_gyro(gyro_rad_s)
+        } else {
+            GyroStatus::Skipped
+        };
+        let mut report = UpdateReport::rejected(dt, gyro);
+        if report.is_rejected() {
+            return Judged {
+                report,
+                accel_b: None,
+                mag_b: None,
+            };
+        }
+        let (accel_status, accel_b) = self.judge_accel::<M>(accel);
+        let (mag_status, mag_b) = self.judge_mag::<M>(mag, || {
+            accel_b.unwrap_or_else(|| estimate.rotate_nav_to_body([F::ZERO, F::ZERO, F::ONE]))
+        });
+        report.accel = accel_status;
+        report.mag = mag_status;
+        Judged {
+            report,
+            accel_b,
+            mag_b,
+        }
+    }
+
+    /// Checks a start sample (see the module docs): the unit up direction and, if a
+    /// magnetometer is given, its unit direction, both in the sensor frame.
+    pub fn judge_start<M: Math<F>>(
+        &self,
+        accel: [F; 3],
+        mag: Option<[F; 3]>,
+    ) -> Result<([F; 3], Option<[F; 3]>), InitError> {
+        if !vec3::is_finite(accel) {
+            return Err(InitError::NonFiniteAccel);
+        }
+        let up_b = vec3::unit::<F, M>(accel).ok_or(InitError::ZeroAccel)?;
+        match self.judge_mag::<M>(mag, || up_b) {
+            (MagStatus::Absent, _) => Ok((up_b, None)),
+            (MagStatus::Used, m) => Ok((up_b, m)),
+            (MagStatus::Zero, _) => Err(InitError::ZeroMag),
+            (MagStatus::ParallelToGravity, _) => Err(InitError::MagParallelToGravity),
+            _ => Err(InitError::NonFiniteMag),
+        }
     }
 }

@@ -56,3 +56,9 @@ pub(crate) fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Option<[F; 3]> {
         .ok()?;
     Some([u.q1, u.q2, u.q3])
 }
+
+/// a − b.
+#[inline]
+pub(crate) fn sub<F: Real>(a: [F; 3], b: [F; 3]) -> [F; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}

@@ -38,16 +38,16 @@
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: 224 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: 272 bytes in `f32`, parameters
 //! included.
 //!
-//! Bad samples: a non-finite gyro or one above 100 rad/s, or a dt that is not finite, ≤ 0 or
-//! above `max_dt_s`, rejects the whole sample (state unchanged, [`UpdateOutcome::Rejected`]).
-//! A non-finite, zero or impossibly large (> 1000 m/s²) accelerometer is skipped (gyro
-//! integrated, inclination kept); a non-finite or zero magnetometer, or one the disturbance
-//! gate refuses, leaves the heading to the gyro ([`UpdateOutcome::GyroOnly`]). The state can
-//! never become NaN.
+//! Bad samples are judged by the [`SampleGate`](crate::ahrs::SampleGate) in
+//! [`DecoupledParams::gate`], as in every filter of this crate (the table of answers is in
+//! [`sample_gate`](crate::ahrs::sample_gate)); a magnetometer sample the disturbance gate
+//! refuses is reported as [`MagStatus::Disturbed`](crate::ahrs::MagStatus::Disturbed). The
+//! state can never become NaN.
 
+mod contract;
 mod mag_gate;
 mod params;
 mod rest;
@@ -55,28 +55,17 @@ mod vec3;
 
 pub use params::DecoupledParams;
 
-use super::integrate::rotation_vector_to_quaternion_with;
-use super::{AttitudeFilter, ConfigError, UpdateOutcome};
-use crate::error::AttitudeError;
+use super::phase::Phase;
+use super::ConfigError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use mag_gate::MagGate;
 use rest::RestBias;
-use vec3::{
-    dot, is_finite3, lowpass, lowpass_gain, norm, renormalize, small_sin_cos, sub, tilt_to_up, V3,
-};
+use vec3::{lowpass, lowpass_gain, norm, renormalize, small_sin_cos, tilt_to_up, V3};
 
 /// Below this norm (m/s², or the magnetometer's unit) a vector has no usable direction.
 const MIN_VECTOR_NORM: f64 = 1e-6;
-/// Gyro readings above this rate (≈ 5700 °/s, beyond the range of any MEMS gyro) are not a
-/// measurement: the sample is rejected rather than integrated.
-const MAX_GYRO_RAD_S: f64 = 100.0;
-/// Accelerometer readings above this (≈ 100 g, beyond any MEMS accelerometer's range) are
-/// skipped, so that one corrupt sample cannot dominate the low-pass state for minutes.
-const MAX_ACC_M_S2: f64 = 1000.0;
-/// 1 g, m/s².
-const STANDARD_GRAVITY_M_S2: f64 = 9.806_65;
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
 ///
@@ -106,6 +95,9 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     rest: RestBias<F>,
     mag_gate: MagGate<F>,
     estimate: Quaternion<F>,
+    phase: Phase<F>,
+    /// Time since the magnetometer last passed the disturbance gate, while it is refused.
+    mag_disturbed_s: F,
     _math: core::marker::PhantomData<M>,
 }
 
@@ -113,7 +105,12 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// A filter with the given parameters, or the first invalid one.
     pub fn new(params: DecoupledParams<F>) -> Result<Self, ConfigError> {
         params.validate()?;
-        Ok(Self {
+        Ok(Self::fresh(params))
+    }
+
+    /// The state of `new` for parameters already validated.
+    fn fresh(params: DecoupledParams<F>) -> Self {
+        Self {
             params,
             q_gyr: Quaternion::IDENTITY,
             acc_lp1_m_s2: [F::ZERO; 3],
@@ -125,8 +122,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             rest: RestBias::new(),
             mag_gate: MagGate::new(),
             estimate: Quaternion::IDENTITY,
+            phase: Phase::new(),
+            mag_disturbed_s: F::ZERO,
             _math: core::marker::PhantomData,
-        })
+        }
     }
 
     /// The parameters in use.
@@ -134,21 +133,22 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         &self.params
     }
 
-    /// The current gyro bias estimate (sensor frame, rad/s), subtracted before integration.
-    pub fn gyro_bias_rad_s(&self) -> [F; 3] {
-        self.rest.bias_rad_s
-    }
-
     /// `true` while the rest detector holds the sensor still (the bias is being learned).
     pub fn at_rest(&self) -> bool {
         self.rest.at_rest(&self.params)
     }
 
-    /// A usable direction vector: finite, with a finite norm (no overflow in the squares)
-    /// that is not (almost) zero.
-    fn usable(v: V3<F>) -> bool {
-        let n = norm::<F, M>(v);
-        is_finite3(v) && n.is_finite() && n > F::from_f64(MIN_VECTOR_NORM)
+    /// `true` while the magnetometer is judged disturbed: its last sample was refused by the
+    /// disturbance gate (norm or dip unlike the learned field). Absent, zero or non-finite
+    /// samples do not change it.
+    pub fn mag_disturbed(&self) -> bool {
+        self.mag_disturbed_s > F::ZERO
+    }
+
+    /// How long (s) the magnetometer has been refused as disturbed without a break; 0 while it
+    /// is used. The heading meanwhile rests on the gyro alone.
+    pub fn mag_disturbed_s(&self) -> F {
+        self.mag_disturbed_s
     }
 
     /// The gain of a first-order filter, raised to 1/(n+1) for the first samples so that the
@@ -215,84 +215,5 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let heading = Quaternion::new(c, F::ZERO, F::ZERO, s);
         let q = heading * self.q_inc * self.q_gyr;
         self.estimate = renormalize::<F, M>(q, self.estimate);
-    }
-}
-
-impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
-    /// Restarts the filter (bias estimate and magnetic reference included) with tilt from
-    /// `accel_m_s2` and heading from `mag`. A non-finite or zero vector is an error, and the
-    /// filter is then left as it was.
-    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), AttitudeError> {
-        for v in core::iter::once(accel_m_s2).chain(mag) {
-            if !is_finite3(v) {
-                return Err(AttitudeError::NonFinite);
-            }
-            if !Self::usable(v) {
-                return Err(AttitudeError::Zero);
-            }
-        }
-        let params = self.params;
-        *self = match Self::new(params) {
-            Ok(f) => f,
-            Err(_) => return Err(AttitudeError::NonFinite),
-        };
-        // With no samples seen, the start gain is 1: the filters take these values exactly.
-        // Only the direction matters; scaling it to 1 g keeps an odd first magnitude out of
-        // the low-pass state.
-        let r = F::from_f64(STANDARD_GRAVITY_M_S2) / norm::<F, M>(accel_m_s2);
-        self.feed_accelerometer(accel_m_s2.map(|x| x * r), F::ONE);
-        if let Some(m) = mag {
-            self.feed_magnetometer(m, F::ZERO, F::ONE);
-        }
-        self.refresh_estimate();
-        Ok(())
-    }
-
-    fn update(
-        &mut self,
-        gyro_rad_s: [F; 3],
-        accel_m_s2: [F; 3],
-        mag: Option<[F; 3]>,
-        dt_s: F,
-    ) -> UpdateOutcome {
-        let max_rate = F::from_f64(MAX_GYRO_RAD_S);
-        if !is_finite3(gyro_rad_s)
-            || dot(gyro_rad_s, gyro_rad_s) > max_rate * max_rate
-            || !dt_s.is_finite()
-            || dt_s <= F::ZERO
-            || dt_s > self.params.max_dt_s
-        {
-            return UpdateOutcome::Rejected;
-        }
-        let max_acc = F::from_f64(MAX_ACC_M_S2);
-        let acc = Some(accel_m_s2).filter(|a| Self::usable(*a) && dot(*a, *a) <= max_acc * max_acc);
-
-        self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
-        let omega = sub(gyro_rad_s, self.rest.bias_rad_s);
-        let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
-        // Finite and bounded (|ω| ≤ 100 rad/s, dt ≤ max_dt_s), so this cannot fail; the state
-        // is kept if it ever did.
-        if let Ok(dq) = rotation_vector_to_quaternion_with::<F, M>(theta) {
-            self.q_gyr = renormalize::<F, M>(self.q_gyr * dq, self.q_gyr);
-        }
-
-        if let Some(a) = acc {
-            self.feed_accelerometer(a, dt_s);
-        }
-        let mag_used = match mag.filter(|m| Self::usable(*m)) {
-            Some(m) => self.feed_magnetometer(m, M::sqrt(dot(omega, omega)), dt_s),
-            None => false,
-        };
-        self.refresh_estimate();
-
-        if acc.is_some() && (mag.is_none() || mag_used) {
-            UpdateOutcome::Corrected
-        } else {
-            UpdateOutcome::GyroOnly
-        }
-    }
-
-    fn quaternion(&self) -> Quaternion<F> {
-        self.estimate
     }
 }

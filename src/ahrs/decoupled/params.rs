@@ -2,6 +2,7 @@
 //! check that rejects values the filter cannot run with.
 
 use crate::ahrs::config_error::{check_positive, ConfigError};
+use crate::ahrs::sample_gate::SampleGate;
 use crate::real::Real;
 
 /// Tuning of [`DecoupledFilter`](super::DecoupledFilter). Every time is in seconds, every rate
@@ -47,9 +48,9 @@ pub struct DecoupledParams<F: Real> {
     /// Time constant with which the reference norm and dip follow an undisturbed field
     /// (default 30 s).
     pub tau_mag_ref_s: F,
-    /// Largest accepted sample interval (default 0.5 s); longer gaps are rejected rather than
-    /// integrated as one huge step.
-    pub max_dt_s: F,
+    /// Which samples are used, shared with the other filters (the longest dt, the gyro range
+    /// and saturation limit, the accelerometer band): see [`SampleGate`].
+    pub gate: SampleGate<F>,
 }
 
 impl<F: Real> Default for DecoupledParams<F> {
@@ -68,13 +69,14 @@ impl<F: Real> Default for DecoupledParams<F> {
             mag_new_s: F::from_f64(20.0),
             mag_new_gyro_rad_s: F::from_f64(20.0) * deg,
             tau_mag_ref_s: F::from_f64(30.0),
-            max_dt_s: F::from_f64(0.5),
+            gate: SampleGate::default(),
         }
     }
 }
 
 impl<F: Real> DecoupledParams<F> {
-    /// Checks every field: finite and strictly positive, else the first offending field.
+    /// Checks every field: finite and strictly positive (and the gate valid), else the first
+    /// offending field.
     pub fn validate(&self) -> Result<(), ConfigError> {
         let fields = [
             ("tau_acc_s", self.tau_acc_s),
@@ -89,11 +91,10 @@ impl<F: Real> DecoupledParams<F> {
             ("mag_new_s", self.mag_new_s),
             ("mag_new_gyro_rad_s", self.mag_new_gyro_rad_s),
             ("tau_mag_ref_s", self.tau_mag_ref_s),
-            ("max_dt_s", self.max_dt_s),
         ];
         for (field, v) in fields {
             check_positive(field, v)?;
         }
-        Ok(())
+        self.gate.validate()
     }
 }

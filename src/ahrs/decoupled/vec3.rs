@@ -26,11 +26,6 @@ pub(super) fn lowpass<F: Real>(state: &mut V3<F>, x: V3<F>, k: F) {
 }
 
 #[inline]
-pub(super) fn is_finite3<F: Real>(v: V3<F>) -> bool {
-    v[0].is_finite() && v[1].is_finite() && v[2].is_finite()
-}
-
-#[inline]
 pub(super) fn norm<F: Real, M: Math<F>>(v: V3<F>) -> F {
     M::sqrt(dot(v, v))
 }

@@ -1,0 +1,146 @@
+//! The [`AttitudeFilter`] contract of the decoupled filter: the sample gate around its
+//! update, start, reset and the setters.
+
+use super::vec3::{dot, renormalize, sub};
+use super::DecoupledFilter;
+use crate::ahrs::heading::turn_to_heading;
+use crate::ahrs::init_error::InitError;
+use crate::ahrs::integrate::rotation_vector_to_quaternion_with;
+use crate::ahrs::report::{AccelStatus, GyroStatus, MagStatus, UpdateReport};
+use crate::ahrs::sample_gate::{SampleGate, STANDARD_GRAVITY_M_S2};
+use crate::ahrs::AttitudeFilter;
+use crate::error::AttitudeError;
+use crate::math::Math;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+
+impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
+    /// After `set_quaternion` / `set_heading` the given heading is trusted: the magnetometer
+    /// correction continues at its normal gain instead of starting as a running mean (which
+    /// would replace it by the next sample's heading).
+    fn trust_heading(&mut self) {
+        self.mag_samples = u32::MAX;
+    }
+}
+
+impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
+    /// Restarts the filter (bias estimate and magnetic reference included) with tilt from
+    /// `accel_m_s2` and heading from `mag`, judged by the gate
+    /// ([`SampleGate::judge_start`]). On error the filter is left as it was.
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
+        let (up_b, _) = self.params.gate.judge_start::<M>(accel_m_s2, mag)?;
+        *self = Self::fresh(self.params);
+        // With no samples seen, the start gain is 1: the filters take these values exactly.
+        // Only the direction matters; scaling it to 1 g keeps an odd first magnitude out of
+        // the low-pass state.
+        let g = F::from_f64(STANDARD_GRAVITY_M_S2);
+        self.feed_accelerometer(up_b.map(|x| x * g), F::ONE);
+        if let Some(m) = mag {
+            // The raw field: its norm becomes the disturbance gate's first reference.
+            self.feed_magnetometer(m, F::ZERO, F::ONE);
+        }
+        self.refresh_estimate();
+        self.phase.start();
+        Ok(())
+    }
+
+    fn update(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateReport {
+        let gate = self.params.gate;
+        let judged = gate.judge::<M>(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
+        let mut report = judged.report;
+        if report.is_rejected() {
+            return report;
+        }
+        // Before any start, the running-mean low-passes start from this sample by themselves.
+        self.phase.step(&mut report, dt_s, &gate);
+        if report.gyro == GyroStatus::Saturated {
+            // The clipped rate turned the gyro frame wrongly: what the low-passes hold is stale.
+            // Restarted as running means, inclination and heading re-converge as at start-up.
+            self.acc_samples = 0;
+            self.mag_samples = 0;
+        }
+        let acc = (report.accel == AccelStatus::Used).then_some(accel_m_s2);
+
+        self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
+        let omega = sub(gyro_rad_s, self.rest.bias_rad_s);
+        let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
+        // Finite and bounded (each axis ≤ max_rate_rad_s, dt ≤ max_dt_s), so this cannot
+        // fail; the state is kept if it ever did.
+        if let Ok(dq) = rotation_vector_to_quaternion_with::<F, M>(theta) {
+            self.q_gyr = renormalize::<F, M>(self.q_gyr * dq, self.q_gyr);
+        }
+
+        if let Some(a) = acc {
+            self.feed_accelerometer(a, dt_s);
+        }
+        if let (MagStatus::Used, Some(m)) = (report.mag, mag) {
+            if self.feed_magnetometer(m, M::sqrt(dot(omega, omega)), dt_s) {
+                self.mag_disturbed_s = F::ZERO;
+            } else {
+                report.mag = MagStatus::Disturbed;
+                self.mag_disturbed_s += dt_s;
+            }
+        }
+        self.refresh_estimate();
+        report
+    }
+
+    fn quaternion(&self) -> Quaternion<F> {
+        self.estimate
+    }
+
+    fn reset(&mut self) {
+        *self = Self::fresh(self.params);
+    }
+
+    /// The gyro frame restarts at `q` (inclination and heading corrections cleared, the
+    /// accelerometer low-pass set to gravity straight up); bias and magnetic reference kept.
+    fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
+        let q = q.try_normalize_with::<M>()?;
+        self.q_gyr = q;
+        self.q_inc = Quaternion::IDENTITY;
+        self.heading_half = [F::ONE, F::ZERO];
+        let up = [F::ZERO, F::ZERO, F::from_f64(STANDARD_GRAVITY_M_S2)];
+        self.acc_lp1_m_s2 = up;
+        self.acc_lp2_m_s2 = up;
+        // Likewise for the inclination: the low-pass continues from gravity at normal gain.
+        self.acc_samples = u32::MAX;
+        self.trust_heading();
+        self.estimate = q;
+        self.phase.start();
+        Ok(())
+    }
+
+    /// Turns the heading correction Rz(δ); inclination and gyro frame unchanged.
+    fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError> {
+        let turn = turn_to_heading::<F, M>(&self.estimate, heading_rad)?;
+        let [c, s] = self.heading_half;
+        // Both are rotations about z: (c_t, s_t) ⊗ (c, s) = (c_t·c − s_t·s, s_t·c + c_t·s).
+        let turned = Quaternion::new(
+            turn.q0 * c - turn.q3 * s,
+            F::ZERO,
+            F::ZERO,
+            turn.q3 * c + turn.q0 * s,
+        );
+        let turned = renormalize::<F, M>(turned, Quaternion::new(c, F::ZERO, F::ZERO, s));
+        self.heading_half = [turned.q0, turned.q3];
+        self.trust_heading();
+        self.refresh_estimate();
+        Ok(())
+    }
+
+    /// The bias learned at rest (subtracted before integration).
+    fn gyro_bias_rad_s(&self) -> [F; 3] {
+        self.rest.bias_rad_s
+    }
+
+    fn sample_gate(&self) -> &SampleGate<F> {
+        &self.params.gate
+    }
+}
