@@ -7,7 +7,7 @@
 
 use attitude::ahrs::integrate::{first_order_with, rk4_with};
 use attitude::ahrs::{
-    initial_attitude_with, AttitudeFilter, DecoupledFilter, Madgwick, Mahony, UpdateOutcome,
+    initial_attitude_with, AttitudeFilter, DecoupledFilter, InitError, Madgwick, Mahony, UpdateReport,
 };
 use attitude::{AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
 
@@ -92,13 +92,13 @@ pub struct ImuSample<F> {
 
 /// One filter step through the `AttitudeFilter` trait, as firmware's control loop calls it.
 #[inline(always)]
-fn step<F: Real, A: AttitudeFilter<F>>(filter: &mut A, s: &ImuSample<F>) -> UpdateOutcome {
+fn step<F: Real, A: AttitudeFilter<F>>(filter: &mut A, s: &ImuSample<F>) -> UpdateReport {
     filter.update(s.gyro_rad_s, s.accel_m_s2, s.mag, s.dt_s)
 }
 
 /// `Mahony::update`.
 #[inline(never)]
-pub fn mahony_update<F: Real, M: Math<F>>(f: &mut Mahony<F, M>, s: &ImuSample<F>) -> UpdateOutcome {
+pub fn mahony_update<F: Real, M: Math<F>>(f: &mut Mahony<F, M>, s: &ImuSample<F>) -> UpdateReport {
     step(f, s)
 }
 
@@ -107,7 +107,7 @@ pub fn mahony_update<F: Real, M: Math<F>>(f: &mut Mahony<F, M>, s: &ImuSample<F>
 pub fn madgwick_update<F: Real, M: Math<F>>(
     f: &mut Madgwick<F, M>,
     s: &ImuSample<F>,
-) -> UpdateOutcome {
+) -> UpdateReport {
     step(f, s)
 }
 
@@ -116,7 +116,7 @@ pub fn madgwick_update<F: Real, M: Math<F>>(
 pub fn decoupled_update<F: Real, M: Math<F>>(
     f: &mut DecoupledFilter<F, M>,
     s: &ImuSample<F>,
-) -> UpdateOutcome {
+) -> UpdateReport {
     step(f, s)
 }
 
@@ -144,6 +144,6 @@ pub fn integrate_rk4<F: Real, M: Math<F>>(
 #[inline(never)]
 pub fn initial_attitude<F: Real, M: Math<F>>(
     s: &ImuSample<F>,
-) -> Result<Quaternion<F>, AttitudeError> {
+) -> Result<Quaternion<F>, InitError> {
     initial_attitude_with::<F, M>(s.accel_m_s2, s.mag)
 }

@@ -163,14 +163,15 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
     ) -> UpdateReport {
         let c = &self.config;
         // Up is the same axis in NWU and ENU, so the gate may judge against q_nwu.
-        let judged = c.gate.judge::<M>(gyro_rad_s, accel, mag, dt_s, &self.q_nwu);
-        let mut report = judged.report;
-        if report.is_rejected() {
-            return report;
+        let mut judged = c.gate.judge::<M>(gyro_rad_s, accel, mag, dt_s, &self.q_nwu);
+        if judged.report.is_rejected() {
+            return judged.report;
         }
         let mut phase = self.phase;
         let mut q = self.q_nwu;
-        if phase.step(&mut report, dt_s, &c.gate) {
+        let start_now = phase.step(&mut judged, dt_s, &c.gate);
+        let report = judged.report;
+        if start_now {
             if let Some(up_b) = judged.accel_b {
                 q = nav_frame::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, judged.mag_b));
             }

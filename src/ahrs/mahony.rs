@@ -202,16 +202,17 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         dt_s: F,
     ) -> UpdateReport {
         let c = &self.config;
-        let judged = c.gate.judge::<M>(gyro_rad_s, accel, mag, dt_s, &self.q);
-        let mut report = judged.report;
-        if report.is_rejected() {
-            return report;
+        let mut judged = c.gate.judge::<M>(gyro_rad_s, accel, mag, dt_s, &self.q);
+        if judged.report.is_rejected() {
+            return judged.report;
         }
         // Work on copies: a step that turns out not finite leaves everything as it was.
         let mut phase = self.phase;
         let mut q = self.q;
         let mut integral = self.integral_rad_s;
-        if phase.step(&mut report, dt_s, &c.gate) {
+        let start_now = phase.step(&mut judged, dt_s, &c.gate);
+        let report = judged.report;
+        if start_now {
             if let Some(up_b) = judged.accel_b {
                 q = attitude_from_directions::<F, M>(up_b, judged.mag_b);
                 integral = [F::ZERO; 3];

@@ -1,8 +1,8 @@
 //! Where a filter is in its life: started from a measurement or not, and recovering from gyro
 //! saturation or not. One copy shared by every filter, so the report's flags mean the same.
 
-use crate::ahrs::report::{AccelStatus, GyroStatus, UpdateReport};
-use crate::ahrs::sample_gate::SampleGate;
+use crate::ahrs::report::{AccelStatus, GyroStatus, MagStatus};
+use crate::ahrs::sample_gate::{Judged, SampleGate};
 use crate::real::Real;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -29,14 +29,16 @@ impl<F: Real> Phase<F> {
 
     /// Sets the report's phase flags for an accepted step of length `dt_s` and advances the
     /// recovery timer. Returns `true` when the filter must start from this sample (not
-    /// started yet and its accelerometer is usable); it then counts as started.
-    pub(crate) fn step(
-        &mut self,
-        report: &mut UpdateReport,
-        dt_s: F,
-        gate: &SampleGate<F>,
-    ) -> bool {
+    /// started yet and its accelerometer is usable); it then counts as started. Not started
+    /// and without a usable accelerometer, the magnetometer is not used either (there is no
+    /// vertical yet to read a heading against): it becomes `Skipped`.
+    pub(crate) fn step(&mut self, judged: &mut Judged<F>, dt_s: F, gate: &SampleGate<F>) -> bool {
+        let report = &mut judged.report;
         report.initialising = !self.started;
+        if !self.started && report.accel != AccelStatus::Used && report.mag == MagStatus::Used {
+            report.mag = MagStatus::Skipped;
+            judged.mag_b = None;
+        }
         let start_now = !self.started && report.accel == AccelStatus::Used;
         if start_now {
             self.started = true;

@@ -78,7 +78,9 @@ pub enum MagStatus {
     /// Not used: the filter's disturbance detection judged it not to be Earth's field (only
     /// filters that detect disturbances report this: [`DecoupledFilter`](crate::ahrs::DecoupledFilter)).
     Disturbed,
-    /// Not looked at: the sample was rejected as a whole (dt or gyro).
+    /// Not looked at: the sample was rejected as a whole (dt or gyro), or the filter has not
+    /// started and this sample's accelerometer cannot start it (no vertical yet to read a
+    /// heading against).
     Skipped,
 }
 

@@ -10,7 +10,8 @@
 #![no_main]
 
 use attitude::ahrs::{
-    DecoupledFilter, DecoupledParams, Madgwick, MadgwickConfig, Mahony, MahonyConfig, UpdateOutcome,
+    AccelStatus, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError, MagStatus,
+    Madgwick, MadgwickConfig, Mahony, MahonyConfig, UpdateReport,
 };
 use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
@@ -49,14 +50,26 @@ impl Blank for Result<Quaternion<f32>, AttitudeError> {
         Err(AttitudeError::Zero)
     }
 }
+impl Blank for Result<Quaternion<f32>, InitError> {
+    fn blank() -> Self {
+        Err(InitError::ZeroAccel)
+    }
+}
 impl Blank for Result<(), AttitudeError> {
     fn blank() -> Self {
         Err(AttitudeError::Zero)
     }
 }
-impl Blank for UpdateOutcome {
+impl Blank for UpdateReport {
     fn blank() -> Self {
-        UpdateOutcome::Rejected
+        UpdateReport {
+            dt: DtStatus::NonFinite,
+            gyro: GyroStatus::Skipped,
+            accel: AccelStatus::Skipped,
+            mag: MagStatus::Skipped,
+            initialising: false,
+            recovering: false,
+        }
     }
 }
 

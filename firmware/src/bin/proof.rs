@@ -174,7 +174,11 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
         keep(f.update_imu(gyro, accel, dt));
         keep(f.update_marg(gyro, accel, mag, dt));
         keep(f.set_quaternion(q));
+        keep(f.set_heading(dt));
         keep((f.quaternion(), f.integral_rad_s(), f.config().validate()));
+        keep((f.gyro_bias_rad_s(), f.linear_accel_sensor_m_s2(accel)));
+        keep(f.linear_accel_enu_m_s2(accel));
+        f.reset();
     }
     keep(MahonyConfig::classic(input::<F>(1.0), input(0.1)).validate());
     if let Ok(mut f) = Madgwick::<F, M>::new(black_box(MadgwickConfig::default())) {
@@ -184,7 +188,9 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
         keep(f.update_imu(gyro, accel, dt));
         keep(f.update_marg(gyro, accel, mag, dt));
         keep(f.set_quaternion(q));
-        keep((f.quaternion(), f.config().validate()));
+        keep(f.set_heading(dt));
+        keep((f.quaternion(), f.config().validate(), f.gyro_bias_rad_s()));
+        f.reset();
     }
     keep(MadgwickConfig::new(input::<F>(0.05)).validate());
     if let Ok(mut f) = DecoupledFilter::<F, M>::new(black_box(DecoupledParams::default())) {
@@ -192,6 +198,10 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
         keep(hot::decoupled_update(&mut f, &marg));
         keep(hot::decoupled_update(&mut f, &imu));
         keep((f.quaternion(), f.gyro_bias_rad_s(), f.at_rest()));
+        keep((f.mag_disturbed(), f.mag_disturbed_s()));
+        keep(f.set_quaternion(q));
+        keep(f.set_heading(dt));
+        f.reset();
         keep(f.params().validate());
     }
 
@@ -216,10 +226,11 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
 
     let gate = black_box(SampleGate::<F>::default());
     keep(gate.validate());
-    keep(gate.dt_ok(dt));
-    keep(gate.gyro_ok(gyro));
-    keep(gate.accel_direction::<M>(accel));
-    keep(gate.mag_direction::<M>(Some(mag)));
+    keep(gate.judge_dt(dt));
+    keep(gate.judge_gyro(gyro));
+    keep(gate.judge_accel::<M>(accel));
+    keep(gate.judge_mag::<M>(Some(mag), || accel));
+    keep(gate.judge_start::<M>(accel, Some(mag)));
 }
 
 #[panic_handler]

@@ -52,13 +52,13 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         dt_s: F,
     ) -> UpdateReport {
         let gate = self.params.gate;
-        let judged = gate.judge::<M>(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
-        let mut report = judged.report;
-        if report.is_rejected() {
-            return report;
+        let mut judged = gate.judge::<M>(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
+        if judged.report.is_rejected() {
+            return judged.report;
         }
         // Before any start, the running-mean low-passes start from this sample by themselves.
-        self.phase.step(&mut report, dt_s, &gate);
+        self.phase.step(&mut judged, dt_s, &gate);
+        let mut report = judged.report;
         if report.gyro == GyroStatus::Saturated {
             // The clipped rate turned the gyro frame wrongly: what the low-passes hold is stale.
             // Restarted as running means, inclination and heading re-converge as at start-up.
