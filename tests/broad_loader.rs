@@ -1,5 +1,6 @@
-//! The BROAD trial loader (examples/broad/trial.rs): the committed sample, and malformed input
-//! that must give an error naming the line, never a panic.
+//! The BROAD trial loader (examples/broad/trial.rs): the committed sample, malformed input
+//! that must give an error naming the line, never a panic, and non-finite sensor values that
+//! load as bad samples.
 
 #[path = "../examples/broad/trial.rs"]
 #[allow(dead_code)]
@@ -106,10 +107,10 @@ fn malformed_input_names_the_line() {
     // A cell that is not a number.
     let bad = ROW_REF.replacen("0.2", "zwei", 1);
     assert_eq!(error_line(&format!("{HEADER}\n{bad}\n")), 2);
-    // Not finite.
-    let bad = ROW_REF.replacen("0.2", "inf", 1);
+    // A non-finite reference is malformed (a sensor value is only a bad sample, below).
+    let bad = "0.1,0.2,0.3,0.0,0.0,9.81,20,0,-40,NaN,0,0,0,1";
     assert_eq!(error_line(&format!("{HEADER}\n{bad}\n")), 2);
-    let bad = ROW_REF.replacen("0.2", "NaN", 1);
+    let bad = "0.1,0.2,0.3,0.0,0.0,9.81,20,0,-40,1,inf,0,0,1";
     assert_eq!(error_line(&format!("{HEADER}\n{bad}\n")), 2);
     // Reference partly missing.
     let bad = "0.1,0.2,0.3,0.0,0.0,9.81,20,0,-40,1,,0,0,1";
@@ -148,4 +149,51 @@ fn trial_names_drop_the_extension() {
     assert_eq!(trial_name(Path::new("c.csv")), "c");
     assert_eq!(trial_name(Path::new("d.gz")), "d");
     assert_eq!(trial_name(Path::new("e.txt")), "e.txt");
+}
+
+#[test]
+fn non_finite_sensor_values_load_as_bad_samples() {
+    let rows = [
+        ROW_REF.replacen("0.2", "NaN", 1),
+        ROW_REF.replacen("9.81", "inf", 1),
+        ROW_REF.replacen("-40", "-inf", 1),
+        ROW_REF.replacen("0.1", "nan", 1),
+        ROW_REF.to_string(),
+    ];
+    let t = parse_text(&format!("{HEADER}\n{}\n", rows.join("\n"))).unwrap();
+    assert_eq!(t.samples.len(), 5);
+    let finite: Vec<bool> = t.samples.iter().map(|s| s.is_finite()).collect();
+    assert_eq!(finite, [false, false, false, false, true]);
+    assert!(t.samples[0].gyro_rad_s[1].is_nan());
+    assert_eq!(t.samples[1].acc_m_s2[2], f64::INFINITY);
+    assert_eq!(t.samples[2].mag_ut[2], f64::NEG_INFINITY);
+    // The rest of such a row is read as usual.
+    assert_eq!(t.samples[0].opt, Some([1.0, 0.0, 0.0, 0.0]));
+    assert!(t.samples[0].movement);
+}
+
+#[test]
+fn a_truncated_gzip_stream_is_an_error_not_a_short_trial() {
+    let mut text = format!("{HEADER}\n");
+    for _ in 0..2000 {
+        text.push_str(ROW_REF);
+        text.push('\n');
+    }
+    let mut enc = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    enc.write_all(text.as_bytes()).unwrap();
+    let gz = enc.finish().unwrap();
+    let dir = std::env::temp_dir().join(format!("broad_loader_trunc_{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let whole = dir.join("whole.csv.gz");
+    std::fs::write(&whole, &gz).unwrap();
+    assert_eq!(load(&whole).unwrap().samples.len(), 2000);
+    for cut in [gz.len() - 4, gz.len() / 2, 20] {
+        let path = dir.join(format!("cut_{cut}.csv.gz"));
+        std::fs::write(&path, &gz[..cut]).unwrap();
+        match load(&path) {
+            Err(e @ LoadError::Io(..)) => assert!(e.to_string().contains("cut_"), "{e}"),
+            other => panic!("cut at {cut}: {other:?}"),
+        }
+    }
+    std::fs::remove_dir_all(&dir).ok();
 }
