@@ -336,7 +336,14 @@ impl MahonyNwu {
         let w = self
             .q
             .rotate_nav_to_body([(h[0] * h[0] + h[1] * h[1]).sqrt(), 0.0, h[2]]);
-        let (e1, e2) = (cross(a, v), cross(m, w));
+        // The crate's gate: a field within 0.57° of the estimated vertical gives no heading.
+        let mv = cross(m, v);
+        let e2 = if (mv[0] * mv[0] + mv[1] * mv[1] + mv[2] * mv[2]).sqrt() < 0.01 {
+            [0.0; 3]
+        } else {
+            cross(m, w)
+        };
+        let e1 = cross(a, v);
         let mut omega = gyro;
         for k in 0..3 {
             let e = e1[k] + e2[k];

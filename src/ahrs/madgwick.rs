@@ -163,7 +163,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
     ) -> UpdateReport {
         let c = &self.config;
         // Up is the same axis in NWU and ENU, so the gate may judge against q_nwu.
-        let mut judged = c.gate.judge::<M>(gyro_rad_s, accel, mag, dt_s, &self.q_nwu);
+        let mut judged = c.gate.judge(gyro_rad_s, accel, mag, dt_s, &self.q_nwu);
         if judged.report.is_rejected() {
             return judged.report;
         }
@@ -171,9 +171,10 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         let mut q = self.q_nwu;
         let start_now = phase.step(&mut judged, dt_s, &c.gate);
         let report = judged.report;
+        let (accel_b, mag_b) = (judged.accel_b::<M>(), judged.mag_b::<M>());
         if start_now {
-            if let Some(up_b) = judged.accel_b {
-                q = nav_frame::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, judged.mag_b));
+            if let Some(up_b) = accel_b {
+                q = nav_frame::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, mag_b));
             }
         }
         let w = phase.recovery_weight(&c.gate);
@@ -186,10 +187,8 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
             q.q0 * wy - q.q1 * wz + q.q3 * wx,
             q.q0 * wz + q.q1 * wy - q.q2 * wx,
         );
-        let grad_g = judged.accel_b.map(|a_b| gravity_gradient(&q, a_b));
-        let grad_b = judged
-            .mag_b
-            .map(|m_b| field_gradient::<F, M>(&q, m_b, c.halve_mag_reference));
+        let grad_g = accel_b.map(|a_b| gravity_gradient(&q, a_b));
+        let grad_b = mag_b.map(|m_b| field_gradient::<F, M>(&q, m_b, c.halve_mag_reference));
         let grad = match (grad_g, grad_b) {
             (Some(g), Some(b)) => Some(Quaternion::new(
                 g.q0 + b.q0,

@@ -202,7 +202,7 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         dt_s: F,
     ) -> UpdateReport {
         let c = &self.config;
-        let mut judged = c.gate.judge::<M>(gyro_rad_s, accel, mag, dt_s, &self.q);
+        let mut judged = c.gate.judge(gyro_rad_s, accel, mag, dt_s, &self.q);
         if judged.report.is_rejected() {
             return judged.report;
         }
@@ -212,17 +212,18 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         let mut integral = self.integral_rad_s;
         let start_now = phase.step(&mut judged, dt_s, &c.gate);
         let report = judged.report;
+        let (accel_b, mag_b) = (judged.accel_b::<M>(), judged.mag_b::<M>());
         if start_now {
-            if let Some(up_b) = judged.accel_b {
-                q = attitude_from_directions::<F, M>(up_b, judged.mag_b);
+            if let Some(up_b) = accel_b {
+                q = attitude_from_directions::<F, M>(up_b, mag_b);
                 integral = [F::ZERO; 3];
             }
         }
         let w = phase.recovery_weight(&c.gate);
         let kp = c.kp + w * (self.recovery_kp - c.kp);
         let mut proportional = [F::ZERO; 3];
-        if judged.accel_b.is_some() || judged.mag_b.is_some() {
-            let e = error_vector::<F, M>(&q, judged.accel_b, judged.mag_b, c.mag_heading_only);
+        if accel_b.is_some() || mag_b.is_some() {
+            let e = error_vector::<F, M>(&q, accel_b, mag_b, c.mag_heading_only);
             if c.ki > F::ZERO {
                 let spinning = match c.integral_spin_limit_rad_s {
                     Some(limit) => vec3::dot(gyro_rad_s, gyro_rad_s) > limit * limit,
@@ -262,13 +263,7 @@ fn error_vector<F: Real, M: Math<F>>(
     mag_b: Option<[F; 3]>,
     mag_heading_only: bool,
 ) -> [F; 3] {
-    let (q0, q1, q2, q3) = (q.q0, q.q1, q.q2, q.q3);
-    // Third row of C_b^n: ENU up seen from the sensor.
-    let up_b = [
-        F::TWO * (q1 * q3 - q0 * q2),
-        F::TWO * (q2 * q3 + q0 * q1),
-        q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3,
-    ];
+    let up_b = vec3::up_in_sensor(q);
     let mut e = match accel_b {
         Some(a_b) => vec3::cross(a_b, up_b),
         None => [F::ZERO; 3],

@@ -37,7 +37,6 @@ impl<F: Real> Phase<F> {
         report.initialising = !self.started;
         if !self.started && report.accel != AccelStatus::Used && report.mag == MagStatus::Used {
             report.mag = MagStatus::Skipped;
-            judged.mag_b = None;
         }
         let start_now = !self.started && report.accel == AccelStatus::Used;
         if start_now {

@@ -18,8 +18,9 @@
 //!
 //! The accelerometer and the magnetometer are judged independently: a rejected accelerometer
 //! does not stop a good magnetometer from correcting the heading. "Vertical" for the
-//! magnetometer check is the measured accelerometer direction when it is usable, else the
-//! filter's estimate of up. A step whose result would not be finite (reachable only with
+//! magnetometer check is the filter's estimate of up before the update (at `initialize`, the
+//! measured accelerometer direction). Before the filter has started, a magnetometer sample
+//! whose accelerometer cannot start it is `Skipped` (no vertical yet). A step whose result would not be finite (reachable only with
 //! absurd gains) is rejected too (`gyro: StepNotFinite`). No input turns the state into NaN.
 //!
 //! A long gap is rejected rather than integrated, because one gyro sample says nothing about
@@ -98,15 +99,32 @@ impl<F: Real> Default for SampleGate<F> {
     }
 }
 
-/// A sample as the gate judged it: the report (phase flags not yet set) and the unit
-/// directions of the sensors it found usable.
+/// A sample as the gate judged it: the report (phase flags not yet set) and the raw vectors,
+/// whose unit directions a filter takes only if it needs them.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Judged<F: Real> {
     pub(crate) report: UpdateReport,
-    /// Unit accelerometer direction (sensor frame) when `report.accel` is `Used`.
-    pub(crate) accel_b: Option<[F; 3]>,
-    /// Unit magnetometer direction (sensor frame) when `report.mag` is `Used`.
-    pub(crate) mag_b: Option<[F; 3]>,
+    accel: [F; 3],
+    mag: Option<[F; 3]>,
+}
+
+impl<F: Real> Judged<F> {
+    /// The unit accelerometer direction (sensor frame) when `report.accel` is `Used`.
+    pub(crate) fn accel_b<M: Math<F>>(&self) -> Option<[F; 3]> {
+        if self.report.accel == AccelStatus::Used {
+            vec3::unit::<F, M>(self.accel)
+        } else {
+            None
+        }
+    }
+
+    /// The unit magnetometer direction (sensor frame) when `report.mag` is `Used`.
+    pub(crate) fn mag_b<M: Math<F>>(&self) -> Option<[F; 3]> {
+        match (self.report.mag, self.mag) {
+            (MagStatus::Used, Some(m)) => vec3::unit::<F, M>(m),
+            _ => None,
+        }
+    }
 }
 
 impl<F: Real> SampleGate<F> {
@@ -162,54 +180,65 @@ impl<F: Real> SampleGate<F> {
         }
     }
 
-    /// The accelerometer's status and, when `Used`, its unit direction.
+    /// The accelerometer's status. Decided on squared norms: no square root, and a vector
+    /// whose squared norm underflows to zero counts as zero.
     #[inline]
-    pub fn judge_accel<M: Math<F>>(&self, accel: [F; 3]) -> (AccelStatus, Option<[F; 3]>) {
+    pub fn judge_accel(&self, accel: [F; 3]) -> AccelStatus {
         if !vec3::is_finite(accel) {
-            return (AccelStatus::NonFinite, None);
+            return AccelStatus::NonFinite;
         }
-        let Some((u, norm)) = vec3::unit_and_norm::<F, M>(accel) else {
-            return (AccelStatus::Zero, None);
-        };
-        let norm_g = norm / self.gravity;
-        if norm_g > self.max_accel_g {
-            return (AccelStatus::OverRange, None);
+        let n2 = vec3::dot(accel, accel);
+        if n2 <= F::ZERO {
+            return AccelStatus::Zero;
+        }
+        let g2 = self.gravity * self.gravity;
+        let max = self.max_accel_g;
+        // An overflowing n2 (∞) is over range too.
+        if n2 > max * max * g2 {
+            return AccelStatus::OverRange;
         }
         match self.accel_tolerance {
-            Some(tol) if (norm_g - F::ONE).abs() > tol => (AccelStatus::OutsideBand, None),
-            _ => (AccelStatus::Used, Some(u)),
+            Some(tol) => {
+                let low = (F::ONE - tol).max(F::ZERO);
+                let high = F::ONE + tol;
+                if n2 < low * low * g2 || n2 > high * high * g2 {
+                    AccelStatus::OutsideBand
+                } else {
+                    AccelStatus::Used
+                }
+            }
+            None => AccelStatus::Used,
         }
     }
 
-    /// The magnetometer's status and, when `Used`, its unit direction; `up_b` is the unit
-    /// vertical (sensor frame) it must not be parallel to.
+    /// The magnetometer's status; `up_b` is the vertical (sensor frame, any nonzero length)
+    /// it must not be parallel to. Decided on squared norms, no square root.
     #[inline]
-    pub fn judge_mag<M: Math<F>>(
-        &self,
-        mag: Option<[F; 3]>,
-        up_b: impl FnOnce() -> [F; 3],
-    ) -> (MagStatus, Option<[F; 3]>) {
+    pub fn judge_mag(&self, mag: Option<[F; 3]>, up_b: impl FnOnce() -> [F; 3]) -> MagStatus {
         let Some(m) = mag else {
-            return (MagStatus::Absent, None);
+            return MagStatus::Absent;
         };
+        let m2 = vec3::dot(m, m);
         // A squared norm that overflows would turn a disturbance detector's state infinite.
-        if !vec3::is_finite(m) || !vec3::dot(m, m).is_finite() {
-            return (MagStatus::NonFinite, None);
+        if !vec3::is_finite(m) || !m2.is_finite() {
+            return MagStatus::NonFinite;
         }
-        let Some(u) = vec3::unit::<F, M>(m) else {
-            return (MagStatus::Zero, None);
-        };
-        let h = vec3::cross(u, up_b());
+        if m2 <= F::ZERO {
+            return MagStatus::Zero;
+        }
+        // |m × up|² < h²·|m|²·|up|²: the sine of the angle to the vertical below h.
+        let up = up_b();
+        let h = vec3::cross(m, up);
         let limit = self.mag_min_horizontal;
-        if vec3::dot(h, h) < limit * limit {
-            return (MagStatus::ParallelToGravity, None);
+        if vec3::dot(h, h) < limit * limit * m2 * vec3::dot(up, up) {
+            return MagStatus::ParallelToGravity;
         }
-        (MagStatus::Used, Some(u))
+        MagStatus::Used
     }
 
     /// Judges one update's sample; `estimate` is the filter's attitude (relative to any
-    /// navigation frame with z up), used for the vertical when the accelerometer is unusable.
-    pub(crate) fn judge<M: Math<F>>(
+    /// navigation frame with z up), whose up is the vertical for the magnetometer check.
+    pub(crate) fn judge(
         &self,
         gyro_rad_s: [F; 3],
         accel: [F; 3],
@@ -224,24 +253,11 @@ impl<F: Real> SampleGate<F> {
             GyroStatus::Skipped
         };
         let mut report = UpdateReport::rejected(dt, gyro);
-        if report.is_rejected() {
-            return Judged {
-                report,
-                accel_b: None,
-                mag_b: None,
-            };
+        if !report.is_rejected() {
+            report.accel = self.judge_accel(accel);
+            report.mag = self.judge_mag(mag, || vec3::up_in_sensor(estimate));
         }
-        let (accel_status, accel_b) = self.judge_accel::<M>(accel);
-        let (mag_status, mag_b) = self.judge_mag::<M>(mag, || {
-            accel_b.unwrap_or_else(|| estimate.rotate_nav_to_body([F::ZERO, F::ZERO, F::ONE]))
-        });
-        report.accel = accel_status;
-        report.mag = mag_status;
-        Judged {
-            report,
-            accel_b,
-            mag_b,
-        }
+        Judged { report, accel, mag }
     }
 
     /// Checks a start sample (see the module docs): the unit up direction and, if a
@@ -254,12 +270,15 @@ impl<F: Real> SampleGate<F> {
         if !vec3::is_finite(accel) {
             return Err(InitError::NonFiniteAccel);
         }
+        if vec3::dot(accel, accel) <= F::ZERO {
+            return Err(InitError::ZeroAccel);
+        }
         let up_b = vec3::unit::<F, M>(accel).ok_or(InitError::ZeroAccel)?;
-        match self.judge_mag::<M>(mag, || up_b) {
-            (MagStatus::Absent, _) => Ok((up_b, None)),
-            (MagStatus::Used, m) => Ok((up_b, m)),
-            (MagStatus::Zero, _) => Err(InitError::ZeroMag),
-            (MagStatus::ParallelToGravity, _) => Err(InitError::MagParallelToGravity),
+        match self.judge_mag(mag, || accel) {
+            MagStatus::Absent => Ok((up_b, None)),
+            MagStatus::Used => Ok((up_b, mag.and_then(vec3::unit::<F, M>))),
+            MagStatus::Zero => Err(InitError::ZeroMag),
+            MagStatus::ParallelToGravity => Err(InitError::MagParallelToGravity),
             _ => Err(InitError::NonFiniteMag),
         }
     }

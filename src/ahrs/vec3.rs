@@ -38,16 +38,6 @@ pub(crate) fn is_finite<F: Real>(a: [F; 3]) -> bool {
     a[0].is_finite() && a[1].is_finite() && a[2].is_finite()
 }
 
-/// The unit vector along `v` and the norm of `v`, or `None` for a zero or non-finite vector.
-/// Tiny and huge inputs are rescaled exactly first (through the quaternion normalization),
-/// so |v|² never overflows or underflows on the way.
-#[inline]
-pub(crate) fn unit_and_norm<F: Real, M: Math<F>>(v: [F; 3]) -> Option<([F; 3], F)> {
-    let as_q = Quaternion::new(F::ZERO, v[0], v[1], v[2]);
-    let u = as_q.try_normalize_with::<M>().ok()?;
-    Some(([u.q1, u.q2, u.q3], as_q.norm_with::<M>()))
-}
-
 /// The unit vector along `v`, or `None` for a zero or non-finite vector.
 #[inline]
 pub(crate) fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Option<[F; 3]> {
@@ -61,4 +51,15 @@ pub(crate) fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Option<[F; 3]> {
 #[inline]
 pub(crate) fn sub<F: Real>(a: [F; 3], b: [F; 3]) -> [F; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+/// Navigation up (0, 0, 1) seen from the sensor: the third row of C_b^n of the unit `q`.
+#[inline]
+pub(crate) fn up_in_sensor<F: Real>(q: &Quaternion<F>) -> [F; 3] {
+    let (q0, q1, q2, q3) = (q.q0, q.q1, q.q2, q.q3);
+    [
+        F::TWO * (q1 * q3 - q0 * q2),
+        F::TWO * (q2 * q3 + q0 * q1),
+        q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3,
+    ]
 }

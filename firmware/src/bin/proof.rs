@@ -228,8 +228,8 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(gate.validate());
     keep(gate.judge_dt(dt));
     keep(gate.judge_gyro(gyro));
-    keep(gate.judge_accel::<M>(accel));
-    keep(gate.judge_mag::<M>(Some(mag), || accel));
+    keep(gate.judge_accel(accel));
+    keep(gate.judge_mag(Some(mag), || accel));
     keep(gate.judge_start::<M>(accel, Some(mag)));
 }
 

@@ -52,7 +52,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         dt_s: F,
     ) -> UpdateReport {
         let gate = self.params.gate;
-        let mut judged = gate.judge::<M>(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
+        let mut judged = gate.judge(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
         if judged.report.is_rejected() {
             return judged.report;
         }
