@@ -32,8 +32,8 @@
 //!   does not touch the heading (see `mag_new_s` for how a new field is adopted).
 //! - *Start*: every low-pass starts as a running mean (gain max(k, 1/(n+1)) for its n-th
 //!   sample), so the first seconds average the data instead of trusting the first sample,
-//!   and calling [`update`](AttitudeFilter::update) without
-//!   [`initialize`](AttitudeFilter::initialize) starts from the first sample.
+//!   and calling [`update`](crate::ahrs::AttitudeFilter::update) without
+//!   [`initialize`](crate::ahrs::AttitudeFilter::initialize) starts from the first sample.
 //!
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
