@@ -59,13 +59,18 @@ fn main() -> ExitCode {
     );
     let every = (trial.rate_hz * 5.0).round() as usize;
     let mut scored = Vec::new();
+    let mut unreliable = 0usize;
     for (i, s) in trial.samples.iter().enumerate() {
-        filter.update(
+        let report = filter.update(
             f32x3(s.gyro_rad_s),
             f32x3(s.acc_m_s2),
             Some(f32x3(s.mag_ut)),
             dt_s,
         );
+        // Firmware would hold its last trusted attitude here (rejected, saturated, recovering).
+        if !report.is_reliable() {
+            unreliable += 1;
+        }
         let q = filter.quaternion();
         let est = [q.q0, q.q1, q.q2, q.q3].map(f64::from);
         if let (true, Some(r)) = (s.movement, s.opt) {
@@ -108,6 +113,10 @@ fn main() -> ExitCode {
         ),
         None => println!("no movement samples with a reference: nothing to score"),
     }
+    println!(
+        "{unreliable} of {} updates reported unreliable (rejected, saturated, initialising or recovering)",
+        trial.samples.len()
+    );
     ExitCode::SUCCESS
 }
 
