@@ -70,7 +70,8 @@ pub struct SampleGate<F: Real> {
     /// The gyro's measurement range, rad/s (`None`, the default: not known, saturation is not
     /// detected). A sample with any axis at or above it is `Saturated`: the sensor clipped.
     /// Set it to the full scale (e.g. 2000 °/s = 34.9 rad/s), or a little below when the
-    /// sensor clips a few counts short of it.
+    /// sensor clips a few counts short of it. `max_rate_rad_s` is checked first: a reading
+    /// above that is `OverRange` (rejected), not `Saturated`.
     pub gyro_range_rad_s: Option<F>,
     /// How long the filter recovers after a saturated gyro sample, seconds (default 3 s:
     /// several inclination time constants of the fast gains).
