@@ -711,3 +711,51 @@ fn no_sample_turns_any_state_into_nan() {
     storm::<f64>();
     storm::<f32>();
 }
+
+#[test]
+fn the_decoupled_filter_reports_its_magnetic_disturbance_state() {
+    let q = truth();
+    let (a, m) = measure(&q);
+    let mut f = DecoupledFilter::<f64>::new(DecoupledParams::default()).unwrap();
+    f.initialize(a, Some(m)).unwrap();
+    for _ in 0..3000 {
+        assert_eq!(f.update([0.0; 3], a, Some(m), DT).mag, MagStatus::Used);
+    }
+    assert!(!f.mag_disturbed());
+    assert_eq!(f.mag_disturbed_s(), 0.0);
+    // A magnet nearby for 2 s: the field 60 % stronger.
+    let disturbed = m.map(|x| 1.6 * x);
+    let n = (2.0 / DT) as usize;
+    for _ in 0..n {
+        assert_eq!(
+            f.update([0.0; 3], a, Some(disturbed), DT).mag,
+            MagStatus::Disturbed
+        );
+    }
+    assert!(f.mag_disturbed());
+    assert!(
+        (f.mag_disturbed_s() - n as f64 * DT).abs() < 1e-9,
+        "{}",
+        f.mag_disturbed_s()
+    );
+    // Absent or unusable samples say nothing about the field: the state is kept.
+    assert_eq!(f.update([0.0; 3], a, None, DT).mag, MagStatus::Absent);
+    assert_eq!(
+        f.update([0.0; 3], a, Some([0.0; 3]), DT).mag,
+        MagStatus::Zero
+    );
+    assert!(f.mag_disturbed());
+    // Earth's field again: used once the gate's short low-pass (50 ms) has settled.
+    let back: Vec<MagStatus> = (0..100)
+        .map(|_| f.update([0.0; 3], a, Some(m), DT).mag)
+        .collect();
+    assert_eq!(back.last(), Some(&MagStatus::Used), "{back:?}");
+    assert!(!f.mag_disturbed());
+    assert_eq!(f.mag_disturbed_s(), 0.0);
+    // reset forgets it.
+    for _ in 0..10 {
+        f.update([0.0; 3], a, Some(disturbed), DT);
+    }
+    f.reset();
+    assert!(!f.mag_disturbed());
+}
