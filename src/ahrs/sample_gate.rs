@@ -17,11 +17,15 @@
 //! | magnetometer refused by a disturbance detector | `mag: Disturbed` | no heading correction ([`DecoupledFilter`](crate::ahrs::DecoupledFilter) only) |
 //!
 //! The accelerometer and the magnetometer are judged independently: a rejected accelerometer
-//! does not stop a good magnetometer from correcting the heading. "Vertical" for the
-//! magnetometer check is the filter's estimate of up before the update (at `initialize`, the
-//! measured accelerometer direction). Before the filter has started, a magnetometer sample
-//! whose accelerometer cannot start it is `Skipped` (no vertical yet). A step whose result would not be finite (reachable only with
-//! absurd gains) is rejected too (`gyro: StepNotFinite`). No input turns the state into NaN.
+//! does not stop a good magnetometer from correcting the heading. "Zero" means a squared norm
+//! of zero (so also a vector so tiny that its square underflows); the gate compares squared
+//! norms and takes no square root. "Vertical" for the magnetometer check is the filter's
+//! estimate of up before the update (at `initialize`, the measured accelerometer direction).
+//! Before the filter has started, the first update with a usable accelerometer starts it from
+//! its sample (`initialising: true`); a magnetometer sample whose accelerometer cannot start
+//! it is `Skipped` (no vertical yet). A step whose result would not be finite (reachable only
+//! with absurd gains) is rejected too (`gyro: StepNotFinite`). No input turns the state into
+//! NaN.
 //!
 //! A long gap is rejected rather than integrated, because one gyro sample says nothing about
 //! the rotation over seconds; after such a gap the caller should call `initialize` again.
