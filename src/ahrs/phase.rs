@@ -32,6 +32,7 @@ impl<F: Real> Phase<F> {
     /// started yet and its accelerometer is usable); it then counts as started. Not started
     /// and without a usable accelerometer, the magnetometer is not used either (there is no
     /// vertical yet to read a heading against): it becomes `Skipped`.
+    #[inline]
     pub(crate) fn step(&mut self, judged: &mut Judged<F>, dt_s: F, gate: &SampleGate<F>) -> bool {
         let report = &mut judged.report;
         report.initialising = !self.started;
@@ -42,10 +43,13 @@ impl<F: Real> Phase<F> {
         if start_now {
             self.started = true;
         }
+        // Branches rather than max()/min(): on a Cortex-M4F `fmaxf` is a library call.
         self.recovery_left_s = if report.gyro == GyroStatus::Saturated {
             gate.recovery_s
+        } else if self.recovery_left_s > dt_s {
+            self.recovery_left_s - dt_s
         } else {
-            (self.recovery_left_s - dt_s).max(F::ZERO)
+            F::ZERO
         };
         report.recovering = self.recovery_left_s > F::ZERO;
         start_now
@@ -55,7 +59,8 @@ impl<F: Real> Phase<F> {
     /// the end of the recovery period (the filters blend from their fast gain to their own).
     pub(crate) fn recovery_weight(&self, gate: &SampleGate<F>) -> F {
         if self.recovery_left_s > F::ZERO {
-            (self.recovery_left_s / gate.recovery_s).min(F::ONE)
+            // recovery_left_s ≤ recovery_s by construction, so the weight is at most 1.
+            self.recovery_left_s / gate.recovery_s
         } else {
             F::ZERO
         }

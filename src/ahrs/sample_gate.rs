@@ -155,33 +155,35 @@ impl<F: Real> SampleGate<F> {
     /// The time step's status.
     #[inline]
     pub fn judge_dt(&self, dt_s: F) -> DtStatus {
-        if !dt_s.is_finite() {
+        // The common case first, in two comparisons (NaN fails both); the reason only if not.
+        if dt_s > F::ZERO && dt_s <= self.max_dt_s {
+            DtStatus::Ok
+        } else if !dt_s.is_finite() {
             DtStatus::NonFinite
         } else if dt_s <= F::ZERO {
             DtStatus::NotPositive
-        } else if dt_s > self.max_dt_s {
-            DtStatus::TooLong
         } else {
-            DtStatus::Ok
+            DtStatus::TooLong
         }
     }
 
     /// The gyro sample's status (`Integrated` or `Saturated` when it may be integrated).
     #[inline]
     pub fn judge_gyro(&self, gyro_rad_s: [F; 3]) -> GyroStatus {
-        if !vec3::is_finite(gyro_rad_s) {
-            return GyroStatus::NonFinite;
+        // Comparisons per axis rather than a max(): on a Cortex-M4F `fmaxf` is a library call.
+        // NaN and ±∞ fail `≤ max`, so the finite check is only needed to name the reason.
+        let [x, y, z] = gyro_rad_s.map(|w| w.abs());
+        let max = self.max_rate_rad_s;
+        if !(x <= max && y <= max && z <= max) {
+            return if vec3::is_finite(gyro_rad_s) {
+                GyroStatus::OverRange
+            } else {
+                GyroStatus::NonFinite
+            };
         }
-        let largest = gyro_rad_s[0]
-            .abs()
-            .max(gyro_rad_s[1].abs())
-            .max(gyro_rad_s[2].abs());
-        if largest > self.max_rate_rad_s {
-            GyroStatus::OverRange
-        } else if self.gyro_range_rad_s.is_some_and(|r| largest >= r) {
-            GyroStatus::Saturated
-        } else {
-            GyroStatus::Integrated
+        match self.gyro_range_rad_s {
+            Some(r) if x >= r || y >= r || z >= r => GyroStatus::Saturated,
+            _ => GyroStatus::Integrated,
         }
     }
 
@@ -189,24 +191,26 @@ impl<F: Real> SampleGate<F> {
     /// whose squared norm underflows to zero counts as zero.
     #[inline]
     pub fn judge_accel(&self, accel: [F; 3]) -> AccelStatus {
-        if !vec3::is_finite(accel) {
-            return AccelStatus::NonFinite;
-        }
         let n2 = vec3::dot(accel, accel);
-        if n2 <= F::ZERO {
-            return AccelStatus::Zero;
-        }
         let g2 = self.gravity * self.gravity;
         let max = self.max_accel_g;
-        // An overflowing n2 (∞) is over range too.
-        if n2 > max * max * g2 {
-            return AccelStatus::OverRange;
+        // NaN, ±∞ and an overflowing n2 all fail this; the reason is named only then.
+        if !(n2 > F::ZERO && n2 <= max * max * g2) {
+            return if !vec3::is_finite(accel) {
+                AccelStatus::NonFinite
+            } else if n2 <= F::ZERO {
+                AccelStatus::Zero
+            } else {
+                AccelStatus::OverRange
+            };
         }
         match self.accel_tolerance {
             Some(tol) => {
-                let low = (F::ONE - tol).max(F::ZERO);
+                let low = F::ONE - tol;
                 let high = F::ONE + tol;
-                if n2 < low * low * g2 || n2 > high * high * g2 {
+                // A band wider than 1 g has no lower edge (a negative `low` squared would make one).
+                let below = low > F::ZERO && n2 < low * low * g2;
+                if below || n2 > high * high * g2 {
                     AccelStatus::OutsideBand
                 } else {
                     AccelStatus::Used
@@ -224,12 +228,14 @@ impl<F: Real> SampleGate<F> {
             return MagStatus::Absent;
         };
         let m2 = vec3::dot(m, m);
-        // A squared norm that overflows would turn a disturbance detector's state infinite.
-        if !vec3::is_finite(m) || !m2.is_finite() {
-            return MagStatus::NonFinite;
-        }
-        if m2 <= F::ZERO {
-            return MagStatus::Zero;
+        // A NaN or ±∞ component makes m2 NaN or ∞; so does a finite field whose square
+        // overflows, which would turn a disturbance detector's state infinite: NonFinite too.
+        if !(m2 > F::ZERO && m2.is_finite()) {
+            return if m2 <= F::ZERO {
+                MagStatus::Zero
+            } else {
+                MagStatus::NonFinite
+            };
         }
         // |m × up|² < h²·|m|²·|up|²: the sine of the angle to the vertical below h.
         let up = up_b();
@@ -243,6 +249,7 @@ impl<F: Real> SampleGate<F> {
 
     /// Judges one update's sample; `estimate` is the filter's attitude (relative to any
     /// navigation frame with z up), whose up is the vertical for the magnetometer check.
+    #[inline]
     pub(crate) fn judge(
         &self,
         gyro_rad_s: [F; 3],
