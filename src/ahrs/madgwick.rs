@@ -163,15 +163,15 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
     ) -> UpdateReport {
         let c = &self.config;
         // Up is the same axis in NWU and ENU, so the gate may judge against q_nwu.
-        let mut judged = c.gate.judge(gyro_rad_s, accel, mag, dt_s, &self.q_nwu);
-        if judged.report.is_rejected() {
-            return judged.report;
+        let mut report = c.gate.judge(gyro_rad_s, accel, mag, dt_s, &self.q_nwu);
+        if report.is_rejected() {
+            return report;
         }
         let mut phase = self.phase;
         let mut q = self.q_nwu;
-        let start_now = phase.step(&mut judged, dt_s, &c.gate);
-        let report = judged.report;
-        let (accel_b, mag_b) = (judged.accel_b::<M>(), judged.mag_b::<M>());
+        let start_now = phase.step(&mut report, dt_s, &c.gate);
+        let accel_b = report.used_accel::<F, M>(accel);
+        let mag_b = report.used_mag::<F, M>(mag);
         if start_now {
             if let Some(up_b) = accel_b {
                 q = nav_frame::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, mag_b));

@@ -202,17 +202,17 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         dt_s: F,
     ) -> UpdateReport {
         let c = &self.config;
-        let mut judged = c.gate.judge(gyro_rad_s, accel, mag, dt_s, &self.q);
-        if judged.report.is_rejected() {
-            return judged.report;
+        let mut report = c.gate.judge(gyro_rad_s, accel, mag, dt_s, &self.q);
+        if report.is_rejected() {
+            return report;
         }
         // Work on copies: a step that turns out not finite leaves everything as it was.
         let mut phase = self.phase;
         let mut q = self.q;
         let mut integral = self.integral_rad_s;
-        let start_now = phase.step(&mut judged, dt_s, &c.gate);
-        let report = judged.report;
-        let (accel_b, mag_b) = (judged.accel_b::<M>(), judged.mag_b::<M>());
+        let start_now = phase.step(&mut report, dt_s, &c.gate);
+        let accel_b = report.used_accel::<F, M>(accel);
+        let mag_b = report.used_mag::<F, M>(mag);
         if start_now {
             if let Some(up_b) = accel_b {
                 q = attitude_from_directions::<F, M>(up_b, mag_b);

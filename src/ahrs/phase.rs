@@ -1,8 +1,8 @@
 //! Where a filter is in its life: started from a measurement or not, and recovering from gyro
 //! saturation or not. One copy shared by every filter, so the report's flags mean the same.
 
-use crate::ahrs::report::{AccelStatus, GyroStatus, MagStatus};
-use crate::ahrs::sample_gate::{Judged, SampleGate};
+use crate::ahrs::report::{AccelStatus, GyroStatus, MagStatus, UpdateReport};
+use crate::ahrs::sample_gate::SampleGate;
 use crate::real::Real;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -33,8 +33,12 @@ impl<F: Real> Phase<F> {
     /// and without a usable accelerometer, the magnetometer is not used either (there is no
     /// vertical yet to read a heading against): it becomes `Skipped`.
     #[inline]
-    pub(crate) fn step(&mut self, judged: &mut Judged<F>, dt_s: F, gate: &SampleGate<F>) -> bool {
-        let report = &mut judged.report;
+    pub(crate) fn step(
+        &mut self,
+        report: &mut UpdateReport,
+        dt_s: F,
+        gate: &SampleGate<F>,
+    ) -> bool {
         report.initialising = !self.started;
         if !self.started && report.accel != AccelStatus::Used && report.mag == MagStatus::Used {
             report.mag = MagStatus::Skipped;

@@ -4,6 +4,10 @@
 //! [`SampleGate`](crate::ahrs::SampleGate), so a given bad sample gets the same report from
 //! each of them; the table of answers is in [`sample_gate`](crate::ahrs::sample_gate).
 
+use crate::ahrs::vec3;
+use crate::math::Math;
+use crate::real::Real;
+
 /// The time step of one update.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum DtStatus {
@@ -118,6 +122,25 @@ impl UpdateReport {
             mag: MagStatus::Skipped,
             initialising: false,
             recovering: false,
+        }
+    }
+
+    /// The unit accelerometer direction (sensor frame) when `accel` is `Used`.
+    #[inline]
+    pub(crate) fn used_accel<F: Real, M: Math<F>>(&self, accel: [F; 3]) -> Option<[F; 3]> {
+        if self.accel == AccelStatus::Used {
+            vec3::unit::<F, M>(accel)
+        } else {
+            None
+        }
+    }
+
+    /// The unit magnetometer direction (sensor frame) when `mag` is `Used`.
+    #[inline]
+    pub(crate) fn used_mag<F: Real, M: Math<F>>(&self, mag: Option<[F; 3]>) -> Option<[F; 3]> {
+        match (self.mag, mag) {
+            (MagStatus::Used, Some(m)) => vec3::unit::<F, M>(m),
+            _ => None,
         }
     }
 

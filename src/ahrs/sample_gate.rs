@@ -104,34 +104,6 @@ impl<F: Real> Default for SampleGate<F> {
     }
 }
 
-/// A sample as the gate judged it: the report (phase flags not yet set) and the raw vectors,
-/// whose unit directions a filter takes only if it needs them.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Judged<F: Real> {
-    pub(crate) report: UpdateReport,
-    accel: [F; 3],
-    mag: Option<[F; 3]>,
-}
-
-impl<F: Real> Judged<F> {
-    /// The unit accelerometer direction (sensor frame) when `report.accel` is `Used`.
-    pub(crate) fn accel_b<M: Math<F>>(&self) -> Option<[F; 3]> {
-        if self.report.accel == AccelStatus::Used {
-            vec3::unit::<F, M>(self.accel)
-        } else {
-            None
-        }
-    }
-
-    /// The unit magnetometer direction (sensor frame) when `report.mag` is `Used`.
-    pub(crate) fn mag_b<M: Math<F>>(&self) -> Option<[F; 3]> {
-        match (self.report.mag, self.mag) {
-            (MagStatus::Used, Some(m)) => vec3::unit::<F, M>(m),
-            _ => None,
-        }
-    }
-}
-
 impl<F: Real> SampleGate<F> {
     /// `Ok` when every field can work: `gravity`, `max_accel_g`, `max_dt_s`,
     /// `max_rate_rad_s`, `recovery_s`, `mag_min_horizontal` and the optional tolerance and
@@ -249,7 +221,7 @@ impl<F: Real> SampleGate<F> {
 
     /// Judges one update's sample; `estimate` is the filter's attitude (relative to any
     /// navigation frame with z up), whose up is the vertical for the magnetometer check.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn judge(
         &self,
         gyro_rad_s: [F; 3],
@@ -257,7 +229,7 @@ impl<F: Real> SampleGate<F> {
         mag: Option<[F; 3]>,
         dt_s: F,
         estimate: &Quaternion<F>,
-    ) -> Judged<F> {
+    ) -> UpdateReport {
         let dt = self.judge_dt(dt_s);
         let gyro = if dt == DtStatus::Ok {
             self.judge_gyro(gyro_rad_s)
@@ -269,7 +241,7 @@ impl<F: Real> SampleGate<F> {
             report.accel = self.judge_accel(accel);
             report.mag = self.judge_mag(mag, || vec3::up_in_sensor(estimate));
         }
-        Judged { report, accel, mag }
+        report
     }
 
     /// Checks a start sample (see the module docs): the unit up direction and, if a

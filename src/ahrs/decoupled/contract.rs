@@ -52,13 +52,12 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         dt_s: F,
     ) -> UpdateReport {
         let gate = self.params.gate;
-        let mut judged = gate.judge(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
-        if judged.report.is_rejected() {
-            return judged.report;
+        let mut report = gate.judge(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
+        if report.is_rejected() {
+            return report;
         }
         // Before any start, the running-mean low-passes start from this sample by themselves.
-        self.phase.step(&mut judged, dt_s, &gate);
-        let mut report = judged.report;
+        self.phase.step(&mut report, dt_s, &gate);
         if report.gyro == GyroStatus::Saturated {
             // The clipped rate turned the gyro frame wrongly: what the low-passes hold is stale.
             // Restarted as running means, inclination and heading re-converge as at start-up.
