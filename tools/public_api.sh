@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# The public API, listed from rustdoc, against the committed api/public-api.txt.
+#
+#   tools/public_api.sh           fail (and show the difference) if the API changed
+#   tools/public_api.sh --bless   rewrite api/public-api.txt after an intended change
+#
+# Documented with every feature that adds API, as docs.rs shows it. The `default-*` backend
+# selectors are left out: they are mutually exclusive and choose, not add (issue 8 removes them;
+# then this is exactly --all-features).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+listing=api/public-api.txt
+bless=0
+case "${1-}" in
+    --bless) bless=1 ;;
+    "") ;;
+    *) echo "usage: tools/public_api.sh [--bless]" >&2; exit 2 ;;
+esac
+
+features=$(cargo metadata --no-deps --format-version 1 | python3 -c '
+import json, sys
+package = next(p for p in json.load(sys.stdin)["packages"] if p["name"] == "attitude")
+print(",".join(f for f in sorted(package["features"]) if not f.startswith("default")))')
+
+# rustdoc never deletes the page of a removed item, so start from an empty crate directory.
+rm -rf target/doc/attitude
+cargo doc --no-deps --quiet --features "$features"
+current=$(python3 tools/public_api.py target/doc/attitude)
+
+if [ "$bless" = 1 ]; then
+    mkdir -p "$(dirname "$listing")"
+    printf '%s\n' "$current" >"$listing"
+    echo "public_api: wrote $listing ($(wc -l <"$listing") lines); say what changed in CHANGELOG.md"
+    exit 0
+fi
+
+if ! diff -u "$listing" <(printf '%s\n' "$current"); then
+    echo "public_api: the public API changed: update api/public-api.txt (tools/public_api.sh --bless)" \
+        "and CHANGELOG.md" >&2
+    exit 1
+fi
+echo "public_api: unchanged ($(wc -l <"$listing") lines in $listing)"
