@@ -22,7 +22,8 @@
 //! samples (gyro integration, Mahony, Madgwick, and the recommended
 //! [`ahrs::DecoupledFilter`]).
 //!
-//! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`] and the README.
+//! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`], `docs/frames.md`
+//! and `docs/accuracy.md`.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -47,3 +48,9 @@ pub use real::Real;
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
+
+/// The Rust snippets of docs/, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/accuracy.md")]
+#[doc = include_str!("../docs/estimation.md")]
+struct DocsDoctests;

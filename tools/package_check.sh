@@ -2,9 +2,9 @@
 # The published crate: what it holds, that it builds on its own, and its size.
 #
 # Rules instead of a frozen list, so a new source file needs no second edit: every packaged file
-# must be one of ours under MIT OR Apache-2.0 (the library source, the manifest, the README, the
-# CHANGELOG, the two licences), the required ones must be there, no git-tracked library source
-# may be left out, `cargo package` may warn only about the test/bench/example targets it drops,
+# must be one of ours under MIT OR Apache-2.0 (the library source, docs/*.md, which the doctests
+# include, the manifest, the README, the CHANGELOG, the two licences), the required ones must be
+# there, no git-tracked library source or doc page may be left out, `cargo package` may warn only about the test/bench/example targets it drops,
 # and the .crate must stay within MAX_CRATE_BYTES. Data under other licences (the CC-BY-4.0
 # BROAD sample) stays in the repository.
 set -euo pipefail
@@ -21,8 +21,8 @@ while IFS= read -r file; do
     case "$file" in
         Cargo.toml | Cargo.toml.orig | Cargo.lock) ;;
         README.md | CHANGELOG.md | LICENSE-MIT | LICENSE-APACHE) ;;
-        src/*.rs) ;;
-        *) complain "'$file' would be published; only the library, its manifest, README, CHANGELOG and licences ship (edit include in Cargo.toml)" ;;
+        src/*.rs | docs/*.md) ;;
+        *) complain "'$file' would be published; only the library, its docs, manifest, README, CHANGELOG and licences ship (edit include in Cargo.toml)" ;;
     esac
 done <<<"$list"
 
@@ -33,7 +33,7 @@ done
 if git rev-parse --is-inside-work-tree >/dev/null 2>&1; then
     while IFS= read -r src; do
         grep -qx "$src" <<<"$list" || complain "'$src' is tracked but not packaged"
-    done < <(git ls-files 'src/*.rs')
+    done < <(git ls-files 'src/*.rs' 'docs/*.md')
 fi
 
 # Builds the packaged crate on its own (the verify step), so a file the library needs but the

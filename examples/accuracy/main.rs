@@ -1,4 +1,4 @@
-//! Prints the accuracy table of the README: the maximum error in degrees of each Euler order ×
+//! Prints the accuracy table of `docs/accuracy.md`: the maximum error in degrees of each Euler order ×
 //! math backend × precision over a dense sweep that includes ±90° pitch.
 //!
 //! Run: `cargo run --release --example accuracy` (about a minute; `-- --step 20` for a coarser,
@@ -41,7 +41,7 @@ fn f64_rows<M: Math<f64>>(step: f64, name: &str) {
 }
 
 /// ANO's conditioning: the worst error of each angle (radians) as the attitude approaches
-/// ANO's singularities, so the README can state where 2e-6 rad holds.
+/// ANO's singularities, so `docs/accuracy.md` can state where 2e-6 rad holds.
 fn ano_region(qs: &[attitude::Quaternion<f32>]) {
     println!(
         "\nANO f32, worst error in radians (any angle) where max(|asin T31|, |asin T13|) ≤ limit:\n"

@@ -5,7 +5,7 @@ use micromath::F32Ext;
 
 /// The `micromath` crate's `F32Ext` approximations, unchanged: small and fast, but far from
 /// `f32` accuracy (its documentation: atan2 within 0.002 rad, sqrt and inverse sqrt within
-/// about 5 %; its asin has been measured 1° off). The accuracy table in the README shows what
+/// about 5 %; its asin has been measured 1° off). The accuracy table in `docs/accuracy.md` shows what
 /// that does to each Euler order.
 ///
 /// One change: `sin_cos` of |x| > 4096 rad goes to the [`Fast`](crate::Fast) kernel (f32-only),
