@@ -14,8 +14,16 @@ MAX_CRATE_BYTES=$((300 * 1024))
 fail=0
 complain() { echo "package_check: $*" >&2; fail=1; }
 
+log=$(mktemp)
+trap 'rm -f "$log"' EXIT
+
 # Cargo adds .cargo_vcs_info.json (only in a git checkout), Cargo.toml.orig and Cargo.lock itself.
-list=$(cargo package --list --allow-dirty 2>/dev/null | grep -vx '.cargo_vcs_info.json' | sort)
+if ! all=$(cargo package --list --allow-dirty 2>"$log"); then
+    cat "$log" >&2
+    echo "package_check: cargo package --list failed" >&2
+    exit 1
+fi
+list=$(grep -vx '.cargo_vcs_info.json' <<<"$all" | sort || true)
 
 while IFS= read -r file; do
     case "$file" in
@@ -38,8 +46,6 @@ fi
 
 # Builds the packaged crate on its own (the verify step), so a file the library needs but the
 # include list forgets fails here rather than on crates.io.
-log=$(mktemp)
-trap 'rm -f "$log"' EXIT
 if ! cargo package --allow-dirty >"$log" 2>&1; then
     cat "$log" >&2
     complain "cargo package (with verification) failed"

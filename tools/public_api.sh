@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The public API, listed from rustdoc, against the committed api/public-api.txt.
 #
-#   tools/public_api.sh           fail (and show the difference) if the API changed
-#   tools/public_api.sh --bless   rewrite api/public-api.txt after an intended change
+#   tools/public_api.sh             fail (and show the difference) if the API changed
+#   tools/public_api.sh --bless     rewrite api/public-api.txt after an intended change
+#   tools/public_api.sh --base REV  also fail if api/public-api.txt differs from git REV while
+#                                   CHANGELOG.md does not (CI passes its target branch, if any)
 #
 # Documented with every feature that adds API, as docs.rs shows it. The `default-*` backend
 # selectors are left out: they are mutually exclusive and choose, not add (issue 8 removes them;
@@ -12,10 +14,12 @@ cd "$(dirname "$0")/.."
 
 listing=api/public-api.txt
 bless=0
+base=
 case "${1-}" in
     --bless) bless=1 ;;
+    --base) base=${2:?--base needs a git revision} ;;
     "") ;;
-    *) echo "usage: tools/public_api.sh [--bless]" >&2; exit 2 ;;
+    *) echo "usage: tools/public_api.sh [--bless | --base REV]" >&2; exit 2 ;;
 esac
 
 features=$(cargo metadata --no-deps --format-version 1 | python3 -c '
@@ -40,4 +44,10 @@ if ! diff -u "$listing" <(printf '%s\n' "$current"); then
         "and CHANGELOG.md" >&2
     exit 1
 fi
-echo "public_api: unchanged ($(wc -l <"$listing") lines in $listing)"
+echo "public_api: the code matches $listing ($(wc -l <"$listing") lines)"
+
+if [ -n "$base" ] && ! git diff --quiet "$base" -- "$listing" && git diff --quiet "$base" -- CHANGELOG.md; then
+    echo "public_api: $listing changed since $base but CHANGELOG.md did not: say what changed" \
+        "(and, if it breaks, how to migrate) in CHANGELOG.md" >&2
+    exit 1
+fi
