@@ -53,8 +53,12 @@ fi
 unexpected=$(grep '^warning' "$log" | grep -v 'is not included in the published package' || true)
 [ -z "$unexpected" ] || complain "cargo package warns: $unexpected"
 
-version=$(sed -n 's/^version = "\(.*\)"/\1/p' Cargo.toml | head -n 1)
-crate="target/package/attitude-$version.crate"
+read -r version target_dir < <(cargo metadata --no-deps --format-version 1 | python3 -c '
+import json, sys
+metadata = json.load(sys.stdin)
+package = next(p for p in metadata["packages"] if p["name"] == "attitude")
+print(package["version"], metadata["target_directory"])')
+crate="$target_dir/package/attitude-$version.crate"
 if [ -f "$crate" ]; then
     bytes=$(wc -c <"$crate")
     files=$(wc -l <<<"$list")

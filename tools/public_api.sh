@@ -22,15 +22,20 @@ case "${1-}" in
     *) echo "usage: tools/public_api.sh [--bless | --base REV]" >&2; exit 2 ;;
 esac
 
-features=$(cargo metadata --no-deps --format-version 1 | python3 -c '
+# The features to document ("none" for none), then where cargo puts the docs.
+read -r features target_dir < <(cargo metadata --no-deps --format-version 1 | python3 -c '
 import json, sys
-package = next(p for p in json.load(sys.stdin)["packages"] if p["name"] == "attitude")
-print(",".join(f for f in sorted(package["features"]) if not f.startswith("default")))')
+metadata = json.load(sys.stdin)
+package = next(p for p in metadata["packages"] if p["name"] == "attitude")
+features = ",".join(f for f in sorted(package["features"]) if not f.startswith("default"))
+print(features or "none", metadata["target_directory"])')
+if [ "$features" = none ]; then features=; fi
+doc_dir="$target_dir/doc/attitude"
 
 # rustdoc never deletes the page of a removed item, so start from an empty crate directory.
-rm -rf target/doc/attitude
+rm -rf "$doc_dir"
 cargo doc --no-deps --quiet --features "$features"
-current=$(python3 tools/public_api.py target/doc/attitude)
+current=$(python3 tools/public_api.py "$doc_dir")
 
 if [ "$bless" = 1 ]; then
     mkdir -p "$(dirname "$listing")"
