@@ -3,7 +3,8 @@
 //! iteration; divide by 1024 for ns per update), with and without the magnetometer.
 
 use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
-use attitude::Quaternion;
+
+use attitude::UnitQuaternion;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::time::Duration;
 
@@ -16,7 +17,7 @@ fn stream() -> Vec<([f32; 3], [f32; 3], [f32; 3])> {
     (0..N)
         .map(|k| {
             let t = k as f32 * DT;
-            let q = Quaternion::<f32>::from_axis_angle([0.3, -0.5, 0.8], 0.7 * t);
+            let q = UnitQuaternion::<f32>::from_axis_angle([0.3, -0.5, 0.8], 0.7 * t);
             (
                 [0.2 + 0.01 * (40.0 * t).sin(), -0.35, 0.56],
                 q.rotate_nav_to_body([0.05 * (13.0 * t).sin(), 0.0, 9.81]),

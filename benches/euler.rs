@@ -27,28 +27,26 @@ fn backends<M: Math<f32>>(
 ) {
     let mut g = c.benchmark_group(name);
     g.bench_function("to_zyx_euler", |b| {
-        b.iter(over(qs, |q| q.to_zyx_euler_with::<M>()))
+        b.iter(over(qs, |q| q.with_math::<M>().to_zyx_euler()))
     });
     g.bench_function("to_textbook_euler", |b| {
-        b.iter(over(qs, |q| q.to_textbook_euler_with::<M>()))
+        b.iter(over(qs, |q| q.with_math::<M>().to_textbook_euler()))
     });
     g.bench_function("to_ano_euler", |b| {
-        b.iter(over(qs, |q| q.to_ano_euler_with::<M>()))
+        b.iter(over(qs, |q| q.with_math::<M>().to_ano_euler()))
     });
     g.bench_function("from_zyx_euler", |b| {
-        b.iter(over(angles, |e| e.to_quaternion_with::<M>()))
+        b.iter(over(angles, |e| e.with_math::<M>().to_quaternion()))
     });
     g.bench_function("normalize", |b| {
-        b.iter(over(qs, |q| q.try_normalize_with::<M>()))
+        b.iter(over(qs, |q| q.with_math::<M>().try_normalize()))
     });
     g.bench_function("normalize_or_identity", |b| {
-        b.iter(over(qs, |q| {
-            q.try_normalize_with::<M>().unwrap_or(Quaternion::IDENTITY)
-        }))
+        b.iter(over(qs, |q| q.with_math::<M>().normalize_or_identity()))
     });
     let dcms: Vec<Dcm<f32>> = qs.iter().map(Dcm::from_quaternion).collect();
     g.bench_function("dcm_to_quaternion", |b| {
-        b.iter(over(&dcms, |d| d.try_to_quaternion_with::<M>()))
+        b.iter(over(&dcms, |d| d.with_math::<M>().try_to_quaternion()))
     });
     g.finish();
 }

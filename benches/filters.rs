@@ -4,6 +4,7 @@
 
 use attitude::ahrs::{integrate, AttitudeFilter, Madgwick, MadgwickConfig, Mahony, MahonyConfig};
 use attitude::Quaternion;
+use attitude::UnitQuaternion;
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
 use std::time::Duration;
 
@@ -21,7 +22,7 @@ fn stream() -> Vec<Sample> {
     (0..N)
         .map(|k| {
             let t = k as f32 * DT;
-            let q = Quaternion::<f32>::from_axis_angle([0.3, -0.5, 0.8], 0.7 * t);
+            let q = UnitQuaternion::<f32>::from_axis_angle([0.3, -0.5, 0.8], 0.7 * t);
             Sample {
                 gyro: [0.2 + 0.01 * (40.0 * t).sin(), -0.35, 0.56],
                 accel: q.rotate_nav_to_body([0.05 * (13.0 * t).sin(), 0.0, 9.81]),
@@ -64,16 +65,16 @@ fn filters(c: &mut Criterion) {
         });
     };
     step("first_order", &mut g, |q, w| {
-        integrate::first_order(q, w, DT).unwrap_or(*q)
+        integrate::first_order(q, w, DT).map_or(*q, UnitQuaternion::into_inner)
     });
     step("rk2", &mut g, |q, w| {
-        integrate::rk2(q, w, w, DT).unwrap_or(*q)
+        integrate::rk2(q, w, w, DT).map_or(*q, UnitQuaternion::into_inner)
     });
     step("rk4", &mut g, |q, w| {
-        integrate::rk4(q, w, w, w, DT).unwrap_or(*q)
+        integrate::rk4(q, w, w, w, DT).map_or(*q, UnitQuaternion::into_inner)
     });
     step("exponential", &mut g, |q, w| {
-        integrate::exponential(q, w, DT).unwrap_or(*q)
+        integrate::exponential(q, w, DT).map_or(*q, UnitQuaternion::into_inner)
     });
     g.finish();
 }

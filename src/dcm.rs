@@ -1,22 +1,38 @@
 //! The direction cosine matrix C_b^n: from a quaternion (eqs. 9.2.33 and 9.2.34) and back.
 
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
+
+/// T_ij accessors with the textbook's 1-based names, checked at compile time.
+macro_rules! element_accessors {
+    ($($name:ident => $i:literal, $j:literal;)*) => {
+        $(
+            #[doc = concat!("T", stringify!($i), stringify!($j), ", `rows[", stringify!($i), " - 1][", stringify!($j), " - 1]`.")]
+            #[must_use]
+            #[inline(always)]
+            pub const fn $name(&self) -> F {
+                self.rows[$i - 1][$j - 1]
+            }
+        )*
+    };
+}
 
 /// A 3×3 direction cosine matrix. Built from a quaternion it is C_b^n, body to navigation
 /// (v_n = C_b^n · v_b); its [`transpose`](Dcm::transpose) is C_n^b.
 ///
-/// `rows[i - 1][j - 1]` is the textbook's T_ij; [`Dcm::t`] reads it with 1-based indices.
+/// `rows[i - 1][j - 1]` is the textbook's T_ij; [`Dcm::t21`] and its siblings read it by name.
 ///
 /// ```
-/// use attitude::Quaternion;
-/// let c = Quaternion::<f64>::from_axis_angle([0.0, 0.0, 1.0], 0.3).to_dcm();
-/// assert!((c.t(2, 1) - 0.3f64.sin()).abs() < 1e-15);
+/// use attitude::UnitQuaternion;
+/// let c = UnitQuaternion::<f64>::from_axis_angle([0.0, 0.0, 1.0], 0.3).to_dcm();
+/// assert!((c.t21() - 0.3f64.sin()).abs() < 1e-15);
 /// assert!((c.determinant() - 1.0).abs() < 1e-15);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct Dcm<F: Real = f32> {
     /// Row-major elements: `rows[i][j]` = T_(i+1)(j+1).
     pub rows: [[F; 3]; 3],
@@ -38,11 +54,23 @@ impl<F: Real> Dcm<F> {
         Self { rows }
     }
 
-    /// T_ij with the textbook's 1-based indices (`t(3, 2)` is T32). Indices outside 1..=3 are
-    /// clamped into it, so this never panics.
-    #[inline]
-    pub fn t(&self, i: usize, j: usize) -> F {
-        self.rows[i.clamp(1, 3) - 1][j.clamp(1, 3) - 1]
+    /// How far from a rotation [`Dcm::try_to_quaternion`] accepts a matrix: both
+    /// [`Dcm::orthonormality_error`] and |[`Dcm::determinant`] − 1| at most 1e-3 (a matrix
+    /// rounded to about three digits, or one that drifted for a while, still passes; a scaled,
+    /// sheared or reflected one does not).
+    pub const ROTATION_TOLERANCE: F = F::ROTATION_TOLERANCE;
+
+    element_accessors! {
+        t11 => 1, 1; t12 => 1, 2; t13 => 1, 3;
+        t21 => 2, 1; t22 => 2, 2; t23 => 2, 3;
+        t31 => 3, 1; t32 => 3, 2; t33 => 3, 3;
+    }
+
+    /// The elements, row-major: `rows()[i - 1][j - 1]` is T_ij.
+    #[must_use]
+    #[inline(always)]
+    pub const fn rows(&self) -> [[F; 3]; 3] {
+        self.rows
     }
 
     /// Eq. 9.2.34, the homogeneous form: every element is a quadratic form in q, so the matrix
@@ -53,8 +81,9 @@ impl<F: Real> Dcm<F> {
     /// ```
     /// use attitude::Dcm;
     /// let q = attitude::Quaternion::new(2.0f32, 0.0, 0.0, 0.0);
-    /// assert_eq!(Dcm::from_quaternion(&q).t(1, 1), 4.0); // |q|² = 4
+    /// assert_eq!(Dcm::from_quaternion(&q).t11(), 4.0); // |q|² = 4
     /// ```
+    #[must_use]
     pub fn from_quaternion(q: &Quaternion<F>) -> Self {
         let Quaternion { q0, q1, q2, q3 } = *q;
         let (s0, s1, s2, s3) = (q0 * q0, q1 * q1, q2 * q2, q3 * q3);
@@ -87,8 +116,9 @@ impl<F: Real> Dcm<F> {
     /// ```
     /// use attitude::{Dcm, Quaternion};
     /// let q = Quaternion::new(2.0f32, 0.0, 0.0, 0.0);
-    /// assert_eq!(Dcm::from_quaternion_unit_form(&q).t(1, 1), 1.0);
+    /// assert_eq!(Dcm::from_quaternion_unit_form(&q).t11(), 1.0);
     /// ```
+    #[must_use]
     pub fn from_quaternion_unit_form(q: &Quaternion<F>) -> Self {
         let Quaternion { q0, q1, q2, q3 } = *q;
         let (s1, s2, s3) = (q1 * q1, q2 * q2, q3 * q3);
@@ -113,6 +143,7 @@ impl<F: Real> Dcm<F> {
     }
 
     /// The transpose; for C_b^n that is C_n^b, navigation to body.
+    #[must_use]
     pub fn transpose(&self) -> Self {
         let r = &self.rows;
         Self::from_rows([
@@ -123,6 +154,7 @@ impl<F: Real> Dcm<F> {
     }
 
     /// Matrix times column vector: for C_b^n, body coordinates in, navigation coordinates out.
+    #[must_use]
     #[inline]
     pub fn mul_vec(&self, v: [F; 3]) -> [F; 3] {
         let r = &self.rows;
@@ -134,6 +166,7 @@ impl<F: Real> Dcm<F> {
     }
 
     /// The matrix product `self · rhs`.
+    #[must_use]
     pub fn mul_dcm(&self, rhs: &Self) -> Self {
         let mut out = [[F::ZERO; 3]; 3];
         for (i, row) in out.iter_mut().enumerate() {
@@ -147,6 +180,7 @@ impl<F: Real> Dcm<F> {
     }
 
     /// The determinant: 1 for a rotation.
+    #[must_use]
     pub fn determinant(&self) -> F {
         let r = &self.rows;
         r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
@@ -155,6 +189,7 @@ impl<F: Real> Dcm<F> {
     }
 
     /// The largest element of |C·Cᵀ − I|: 0 for an orthonormal matrix.
+    #[must_use]
     pub fn orthonormality_error(&self) -> F {
         let p = self.mul_dcm(&self.transpose());
         let mut worst = F::ZERO;
@@ -170,36 +205,68 @@ impl<F: Real> Dcm<F> {
     /// The unit quaternion of this rotation matrix, scalar made non-negative
     /// ([`Quaternion::canonical`]).
     ///
+    /// Errors: [`AttitudeError::NonFinite`] for a NaN or infinite element;
+    /// [`AttitudeError::NotRotation`] when the matrix is further than
+    /// [`Dcm::ROTATION_TOLERANCE`] from orthonormal or its determinant is not +1 within it (the
+    /// zero matrix, a reflection, a scaled rotation). A matrix within the tolerance gives the
+    /// unit quaternion of the nearest-by-construction rotation (the result is normalized).
+    ///
     /// Shepperd's method: it starts from the largest of q0², q1², q2², q3² (read off the trace
-    /// and the diagonal), so no division by a small number happens for any rotation. The input
-    /// should be a rotation matrix; for a slightly non-orthonormal one the result is normalized.
-    /// Errors: [`AttitudeError::NonFinite`] for a NaN or infinite element, or when the elements
-    /// are so large (≳ 1e38 in `f32`) that their sums overflow. Any other finite matrix gives a
-    /// unit quaternion: the four candidates 4·qk² add up to 4, so the pivot is at least ½.
+    /// and the diagonal), so no division by a small number happens for any rotation.
     ///
     /// ```
-    /// use attitude::{Dcm, Quaternion};
-    /// let q = Quaternion::<f64>::from_axis_angle([1.0, 2.0, 3.0], 3.0);
-    /// let back = Dcm::from_quaternion(&q).try_to_quaternion().unwrap();
+    /// use attitude::{AttitudeError, Dcm, UnitQuaternion};
+    /// let q = UnitQuaternion::<f64>::from_axis_angle([1.0, 2.0, 3.0], 3.0);
+    /// let back = q.to_dcm().try_to_quaternion().unwrap();
     /// assert!(back.angle_to(&q) < 1e-14);
+    /// let mirror = Dcm::from_rows([[1.0f32, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, -1.0]]);
+    /// assert_eq!(mirror.try_to_quaternion(), Err(AttitudeError::NotRotation));
     /// ```
-    pub fn try_to_quaternion(&self) -> Result<Quaternion<F>, AttitudeError> {
-        self.try_to_quaternion_with::<F::DefaultMath>()
+    #[inline(always)]
+    pub fn try_to_quaternion(&self) -> Result<UnitQuaternion<F>, AttitudeError> {
+        self.with_math::<F::DefaultMath>().try_to_quaternion()
     }
 
-    /// [`Dcm::try_to_quaternion`] with the math backend `M`.
-    pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
-        let r = &self.rows;
+    /// [`Dcm::try_to_quaternion`], falling back to [`UnitQuaternion::IDENTITY`] on error.
+    #[must_use]
+    #[inline(always)]
+    pub fn to_quaternion(&self) -> UnitQuaternion<F> {
+        self.with_math::<F::DefaultMath>().to_quaternion()
+    }
+
+    /// This matrix seen through the math backend `M` (see [`WithMath`]).
+    #[inline(always)]
+    pub const fn with_math<M: Math<F>>(self) -> WithMath<Self, M> {
+        WithMath::new(self)
+    }
+}
+
+impl<F: Real, M: Math<F>> WithMath<Dcm<F>, M> {
+    /// As [`Dcm::try_to_quaternion`], with the backend `M`.
+    pub fn try_to_quaternion(self) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let dcm = self.into_inner();
+        let r = &dcm.rows;
         if !r.iter().flatten().all(|x| x.is_finite()) {
             return Err(AttitudeError::NonFinite);
         }
+        let tol = F::ROTATION_TOLERANCE;
+        // Written so that an overflowed (∞ or NaN) measure of a huge finite matrix fails too.
+        let near_rotation =
+            dcm.orthonormality_error() <= tol && (dcm.determinant() - F::ONE).abs() <= tol;
+        if !near_rotation {
+            return Err(AttitudeError::NotRotation);
+        }
         let (t11, t22, t33) = (r[0][0], r[1][1], r[2][2]);
         let trace = t11 + t22 + t33;
-        let quarter = F::HALF * F::HALF;
-        // 4·qk² for each k; the largest is at least 1 for a rotation, so its root is safe to divide by.
+        // x = 4·qk² of the pivot is at least 1 - tolerance here, so 1/√x is safe; the pivot is
+        // qk = x·(1/√x)/2 and the others are differences and sums times 1/(4·qk) = (1/√x)/2.
+        // inv_sqrt, not sqrt: it is the kernel every backend keeps within 1e-7.
+        let pivot = |x: F| {
+            let r = M::inv_sqrt(x);
+            (F::HALF * x * r, F::HALF * r)
+        };
         let q = if trace >= t11 && trace >= t22 && trace >= t33 {
-            let q0 = F::HALF * M::sqrt((F::ONE + trace).max(F::ZERO));
-            let k = quarter / q0;
+            let (q0, k) = pivot(F::ONE + trace);
             Quaternion::new(
                 q0,
                 (r[2][1] - r[1][2]) * k,
@@ -207,8 +274,7 @@ impl<F: Real> Dcm<F> {
                 (r[1][0] - r[0][1]) * k,
             )
         } else if t11 >= t22 && t11 >= t33 {
-            let q1 = F::HALF * M::sqrt((F::ONE + t11 - t22 - t33).max(F::ZERO));
-            let k = quarter / q1;
+            let (q1, k) = pivot(F::ONE + t11 - t22 - t33);
             Quaternion::new(
                 (r[2][1] - r[1][2]) * k,
                 q1,
@@ -216,8 +282,7 @@ impl<F: Real> Dcm<F> {
                 (r[0][2] + r[2][0]) * k,
             )
         } else if t22 >= t33 {
-            let q2 = F::HALF * M::sqrt((F::ONE - t11 + t22 - t33).max(F::ZERO));
-            let k = quarter / q2;
+            let (q2, k) = pivot(F::ONE - t11 + t22 - t33);
             Quaternion::new(
                 (r[0][2] - r[2][0]) * k,
                 (r[0][1] + r[1][0]) * k,
@@ -225,8 +290,7 @@ impl<F: Real> Dcm<F> {
                 (r[1][2] + r[2][1]) * k,
             )
         } else {
-            let q3 = F::HALF * M::sqrt((F::ONE - t11 - t22 + t33).max(F::ZERO));
-            let k = quarter / q3;
+            let (q3, k) = pivot(F::ONE - t11 - t22 + t33);
             Quaternion::new(
                 (r[1][0] - r[0][1]) * k,
                 (r[0][2] + r[2][0]) * k,
@@ -234,25 +298,40 @@ impl<F: Real> Dcm<F> {
                 q3,
             )
         };
-        Ok(q.try_normalize_with::<M>()?.canonical())
+        Ok(q.with_math::<M>().try_normalize()?.canonical())
     }
 
-    /// [`Dcm::try_to_quaternion`], falling back to [`Quaternion::IDENTITY`] on error.
-    pub fn to_quaternion(&self) -> Quaternion<F> {
-        self.try_to_quaternion().unwrap_or(Quaternion::IDENTITY)
+    /// As [`Dcm::to_quaternion`], with the backend `M`.
+    #[must_use]
+    pub fn to_quaternion(self) -> UnitQuaternion<F> {
+        self.try_to_quaternion().unwrap_or(UnitQuaternion::IDENTITY)
     }
 }
 
 impl<F: Real> Quaternion<F> {
-    /// C_b^n by eq. 9.2.34 (the homogeneous form); see [`Dcm::from_quaternion`].
+    /// C_b^n by eq. 9.2.34 (the homogeneous form, |q|² times a rotation); see
+    /// [`Dcm::from_quaternion`] and, for how this differs from
+    /// [`Quaternion::rotate_body_to_nav`] on a non-unit q, its documentation.
+    #[must_use]
     #[inline]
     pub fn to_dcm(&self) -> Dcm<F> {
         Dcm::from_quaternion(self)
     }
 
-    /// C_b^n by eq. 9.2.33 (the 1 − 2(…) form); see [`Dcm::from_quaternion_unit_form`].
+    /// C_b^n by eq. 9.2.33 (the 1 − 2(…) form); see [`Dcm::from_quaternion_unit_form`]. For
+    /// every q, `to_dcm_unit_form().mul_vec(v)` is [`Quaternion::rotate_body_to_nav`]`(v)`.
+    #[must_use]
     #[inline]
     pub fn to_dcm_unit_form(&self) -> Dcm<F> {
         Dcm::from_quaternion_unit_form(self)
+    }
+}
+
+impl<F: Real> UnitQuaternion<F> {
+    /// C_b^n, a rotation matrix (eq. 9.2.34; for a unit q equal to eq. 9.2.33 up to rounding).
+    #[must_use]
+    #[inline]
+    pub fn to_dcm(&self) -> Dcm<F> {
+        Dcm::from_quaternion(self)
     }
 }

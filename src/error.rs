@@ -9,11 +9,15 @@ use core::fmt;
 /// [`Dcm::try_to_quaternion`](crate::Dcm::try_to_quaternion)). The infallible twins document
 /// the fallback they return instead; none of them panics or returns NaN.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[non_exhaustive]
 pub enum AttitudeError {
     /// Every component is zero (or so small that it is zero after rescaling): no direction.
     Zero,
     /// A component is NaN or ±∞.
     NonFinite,
+    /// A matrix further than [`Dcm::ROTATION_TOLERANCE`](crate::Dcm::ROTATION_TOLERANCE) from a
+    /// rotation: not orthonormal, or a reflection (determinant −1).
+    NotRotation,
 }
 
 impl fmt::Display for AttitudeError {
@@ -21,6 +25,9 @@ impl fmt::Display for AttitudeError {
         f.write_str(match self {
             AttitudeError::Zero => "zero quaternion: no rotation",
             AttitudeError::NonFinite => "NaN or infinite component",
+            AttitudeError::NotRotation => {
+                "matrix is not a rotation (not orthonormal, or det != +1)"
+            }
         })
     }
 }

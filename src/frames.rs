@@ -15,7 +15,7 @@ impl<F: Real> Quaternion<F> {
     /// ```
     /// use attitude::Quaternion;
     /// // Textbook pitch (about the right wing) becomes ANO's pitch, with the opposite sign.
-    /// let q = Quaternion::<f64>::from_axis_angle([1.0, 0.0, 0.0], 0.3);
+    /// let q = attitude::UnitQuaternion::<f64>::from_axis_angle([1.0, 0.0, 0.0], 0.3);
     /// let ano = q.enu_rfu_to_nwu_flu().to_ano_euler();
     /// assert!((ano.pitch_rad + 0.3).abs() < 1e-15);
     /// ```
@@ -44,7 +44,9 @@ impl<F: Real> Quaternion<F> {
     /// ```
     /// use attitude::Quaternion;
     /// // Heading 30° (north by east) in ENU is yaw 30° in NED.
-    /// let q = attitude::TextbookEuler::<f64>::from_degrees(30.0, 0.0, 0.0).to_quaternion();
+    /// use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+    /// let q = attitude::TextbookEuler::<f64>::from_degrees(HeadingDeg(30.0), PitchDeg(0.0), RollDeg(0.0))
+    ///     .to_quaternion();
     /// assert!((q.enu_rfu_to_ned_frd().to_zyx_euler().yaw_deg() - 30.0).abs() < 1e-12);
     /// ```
     #[inline]

@@ -7,7 +7,13 @@
 //!
 //! `no_std`, no allocation, no `unsafe`, and no panic reachable from any public function.
 //! Generic over `f32` (firmware) and `f64` (host reference) through [`Real`]; every
-//! transcendental goes through a [`Math`] backend.
+//! transcendental goes through a [`Math`] backend: by default [`Fast`] for `f32` (pure f32,
+//! nothing a Cortex-M4F emulates in software) and [`Libm`] for `f64`; any other for one call
+//! through the view [`WithMath`] (`q.with_math::<Libm>().to_zyx_euler()`).
+//!
+//! Invariants live in types: [`UnitQuaternion`] is a quaternion of norm 1 (what normalization,
+//! the integrators and the Euler → quaternion conversions return), [`Dcm::try_to_quaternion`]
+//! accepts only rotation matrices, and the Euler constructors take one newtype per angle.
 //!
 //! ```
 //! use attitude::Quaternion;
@@ -35,13 +41,15 @@ mod frames;
 mod math;
 mod quaternion;
 mod real;
+mod unit_quaternion;
 
 pub use dcm::Dcm;
 pub use error::AttitudeError;
-pub use euler::{safe_asin, safe_asin_with, AnoEuler, TextbookEuler, ZyxEuler};
-pub use math::{DefaultMath, Fast, Libm, Math, Micromath};
+pub use euler::{safe_asin, AnoEuler, TextbookEuler, ZyxEuler};
+pub use math::{Fast, Libm, Math, Micromath, WithMath};
 pub use quaternion::Quaternion;
 pub use real::Real;
+pub use unit_quaternion::UnitQuaternion;
 
 /// The README's Rust snippets, compiled and run as doctests.
 #[cfg(doctest)]

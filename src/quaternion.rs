@@ -3,8 +3,9 @@
 use core::ops::{Mul, Neg};
 
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
 /// A Hamilton quaternion Q = q0 + q1·i + q2·j + q3·k, scalar first (秦永元 eq. 9.2.32).
 ///
@@ -14,11 +15,13 @@ use crate::real::Real;
 ///
 /// ```
 /// use attitude::Quaternion;
-/// let q = Quaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], core::f32::consts::FRAC_PI_2);
+/// let h = core::f32::consts::FRAC_PI_4; // half of a 90° turn about z
+/// let q = Quaternion::new(libm::cosf(h), 0.0, 0.0, libm::sinf(h));
 /// let v_n = q.rotate_body_to_nav([1.0, 0.0, 0.0]);
 /// assert!((v_n[0] - 0.0).abs() < 1e-6 && (v_n[1] - 1.0).abs() < 1e-6);
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub struct Quaternion<F: Real = f32> {
     /// Scalar part, cos(θ/2) for a rotation by θ.
     pub q0: F,
@@ -36,12 +39,6 @@ impl<F: Real> Default for Quaternion<F> {
         Self::IDENTITY
     }
 }
-
-/// Outside [2^-40, 2^40] the squared norm is rescaled first: inside, no product the crate forms
-/// (up to ε²·|q|⁴ in the Euler kernel) can overflow or lose precision to underflow, in `f32`
-/// or `f64`.
-const SAFE_NORM_SQUARED_MIN: f64 = 9.094_947_017_729_282e-13; // 2^-40
-const SAFE_NORM_SQUARED_MAX: f64 = 1_099_511_627_776.0; // 2^40
 
 impl<F: Real> Quaternion<F> {
     /// The identity rotation, (1, 0, 0, 0).
@@ -75,33 +72,8 @@ impl<F: Real> Quaternion<F> {
         [self.q0, self.q1, self.q2, self.q3]
     }
 
-    /// The rotation by `angle_rad` about `axis` (eq. 9.2.31), the axis given in the navigation
-    /// frame. The axis need not be unit length.
-    ///
-    /// A zero or non-finite axis, or a non-finite angle, gives [`Quaternion::IDENTITY`].
-    ///
-    /// ```
-    /// use attitude::Quaternion;
-    /// let q = Quaternion::<f64>::from_axis_angle([0.0, 0.0, 2.0], core::f64::consts::PI);
-    /// assert!((q.q0).abs() < 1e-15 && (q.q3 - 1.0).abs() < 1e-15);
-    /// ```
-    pub fn from_axis_angle(axis: [F; 3], angle_rad: F) -> Self {
-        Self::from_axis_angle_with::<F::DefaultMath>(axis, angle_rad)
-    }
-
-    /// [`Quaternion::from_axis_angle`] with the math backend `M`.
-    pub fn from_axis_angle_with<M: Math<F>>(axis: [F; 3], angle_rad: F) -> Self {
-        let Ok(u) = Self::new(F::ZERO, axis[0], axis[1], axis[2]).try_normalize_with::<M>() else {
-            return Self::IDENTITY;
-        };
-        if !angle_rad.is_finite() {
-            return Self::IDENTITY;
-        }
-        let (s, c) = M::sin_cos(angle_rad * F::HALF);
-        Self::new(c, u.q1 * s, u.q2 * s, u.q3 * s)
-    }
-
     /// q0² + q1² + q2² + q3².
+    #[must_use]
     #[inline]
     pub fn norm_squared(&self) -> F {
         self.q0 * self.q0 + self.q1 * self.q1 + self.q2 * self.q2 + self.q3 * self.q3
@@ -113,27 +85,14 @@ impl<F: Real> Quaternion<F> {
     /// let n = attitude::Quaternion::new(0.0f32, 3e30, 4e30, 0.0).norm();
     /// assert!((n / 5e30 - 1.0).abs() < 1e-6);
     /// ```
+    #[must_use]
+    #[inline(always)]
     pub fn norm(&self) -> F {
-        self.norm_with::<F::DefaultMath>()
-    }
-
-    /// [`Quaternion::norm`] with the math backend `M`.
-    pub fn norm_with<M: Math<F>>(&self) -> F {
-        match self.scaled_into_safe_range() {
-            Ok((q, scale)) => M::sqrt(q.norm_squared()) / scale,
-            Err(AttitudeError::Zero) => F::ZERO,
-            Err(AttitudeError::NonFinite) => {
-                let [a, b, c, d] = self.to_array();
-                if a.is_nan() || b.is_nan() || c.is_nan() || d.is_nan() {
-                    a + b + c + d
-                } else {
-                    F::ONE / F::ZERO
-                }
-            }
-        }
+        self.with_math::<F::DefaultMath>().norm()
     }
 
     /// The dot product of the components; |dot| = 1 for the same unit rotation, whatever the sign.
+    #[must_use]
     #[inline]
     pub fn dot(&self, other: &Self) -> F {
         self.q0 * other.q0 + self.q1 * other.q1 + self.q2 * other.q2 + self.q3 * other.q3
@@ -141,6 +100,7 @@ impl<F: Real> Quaternion<F> {
 
     /// The conjugate (q0, −q1, −q2, −q3): for a unit quaternion, the inverse rotation, whose
     /// DCM is C_n^b.
+    #[must_use]
     #[inline]
     pub fn conjugate(&self) -> Self {
         Self::new(self.q0, -self.q1, -self.q2, -self.q3)
@@ -153,6 +113,7 @@ impl<F: Real> Quaternion<F> {
     /// use attitude::Quaternion;
     /// assert_eq!(Quaternion::new(-1.0f32, 0.0, 0.0, 0.0).canonical(), Quaternion::IDENTITY);
     /// ```
+    #[must_use]
     pub fn canonical(&self) -> Self {
         let lead = if self.q0 != F::ZERO {
             self.q0
@@ -178,6 +139,7 @@ impl<F: Real> Quaternion<F> {
     /// assert_eq!(Quaternion::new(0.0f32, 0.0, 0.0, 0.0).check(), Err(AttitudeError::Zero));
     /// assert_eq!(Quaternion::new(f32::NAN, 0.0, 0.0, 1.0).check(), Err(AttitudeError::NonFinite));
     /// ```
+    #[must_use = "the check's answer is its only effect"]
     pub fn check(self) -> Result<Self, AttitudeError> {
         self.scaled_into_safe_range().map(|_| self)
     }
@@ -187,7 +149,7 @@ impl<F: Real> Quaternion<F> {
     pub(crate) fn scaled_into_safe_range(&self) -> Result<(Self, F), AttitudeError> {
         let n2 = self.norm_squared();
         // NaN fails both comparisons, so non-finite input takes the slow path too.
-        if n2 >= F::from_f64(SAFE_NORM_SQUARED_MIN) && n2 <= F::from_f64(SAFE_NORM_SQUARED_MAX) {
+        if n2 >= F::SAFE_NORM_SQUARED_MIN && n2 <= F::SAFE_NORM_SQUARED_MAX {
             return Ok((*self, F::ONE));
         }
         let [a, b, c, d] = self.to_array();
@@ -212,64 +174,82 @@ impl<F: Real> Quaternion<F> {
     }
 
     #[inline]
-    fn scale(&self, s: F) -> Self {
+    pub(crate) fn scale(&self, s: F) -> Self {
         Self::new(self.q0 * s, self.q1 * s, self.q2 * s, self.q3 * s)
     }
 
     /// q/|q|, or why it does not exist: [`AttitudeError::Zero`] for the zero quaternion,
     /// [`AttitudeError::NonFinite`] for NaN or ±∞ components. Tiny and huge (even subnormal)
-    /// inputs normalize as accurately as unit ones.
+    /// inputs normalize as accurately as unit ones, and with every backend the result is unit
+    /// within [`UnitQuaternion::NORM_TOLERANCE`].
     ///
     /// This is the one firmware should call: on `Err`, keep the last good attitude (an
     /// estimator that loses its state should re-initialize, not carry on from identity).
     ///
     /// ```
-    /// use attitude::Quaternion;
+    /// use attitude::{Quaternion, UnitQuaternion};
     /// let q = Quaternion::new(2.0f32, 0.0, 0.0, 0.0).try_normalize().unwrap();
-    /// assert_eq!(q, Quaternion::IDENTITY);
+    /// assert_eq!(q, UnitQuaternion::IDENTITY);
     /// assert!(Quaternion::new(0.0f32, 0.0, 0.0, 0.0).try_normalize().is_err());
     /// ```
-    pub fn try_normalize(&self) -> Result<Self, AttitudeError> {
-        self.try_normalize_with::<F::DefaultMath>()
-    }
-
-    /// [`Quaternion::try_normalize`] with the math backend `M`.
-    #[inline]
-    pub fn try_normalize_with<M: Math<F>>(&self) -> Result<Self, AttitudeError> {
-        let (q, _) = self.scaled_into_safe_range()?;
-        Ok(q.scale(M::inv_sqrt(q.norm_squared())))
+    #[inline(always)]
+    pub fn try_normalize(&self) -> Result<UnitQuaternion<F>, AttitudeError> {
+        self.with_math::<F::DefaultMath>().try_normalize()
     }
 
     /// q/|q|, falling back to `fallback` (returned as given) when q is zero or not finite.
     ///
     /// ```
-    /// use attitude::Quaternion;
-    /// let last_good = Quaternion::new(0.0f32, 1.0, 0.0, 0.0);
+    /// use attitude::{Quaternion, UnitQuaternion};
+    /// let last_good = UnitQuaternion::from_axis_angle([1.0f32, 0.0, 0.0], 1.0);
     /// let q = Quaternion::new(f32::NAN, 0.0, 0.0, 0.0).normalize_or(last_good);
     /// assert_eq!(q, last_good);
     /// ```
-    pub fn normalize_or(&self, fallback: Self) -> Self {
-        self.try_normalize().unwrap_or(fallback)
+    #[must_use]
+    #[inline(always)]
+    pub fn normalize_or(&self, fallback: UnitQuaternion<F>) -> UnitQuaternion<F> {
+        self.with_math::<F::DefaultMath>().normalize_or(fallback)
     }
 
-    /// q/|q|, falling back to [`Quaternion::IDENTITY`] when q is zero or not finite. Never fails,
-    /// never returns NaN; prefer [`Quaternion::try_normalize`] or [`Quaternion::normalize_or`]
-    /// where a better fallback (the last good attitude) exists.
-    pub fn normalize_or_identity(&self) -> Self {
-        self.normalize_or(Self::IDENTITY)
+    /// q/|q|, falling back to [`UnitQuaternion::IDENTITY`] when q is zero or not finite. Never
+    /// fails, never returns NaN; prefer [`Quaternion::try_normalize`] or
+    /// [`Quaternion::normalize_or`] where a better fallback (the last good attitude) exists.
+    #[must_use]
+    #[inline(always)]
+    pub fn normalize_or_identity(&self) -> UnitQuaternion<F> {
+        self.with_math::<F::DefaultMath>().normalize_or_identity()
     }
 
-    /// Rotates a body-frame vector into the navigation frame: v_n = C_b^n · v_b = q ⊗ v_b ⊗ q*.
-    ///
-    /// For any q this equals the eq. 9.2.33 matrix times `v_b`; it is a rotation for unit q.
+    /// This quaternion seen through the math backend `M`: every backend-dependent method of
+    /// `Quaternion` is on the view under the same name (see [`WithMath`]).
     ///
     /// ```
-    /// use attitude::Quaternion;
+    /// use attitude::{Micromath, Quaternion};
+    /// let q = Quaternion::new(0.5002f32, -0.2757, -0.4828, -0.2913);
+    /// let n = q.with_math::<Micromath>().try_normalize().unwrap();
+    /// assert!((n.norm_squared() - 1.0).abs() < 1e-6);
+    /// ```
+    #[inline(always)]
+    pub const fn with_math<M: Math<F>>(self) -> WithMath<Self, M> {
+        WithMath::new(self)
+    }
+
+    /// Rotates a body-frame vector into the navigation frame: v_n = C_b^n · v_b.
+    ///
+    /// For a unit q this is q ⊗ v_b ⊗ q*. For any q it is exactly
+    /// [`to_dcm_unit_form`](Quaternion::to_dcm_unit_form)`().mul_vec(v_b)` (eq. 9.2.33); it is
+    /// *not* [`to_dcm`](Quaternion::to_dcm)`().mul_vec(v_b)` (eq. 9.2.34, which scales with
+    /// |q|²) unless |q| = 1. For a rotation whatever q's drift, normalize first
+    /// ([`UnitQuaternion::rotate_body_to_nav`]).
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
     /// // Pitched up 90° (textbook: about the body x axis, right wing): the nose (body y) points up.
-    /// let q = Quaternion::<f64>::from_axis_angle([1.0, 0.0, 0.0], core::f64::consts::FRAC_PI_2);
+    /// let q = UnitQuaternion::<f64>::from_axis_angle([1.0, 0.0, 0.0], core::f64::consts::FRAC_PI_2).into_inner();
     /// let up = q.rotate_body_to_nav([0.0, 1.0, 0.0]);
     /// assert!((up[2] - 1.0).abs() < 1e-15);
     /// ```
+    #[must_use]
     #[inline]
     pub fn rotate_body_to_nav(&self, v_b: [F; 3]) -> [F; 3] {
         // v' = v + 2·q0·(u × v) + 2·u × (u × v), u the vector part.
@@ -284,7 +264,9 @@ impl<F: Real> Quaternion<F> {
         ]
     }
 
-    /// Rotates a navigation-frame vector into the body frame: v_b = C_n^b · v_n.
+    /// Rotates a navigation-frame vector into the body frame: v_b = C_n^b · v_n (the same
+    /// non-unit convention as [`Quaternion::rotate_body_to_nav`], with the conjugate).
+    #[must_use]
     #[inline]
     pub fn rotate_nav_to_body(&self, v_n: [F; 3]) -> [F; 3] {
         self.conjugate().rotate_body_to_nav(v_n)
@@ -299,21 +281,63 @@ impl<F: Real> Quaternion<F> {
     /// assert!((q.angle_to(&Quaternion::IDENTITY) - 0.25).abs() < 1e-15);
     /// assert_eq!(q.angle_to(&-q), 0.0);
     /// ```
+    #[must_use]
+    #[inline(always)]
     pub fn angle_to(&self, other: &Self) -> F {
-        self.angle_to_with::<F::DefaultMath>(other)
+        self.with_math::<F::DefaultMath>().angle_to(other)
+    }
+}
+
+impl<F: Real, M: Math<F>> WithMath<Quaternion<F>, M> {
+    /// As [`Quaternion::norm`], with the backend `M`.
+    #[must_use]
+    pub fn norm(self) -> F {
+        let q = self.into_inner();
+        match q.scaled_into_safe_range() {
+            Ok((scaled, scale)) => M::sqrt(scaled.norm_squared()) / scale,
+            Err(AttitudeError::Zero) => F::ZERO,
+            // NaN stays NaN, ±∞ gives +∞ (the error enum has no other variant for a quaternion).
+            Err(_) => {
+                let [a, b, c, d] = q.to_array();
+                if a.is_nan() || b.is_nan() || c.is_nan() || d.is_nan() {
+                    a + b + c + d
+                } else {
+                    F::ONE / F::ZERO
+                }
+            }
+        }
     }
 
-    /// [`Quaternion::angle_to`] with the math backend `M`.
-    pub fn angle_to_with<M: Math<F>>(&self, other: &Self) -> F {
-        let (Ok(a), Ok(b)) = (
-            self.try_normalize_with::<M>(),
-            other.try_normalize_with::<M>(),
-        ) else {
-            return F::PI;
-        };
-        let d = a.conjugate() * b;
-        let v = M::sqrt(d.q1 * d.q1 + d.q2 * d.q2 + d.q3 * d.q3);
-        F::TWO * M::atan2(v, d.q0.abs())
+    /// As [`Quaternion::try_normalize`], with the backend `M`.
+    #[inline]
+    pub fn try_normalize(self) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let (q, _) = self.into_inner().scaled_into_safe_range()?;
+        Ok(UnitQuaternion::new_unchecked(
+            q.scale(M::inv_sqrt(q.norm_squared())),
+        ))
+    }
+
+    /// As [`Quaternion::normalize_or`], with the backend `M`.
+    #[must_use]
+    #[inline]
+    pub fn normalize_or(self, fallback: UnitQuaternion<F>) -> UnitQuaternion<F> {
+        self.try_normalize().unwrap_or(fallback)
+    }
+
+    /// As [`Quaternion::normalize_or_identity`], with the backend `M`.
+    #[must_use]
+    #[inline]
+    pub fn normalize_or_identity(self) -> UnitQuaternion<F> {
+        self.normalize_or(UnitQuaternion::IDENTITY)
+    }
+
+    /// As [`Quaternion::angle_to`], with the backend `M`.
+    #[must_use]
+    pub fn angle_to(self, other: &Quaternion<F>) -> F {
+        match (self.try_normalize(), other.with_math::<M>().try_normalize()) {
+            (Ok(a), Ok(b)) => a.with_math::<M>().angle_to(&b),
+            _ => F::PI,
+        }
     }
 }
 

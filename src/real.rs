@@ -7,12 +7,36 @@
 use core::fmt::{Debug, Display};
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
-use crate::math::{DefaultMath, Math};
+use crate::math::{Fast, Libm, Math};
 
-mod sealed {
-    pub trait Sealed {}
-    impl Sealed for f32 {}
-    impl Sealed for f64 {}
+/// What only the crate's own kernels use: kept out of [`Real`]'s public surface, and it seals
+/// `Real` to `f32` and `f64`.
+pub(crate) mod sealed {
+    /// Bit-level helpers and the constants of the kernels, as associated consts so that no
+    /// per-sample code converts an `f64` literal at run time (a debug Cortex-M4F build would
+    /// call a soft-double routine for it).
+    pub trait Sealed: Sized {
+        /// For a finite, nonzero `m`: a power of two `s` with `m·s` in [1, 2), or `None` when
+        /// `m` is zero, subnormal or not finite. Multiplying by `s` is exact, so rescaling by it
+        /// never changes an angle.
+        fn recip_pow2(m: Self) -> Option<Self>;
+        /// 2^64, used to lift subnormal values into the normal range exactly.
+        const TWO_POW_64: Self;
+        /// 2^-40 and 2^40: inside, no product the crate forms from |q|² (up to ε²·|q|⁴ in the
+        /// Euler kernel) can overflow or lose precision to underflow, in `f32` or `f64`.
+        const SAFE_NORM_SQUARED_MIN: Self;
+        /// See [`Sealed::SAFE_NORM_SQUARED_MIN`].
+        const SAFE_NORM_SQUARED_MAX: Self;
+        /// 360.
+        const FULL_TURN_DEG: Self;
+        /// 180.
+        const HALF_TURN_DEG: Self;
+        /// 1e-3, [`Dcm::ROTATION_TOLERANCE`](crate::Dcm::ROTATION_TOLERANCE).
+        const ROTATION_TOLERANCE: Self;
+        /// The θ² below which the rotation-vector exponential uses its series: where the first
+        /// omitted terms (θ⁸/10321920 and θ⁶/322560 relative) stay below ε/2.
+        const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self;
+    }
 }
 
 /// A floating-point scalar: implemented for `f32` and `f64` only (the trait is sealed).
@@ -44,7 +68,10 @@ pub trait Real:
     + Sync
     + 'static
 {
-    /// The backend the plain (non-`_with`) methods use, chosen by cargo feature.
+    /// The backend the plain methods use: [`Fast`] for `f32` (pure-f32 kernels, nothing that a
+    /// Cortex-M4F would emulate in software), [`Libm`] for `f64` (reference accuracy). Fixed
+    /// per type, so no cargo feature of any crate in a build changes it; pick another backend
+    /// per call with [`WithMath`](crate::WithMath).
     type DefaultMath: Math<Self>;
 
     /// 0.
@@ -87,16 +114,10 @@ pub trait Real:
     fn min(self, other: Self) -> Self;
     /// Magnitude of `self` with the sign of `sign`.
     fn copysign(self, sign: Self) -> Self;
-    /// For a finite, nonzero `m`: a power of two `s` with `m·s` in [1, 2), or `None` when `m`
-    /// is zero, subnormal or not finite. Multiplying by `s` is exact, so rescaling by it never
-    /// changes an angle.
-    fn recip_pow2(m: Self) -> Option<Self>;
-    /// 2^64, used to lift subnormal values into the normal range exactly.
-    const TWO_POW_64: Self;
 }
 
 impl Real for f32 {
-    type DefaultMath = DefaultMath;
+    type DefaultMath = Fast;
     const ZERO: Self = 0.0;
     const ONE: Self = 1.0;
     const TWO: Self = 2.0;
@@ -107,7 +128,6 @@ impl Real for f32 {
     const EPSILON: Self = f32::EPSILON;
     const DEG_PER_RAD: Self = (180.0f64 / core::f64::consts::PI) as f32;
     const RAD_PER_DEG: Self = (core::f64::consts::PI / 180.0f64) as f32;
-    const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
 
     #[inline]
     fn from_f64(v: f64) -> Self {
@@ -145,6 +165,16 @@ impl Real for f32 {
     fn copysign(self, sign: Self) -> Self {
         f32::from_bits((self.to_bits() & 0x7fff_ffff) | (sign.to_bits() & 0x8000_0000))
     }
+}
+
+impl sealed::Sealed for f32 {
+    const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
+    const SAFE_NORM_SQUARED_MIN: Self = 9.094_947_017_729_282e-13; // 2^-40
+    const SAFE_NORM_SQUARED_MAX: Self = 1_099_511_627_776.0; // 2^40
+    const FULL_TURN_DEG: Self = 360.0;
+    const HALF_TURN_DEG: Self = 180.0;
+    const ROTATION_TOLERANCE: Self = 1e-3;
+    const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self = 0.25; // θ < 0.5 rad
     #[inline]
     fn recip_pow2(m: Self) -> Option<Self> {
         let exp = ((m.to_bits() >> 23) & 0xff) as i32;
@@ -163,7 +193,7 @@ impl Real for f32 {
 }
 
 impl Real for f64 {
-    type DefaultMath = DefaultMath;
+    type DefaultMath = Libm;
     const ZERO: Self = 0.0;
     const ONE: Self = 1.0;
     const TWO: Self = 2.0;
@@ -174,7 +204,6 @@ impl Real for f64 {
     const EPSILON: Self = f64::EPSILON;
     const DEG_PER_RAD: Self = 180.0f64 / core::f64::consts::PI;
     const RAD_PER_DEG: Self = core::f64::consts::PI / 180.0f64;
-    const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
 
     #[inline]
     fn from_f64(v: f64) -> Self {
@@ -214,6 +243,16 @@ impl Real for f64 {
             (self.to_bits() & 0x7fff_ffff_ffff_ffff) | (sign.to_bits() & 0x8000_0000_0000_0000),
         )
     }
+}
+
+impl sealed::Sealed for f64 {
+    const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
+    const SAFE_NORM_SQUARED_MIN: Self = 9.094_947_017_729_282e-13; // 2^-40
+    const SAFE_NORM_SQUARED_MAX: Self = 1_099_511_627_776.0; // 2^40
+    const FULL_TURN_DEG: Self = 360.0;
+    const HALF_TURN_DEG: Self = 180.0;
+    const ROTATION_TOLERANCE: Self = 1e-3;
+    const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self = 3e-4;
     #[inline]
     fn recip_pow2(m: Self) -> Option<Self> {
         let exp = ((m.to_bits() >> 52) & 0x7ff) as i64;
@@ -231,24 +270,25 @@ impl Real for f64 {
 
 #[cfg(test)]
 mod tests {
+    use super::sealed::Sealed;
     use super::Real;
 
     #[test]
     fn recip_pow2_brings_every_normal_magnitude_into_one_two() {
         for &m in &[f32::MIN_POSITIVE, 1e-30, 0.75, 1.0, 3.0, 1e30, f32::MAX] {
-            let s = f32::recip_pow2(m).unwrap();
+            let s = <f32 as Sealed>::recip_pow2(m).unwrap();
             let scaled = m * s;
             assert!((1.0..2.0).contains(&scaled), "{m} -> {scaled}");
         }
         for &m in &[f64::MIN_POSITIVE, 1e-300, 0.75, 1.0, 3.0, 1e300, f64::MAX] {
-            let s = f64::recip_pow2(m).unwrap();
+            let s = <f64 as Sealed>::recip_pow2(m).unwrap();
             let scaled = m * s;
             assert!((1.0..2.0).contains(&scaled), "{m} -> {scaled}");
         }
-        assert_eq!(f32::recip_pow2(0.0), None);
-        assert_eq!(f32::recip_pow2(1e-40), None);
-        assert_eq!(f32::recip_pow2(f32::INFINITY), None);
-        assert_eq!(f64::recip_pow2(f64::NAN), None);
+        assert_eq!(<f32 as Sealed>::recip_pow2(0.0), None);
+        assert_eq!(<f32 as Sealed>::recip_pow2(1e-40), None);
+        assert_eq!(<f32 as Sealed>::recip_pow2(f32::INFINITY), None);
+        assert_eq!(<f64 as Sealed>::recip_pow2(f64::NAN), None);
     }
 
     #[test]

@@ -4,6 +4,8 @@ use attitude::ahrs::{
     initial_attitude, integrate, nav_frame, AttitudeFilter, ConfigError, Madgwick, MadgwickConfig,
     Mahony, MahonyConfig, SampleGate, UpdateOutcome,
 };
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+use attitude::UnitQuaternion;
 use attitude::{Quaternion, TextbookEuler};
 
 const G: f64 = 9.80665;
@@ -37,7 +39,11 @@ fn attitudes() -> Vec<Quaternion<f64>> {
         (10.0, 80.0, 5.0),
         (-60.0, 10.0, 170.0),
     ] {
-        v.push(TextbookEuler::from_degrees(h, p, r).to_quaternion());
+        v.push(
+            TextbookEuler::from_degrees(HeadingDeg(h), PitchDeg(p), RollDeg(r))
+                .to_quaternion()
+                .into_inner(),
+        );
     }
     v
 }
@@ -49,13 +55,14 @@ fn flat_sensor_with_field_along_y_is_identity_and_rotated_90_is_heading_90() {
     assert!(q.angle_to(&Quaternion::IDENTITY) < 1e-12);
     // Turned 90° clockwise (nose east): the field arrives along sensor −x... measured, not
     // assumed: rotate the ENU field into the turned sensor.
-    let turned = TextbookEuler::<f64>::from_degrees(90.0, 0.0, 0.0).to_quaternion();
+    let turned = TextbookEuler::<f64>::from_degrees(HeadingDeg(90.0), PitchDeg(0.0), RollDeg(0.0))
+        .to_quaternion();
     let (a, m) = measure(&turned);
     assert!(m[0] < -10.0 && m[1].abs() < 1e-9); // north is to the sensor's left
     let q = initial_attitude(a, Some(m)).unwrap();
     assert!((q.to_textbook_euler().heading_deg() - 90.0).abs() < 1e-9);
     // The filters hold those attitudes (no drift from a consistent, still sample).
-    for truth in [Quaternion::IDENTITY, turned] {
+    for truth in [Quaternion::IDENTITY, turned.into_inner()] {
         let (a, m) = measure(&truth);
         let mut f1 = mahony();
         let mut f2 = madgwick();
@@ -100,7 +107,7 @@ fn initialization_recovers_any_attitude_and_tilt_only_keeps_heading_free() {
 fn both_filters_converge_from_a_wrong_start_in_9_and_6_axes() {
     for truth in attitudes() {
         let (a, m) = measure(&truth);
-        let start = truth * Quaternion::from_axis_angle([0.6, -0.8, 0.0], 0.5);
+        let start = truth * UnitQuaternion::from_axis_angle([0.6, -0.8, 0.0], 0.5).into_inner();
         // No integral here: it would wind up during the transient and then decay with its own,
         // much slower time constant (ki/kp); this test is about the proportional correction.
         let mut f1 = Mahony::<f64>::new(MahonyConfig::classic(0.74, 0.0)).unwrap();
@@ -136,7 +143,9 @@ fn both_filters_converge_from_a_wrong_start_in_9_and_6_axes() {
 
 #[test]
 fn mahony_integral_learns_a_constant_gyro_bias() {
-    let truth = TextbookEuler::<f64>::from_degrees(40.0, 10.0, -20.0).to_quaternion();
+    let truth =
+        TextbookEuler::<f64>::from_degrees(HeadingDeg(40.0), PitchDeg(10.0), RollDeg(-20.0))
+            .to_quaternion();
     let (a, m) = measure(&truth);
     let bias = [0.01, -0.02, 0.015];
     // Heading is corrected only through the horizontal field (cos² of the dip ≈ 0.14 of the
@@ -203,7 +212,9 @@ impl Rng {
 
 /// Runs `f` through one bad sample and checks the documented answer.
 fn check_bad_samples<F: AttitudeFilter<f64> + Clone>(make: impl Fn() -> F) {
-    let truth = TextbookEuler::<f64>::from_degrees(30.0, 20.0, -10.0).to_quaternion();
+    let truth =
+        TextbookEuler::<f64>::from_degrees(HeadingDeg(30.0), PitchDeg(20.0), RollDeg(-10.0))
+            .to_quaternion();
     let (a, m) = measure(&truth);
     let mut base = make();
     base.initialize(a, Some(m)).unwrap();
@@ -357,9 +368,11 @@ fn madgwick_reference_field_factor_two_changes_the_estimate() {
     // Tilt and heading off at once, still sensor: with the report's 2·b the magnetometer's
     // gradient has the accelerometer's weight; halved (x-io C, BROAD copy) it weighs less, so
     // the two variants take different paths to the same optimum.
-    let truth = TextbookEuler::<f64>::from_degrees(20.0, 5.0, 0.0).to_quaternion();
+    let truth = TextbookEuler::<f64>::from_degrees(HeadingDeg(20.0), PitchDeg(5.0), RollDeg(0.0))
+        .to_quaternion();
     let (a, m) = measure(&truth);
-    let start = truth * Quaternion::from_axis_angle([0.3, 0.2, 0.9], 0.4);
+    let start =
+        truth.into_inner() * UnitQuaternion::from_axis_angle([0.3, 0.2, 0.9], 0.4).into_inner();
     let mut paper = madgwick();
     let mut cfg = MadgwickConfig::new(0.12);
     cfg.halve_mag_reference = true;
@@ -401,7 +414,9 @@ fn nav_frame_relabels_keep_the_sensor_frame() {
 
 #[test]
 fn f32_filters_run_and_match_f64_closely() {
-    let truth = TextbookEuler::<f64>::from_degrees(-70.0, 15.0, 25.0).to_quaternion();
+    let truth =
+        TextbookEuler::<f64>::from_degrees(HeadingDeg(-70.0), PitchDeg(15.0), RollDeg(25.0))
+            .to_quaternion();
     let (a, m) = measure(&truth);
     let to32 = |v: [f64; 3]| v.map(|x| x as f32);
     let mut f64f = mahony();
@@ -462,7 +477,8 @@ impl MahonyNwu {
             self.q.q3 + dq.q3 * s,
         )
         .try_normalize()
-        .unwrap();
+        .unwrap()
+        .into_inner();
     }
 }
 
@@ -471,7 +487,9 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
     // BROAD runs the x-io (NWU) filters and reports Rz(+90°) ⊗ q; this filter works in ENU
     // directly. Mahony's correction uses only sensor-frame vectors, so the two agree exactly.
     let mut enu = Mahony::<f64>::new(MahonyConfig::classic(0.74, 0.0012)).unwrap();
-    let truth0 = TextbookEuler::<f64>::from_degrees(25.0, -10.0, 15.0).to_quaternion();
+    let truth0 =
+        TextbookEuler::<f64>::from_degrees(HeadingDeg(25.0), PitchDeg(-10.0), RollDeg(15.0))
+            .to_quaternion();
     let (a0, m0) = measure(&truth0);
     enu.initialize(a0, Some(m0)).unwrap();
     let mut nwu = MahonyNwu {
@@ -483,7 +501,8 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
     let mut worst = 0.0f64;
     for k in 0..20_000 {
         let t = k as f64 * DT;
-        let truth = truth0 * Quaternion::from_axis_angle([0.3, 1.0, -0.4], 0.8 * (0.7 * t).sin());
+        let truth = truth0.into_inner()
+            * UnitQuaternion::from_axis_angle([0.3, 1.0, -0.4], 0.8 * (0.7 * t).sin()).into_inner();
         let (a, m) = measure(&truth);
         // A biased, wobbling gyro and a disturbed accelerometer so the correction works hard.
         let gyro = [0.02 + 0.5 * (1.1 * t).cos(), -0.01, 0.3 * (0.4 * t).sin()];
@@ -499,9 +518,11 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
 fn mahony_heading_only_magnetometer_never_tilts_the_estimate() {
     // Flat truth, the estimate 40° off in heading: the full cross product (classic) tips the
     // estimate while it turns it back; the heading-only projection turns it about the vertical.
-    let truth = TextbookEuler::<f64>::from_degrees(10.0, 0.0, 0.0).to_quaternion();
+    let truth = TextbookEuler::<f64>::from_degrees(HeadingDeg(10.0), PitchDeg(0.0), RollDeg(0.0))
+        .to_quaternion();
     let (a, m) = measure(&truth);
-    let start = Quaternion::from_axis_angle([0.0, 0.0, 1.0], 40f64.to_radians()) * truth;
+    let start = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 40f64.to_radians()).into_inner()
+        * truth.into_inner();
     let mut worst_tilt = [0.0f64; 2];
     for (k, heading_only) in [false, true].into_iter().enumerate() {
         let mut cfg = MahonyConfig::classic(0.74, 0.0);

@@ -2,6 +2,7 @@
 
 use attitude::ahrs::integrate::{self, ConingIntegrator};
 use attitude::Quaternion;
+use attitude::UnitQuaternion;
 
 /// A rotation about a fixed unit axis by angle(t), with its rate.
 struct Joint {
@@ -14,13 +15,13 @@ struct Joint {
 fn truth(chain: &[Joint], t: f64) -> (Quaternion<f64>, [f64; 3]) {
     let mut q = Quaternion::IDENTITY;
     for j in chain {
-        q = q * Quaternion::from_axis_angle(j.axis, (j.angle)(t));
+        q = q * UnitQuaternion::from_axis_angle(j.axis, (j.angle)(t)).into_inner();
     }
     let mut w = [0.0; 3];
     for (i, j) in chain.iter().enumerate() {
         let mut tail = Quaternion::IDENTITY;
         for k in &chain[i + 1..] {
-            tail = tail * Quaternion::from_axis_angle(k.axis, (k.angle)(t));
+            tail = tail * UnitQuaternion::from_axis_angle(k.axis, (k.angle)(t)).into_inner();
         }
         let r = (j.rate)(t);
         let v = tail.rotate_nav_to_body([j.axis[0] * r, j.axis[1] * r, j.axis[2] * r]);
@@ -100,7 +101,7 @@ enum Method {
 fn final_error(chain: &[Joint], method: Method, n: usize, t_end: f64) -> f64 {
     let h = t_end / n as f64;
     let mut q = truth(chain, 0.0).0;
-    let mut coning = ConingIntegrator::new();
+    let mut coning: ConingIntegrator<f64> = ConingIntegrator::new();
     let mut k = 0;
     while k < n {
         let t = k as f64 * h;
@@ -126,7 +127,8 @@ fn final_error(chain: &[Joint], method: Method, n: usize, t_end: f64) -> f64 {
                 integrate::delta_angle(&q, phi)
             }
         }
-        .unwrap();
+        .unwrap()
+        .into_inner();
         k += 1;
     }
     q.angle_to(&truth(chain, t_end).0)
@@ -139,14 +141,18 @@ fn constant_rate_matches_the_closed_form_rotation() {
     let w = 1.0f64;
     let rate = [axis[0] * w, axis[1] * w, axis[2] * w];
     let (n, h) = (2000, 0.001);
-    let exact = Quaternion::from_axis_angle(axis, w * n as f64 * h);
+    let exact = UnitQuaternion::from_axis_angle(axis, w * n as f64 * h);
     let mut q = [Quaternion::<f64>::IDENTITY; 5];
     for _ in 0..n {
-        q[0] = integrate::first_order(&q[0], rate, h).unwrap();
-        q[1] = integrate::rk2(&q[1], rate, rate, h).unwrap();
-        q[2] = integrate::rk4(&q[2], rate, rate, rate, h).unwrap();
-        q[3] = integrate::exponential(&q[3], rate, h).unwrap();
-        q[4] = integrate::delta_angle(&q[4], [rate[0] * h, rate[1] * h, rate[2] * h]).unwrap();
+        q[0] = integrate::first_order(&q[0], rate, h).unwrap().into_inner();
+        q[1] = integrate::rk2(&q[1], rate, rate, h).unwrap().into_inner();
+        q[2] = integrate::rk4(&q[2], rate, rate, rate, h)
+            .unwrap()
+            .into_inner();
+        q[3] = integrate::exponential(&q[3], rate, h).unwrap().into_inner();
+        q[4] = integrate::delta_angle(&q[4], [rate[0] * h, rate[1] * h, rate[2] * h])
+            .unwrap()
+            .into_inner();
     }
     let err: Vec<f64> = q.iter().map(|q| q.angle_to(&exact)).collect();
     // First order: per step |ω|h − 2·atan(|ω|h/2) ≈ (|ω|h)³/12, times n steps.
@@ -163,7 +169,7 @@ fn constant_rate_matches_the_closed_form_rotation() {
 
     // Same in f32, one step of a large angle: the exponential map is exact to rounding.
     let q = integrate::exponential(&Quaternion::<f32>::IDENTITY, [0.0, 3.0, 0.0], 0.5).unwrap();
-    let exact = Quaternion::<f32>::from_axis_angle([0.0, 1.0, 0.0], 1.5);
+    let exact = UnitQuaternion::<f32>::from_axis_angle([0.0, 1.0, 0.0], 1.5);
     assert!(q.angle_to(&exact) < 1e-6);
 }
 
@@ -208,11 +214,13 @@ fn norm_stays_one_over_a_million_steps_f32() {
         integrate::rotation_vector_to_quaternion([rate[0] * h, rate[1] * h, rate[2] * h]).unwrap();
     let mut worst = [0.0f32; 4];
     for _ in 0..1_000_000 {
-        q[0] = integrate::first_order(&q[0], rate, h).unwrap();
-        q[1] = integrate::rk2(&q[1], rate, rate, h).unwrap();
-        q[2] = integrate::rk4(&q[2], rate, rate, rate, h).unwrap();
-        q[3] = integrate::exponential(&q[3], rate, h).unwrap();
-        raw = raw * dq;
+        q[0] = integrate::first_order(&q[0], rate, h).unwrap().into_inner();
+        q[1] = integrate::rk2(&q[1], rate, rate, h).unwrap().into_inner();
+        q[2] = integrate::rk4(&q[2], rate, rate, rate, h)
+            .unwrap()
+            .into_inner();
+        q[3] = integrate::exponential(&q[3], rate, h).unwrap().into_inner();
+        raw = raw * dq.into_inner();
         for (w, q) in worst.iter_mut().zip(q.iter()) {
             *w = w.max((q.norm() - 1.0).abs());
         }
@@ -272,13 +280,18 @@ fn bad_inputs_are_errors_not_nan() {
     assert!(integrate::rk4(&q, [0.0; 3], [0.0; 3], [0.0; 3], f32::NAN).is_err());
     assert!(integrate::exponential(&q, [1e30, 1e30, 0.0], 1.0).is_err());
     assert!(integrate::delta_angle(&q, [0.0, f32::NAN, 0.0]).is_err());
-    let mut c = ConingIntegrator::new();
+    let mut c: ConingIntegrator<f32> = ConingIntegrator::new();
     assert!(c.step(&q, [f32::NAN; 3]).is_err());
     // A zero rate or angle is the identity step, exactly.
-    assert_eq!(integrate::exponential(&q, [0.0; 3], 0.01).unwrap(), q);
+    assert_eq!(
+        integrate::exponential(&q, [0.0; 3], 0.01)
+            .unwrap()
+            .into_inner(),
+        q
+    );
     assert_eq!(
         integrate::rotation_vector_to_quaternion([0.0f64; 3]).unwrap(),
-        Quaternion::IDENTITY
+        UnitQuaternion::IDENTITY
     );
     // A subnormal angle stays accurate (series branch).
     let tiny = integrate::rotation_vector_to_quaternion([1e-40f32, 0.0, 0.0]).unwrap();

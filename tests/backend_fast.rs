@@ -108,38 +108,8 @@ fn ulps(got: f32, want: f32) -> u32 {
     (got.to_bits() as i64 - want.to_bits() as i64).unsigned_abs() as u32
 }
 
-/// Worst ulp error of sqrt and 1/sqrt over every `stride`-th f32 in [1, 4). (On x86 and
-/// AArch64 hosts `Fast::sqrt` is libm's hardware root; the Newton kernel the Cortex-M runs
-/// has its own unit tests in src/math/fast_sqrt.rs. `inv_sqrt` is the Newton kernel everywhere.) (one period of the
-/// bit trick, so it covers every mantissa pattern either exponent parity sees).
-fn sqrt_sweep(stride: u32) -> (u32, u32) {
-    let (lo, hi) = (1.0f32.to_bits(), 4.0f32.to_bits());
-    let (mut ws, mut wi) = (0, 0);
-    let mut b = lo;
-    while b < hi {
-        let x = f32::from_bits(b);
-        let exact = (x as f64).sqrt();
-        ws = ws.max(ulps(<F as Math<f32>>::sqrt(x), exact as f32));
-        wi = wi.max(ulps(<F as Math<f32>>::inv_sqrt(x), (1.0 / exact) as f32));
-        b += stride;
-    }
-    (ws, wi)
-}
-
-#[test]
-fn sqrt_within_1_ulp_and_inv_sqrt_within_2_ulp() {
-    let (ws, wi) = sqrt_sweep(7);
-    assert!(ws <= 1, "sqrt worst {ws} ulp");
-    assert!(wi <= 2, "inv_sqrt worst {wi} ulp");
-}
-
-#[test]
-#[ignore = "exhaustive over [1, 4); run in release"]
-fn sqrt_and_inv_sqrt_for_every_f32_in_one_to_four() {
-    let (ws, wi) = sqrt_sweep(1);
-    println!("every f32 in [1, 4): sqrt worst {ws} ulp, inv_sqrt worst {wi} ulp");
-    assert!(ws <= 1 && wi <= 2);
-}
+// The [1, 4) sweeps of sqrt and inv_sqrt are unit tests in src/math/fast.rs: inv_sqrt is an
+// internal kernel, not part of the public `Math` trait.
 
 #[test]
 fn sqrt_across_all_exponents_subnormals_and_specials() {
@@ -259,14 +229,14 @@ fn gimbal_lock_classification_matches_libm() {
     // 0 exactly where Libm does (elsewhere a roll of exactly 0 is a matter of rounding).
     let mut locked = 0;
     for q in sweep_quaternions(30.0) {
-        let l = q.to_zyx_euler_with::<Libm>();
-        let f = q.to_zyx_euler_with::<Fast>();
+        let l = q.with_math::<Libm>().to_zyx_euler();
+        let f = q.with_math::<Fast>().to_zyx_euler();
         if l.pitch_deg().abs() > 90.0 - 1e-4 {
             assert_eq!(f.roll_rad == 0.0, l.roll_rad == 0.0, "{q:?}");
             locked += (l.roll_rad == 0.0) as usize;
         }
-        let l = q.to_textbook_euler_with::<Libm>();
-        let f = q.to_textbook_euler_with::<Fast>();
+        let l = q.with_math::<Libm>().to_textbook_euler();
+        let f = q.with_math::<Fast>().to_textbook_euler();
         if l.pitch_deg().abs() > 90.0 - 1e-4 {
             assert_eq!(f.roll_rad == 0.0, l.roll_rad == 0.0, "{q:?}");
         }
@@ -277,9 +247,13 @@ fn gimbal_lock_classification_matches_libm() {
 #[test]
 fn identity_and_axis_rotations_give_exact_zeros() {
     // atan(±1) is exactly ±π/4 in the kernel, so atan2(0, x) is exactly 0.
-    let e = Quaternion::<f32>::IDENTITY.to_zyx_euler_with::<Fast>();
+    let e = Quaternion::<f32>::IDENTITY
+        .with_math::<Fast>()
+        .to_zyx_euler();
     assert_eq!((e.roll_rad, e.pitch_rad, e.yaw_rad), (0.0, 0.0, 0.0));
-    let e = Quaternion::<f32>::IDENTITY.to_ano_euler_with::<Fast>();
+    let e = Quaternion::<f32>::IDENTITY
+        .with_math::<Fast>()
+        .to_ano_euler();
     assert_eq!((e.roll_rad, e.pitch_rad, e.yaw_rad), (0.0, 0.0, 0.0));
     assert_eq!(<F as Math<f32>>::atan2(0.0, 3.0), 0.0);
     assert_eq!(
@@ -309,7 +283,7 @@ fn normalize_with_fast_inv_sqrt_is_unit_within_a_few_ulp() {
     for _ in 0..200_000 {
         let c = [0; 4].map(|_: i32| (rng.next() as i64 as f64 / 9.2e18) as f32);
         let q = Quaternion::new(c[0], c[1], c[2], c[3]);
-        if let Ok(n) = q.try_normalize_with::<Fast>() {
+        if let Ok(n) = q.with_math::<Fast>().try_normalize() {
             let [a, b, c, d] = n.to_array().map(f64::from);
             worst = worst.max(((a * a + b * b + c * c + d * d).sqrt() - 1.0).abs());
         }

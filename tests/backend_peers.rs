@@ -55,7 +55,7 @@ fn micromath_peer_is_the_same_task_within_its_accuracy() {
 fn fast_matches_libm_on_the_whole_bench_set() {
     for q in inputs::quaternions() {
         let q = Quaternion::from_array(q);
-        let (f, l) = (q.to_zyx_euler_with::<Fast>(), q.to_zyx_euler());
+        let (f, l) = (q.with_math::<Fast>().to_zyx_euler(), q.to_zyx_euler());
         assert!((f.pitch_rad - l.pitch_rad).abs() < 2e-6, "{q:?}");
         assert!(angle_diff(f.roll_rad, l.roll_rad) < 2e-6 || l.pitch_deg().abs() > 89.99);
     }

@@ -1,6 +1,7 @@
 //! Zero, NaN, infinite, tiny and huge input: every public function gives its documented answer,
 //! never a panic and never NaN.
 
+use attitude::UnitQuaternion;
 use attitude::{AttitudeError, Dcm, Libm, Quaternion, TextbookEuler, ZyxEuler};
 
 fn bad_quaternions() -> Vec<(Quaternion<f32>, AttitudeError)> {
@@ -28,9 +29,9 @@ fn checked_apis_report_why() {
 
 #[test]
 fn infallible_apis_fall_back_as_documented() {
-    let last_good = Quaternion::new(0.0f32, 0.0, 1.0, 0.0);
+    let last_good = UnitQuaternion::new_unchecked(Quaternion::new(0.0f32, 0.0, 1.0, 0.0));
     for (q, _) in bad_quaternions() {
-        assert_eq!(q.normalize_or_identity(), Quaternion::IDENTITY);
+        assert_eq!(q.normalize_or_identity(), UnitQuaternion::IDENTITY);
         assert_eq!(q.normalize_or(last_good), last_good);
         assert_eq!(q.to_textbook_euler(), TextbookEuler::default(), "{q:?}");
         assert_eq!(q.to_zyx_euler(), ZyxEuler::default(), "{q:?}");
@@ -58,20 +59,20 @@ fn tiny_and_huge_quaternions_normalize_exactly_like_unit_ones() {
     ] {
         let q = Quaternion::new(unit.q0 * s, unit.q1 * s, unit.q2 * s, unit.q3 * s);
         // Libm named: exactness is a property of the rescaling plus correctly rounded sqrt.
-        let n = q.try_normalize_with::<Libm>().unwrap();
-        assert_eq!(n, unit, "scale {s:e}");
-        let e = q.to_zyx_euler_with::<Libm>();
-        assert_eq!(e, unit.to_zyx_euler_with::<Libm>(), "scale {s:e}");
+        let n = q.with_math::<Libm>().try_normalize().unwrap();
+        assert_eq!(n.into_inner(), unit, "scale {s:e}");
+        let e = q.with_math::<Libm>().to_zyx_euler();
+        assert_eq!(e, unit.with_math::<Libm>().to_zyx_euler(), "scale {s:e}");
         assert_eq!(
-            q.to_textbook_euler_with::<Libm>(),
-            unit.to_textbook_euler_with::<Libm>(),
+            q.with_math::<Libm>().to_textbook_euler(),
+            unit.with_math::<Libm>().to_textbook_euler(),
             "scale {s:e}"
         );
     }
     // A single subnormal component is still a direction.
     let q = Quaternion::new(0.0f32, f32::from_bits(3), 0.0, 0.0);
     assert_eq!(
-        q.try_normalize_with::<Libm>().unwrap(),
+        q.with_math::<Libm>().try_normalize().unwrap().into_inner(),
         Quaternion::new(0.0, 1.0, 0.0, 0.0)
     );
 }
@@ -149,13 +150,13 @@ fn euler_construction_with_bad_angles() {
             roll_rad: 0.0,
         };
         assert_eq!(t.try_to_quaternion(), Err(AttitudeError::NonFinite));
-        assert_eq!(t.to_quaternion(), Quaternion::IDENTITY);
+        assert_eq!(t.to_quaternion(), UnitQuaternion::IDENTITY);
         let z = ZyxEuler {
             roll_rad: 0.0,
             pitch_rad: x,
             yaw_rad: 0.0,
         };
-        assert_eq!(z.to_quaternion(), Quaternion::IDENTITY);
+        assert_eq!(z.to_quaternion(), UnitQuaternion::IDENTITY);
         let a = attitude::AnoEuler {
             roll_rad: 0.0,
             pitch_rad: 0.0,
@@ -178,7 +179,7 @@ fn dcm_to_quaternion_with_bad_matrices() {
     let mut m = Dcm::<f32>::IDENTITY;
     m.rows[1][2] = f32::NAN;
     assert_eq!(m.try_to_quaternion(), Err(AttitudeError::NonFinite));
-    assert_eq!(m.to_quaternion(), Quaternion::IDENTITY);
+    assert_eq!(m.to_quaternion(), UnitQuaternion::IDENTITY);
     m.rows[1][2] = f32::INFINITY;
     assert_eq!(m.try_to_quaternion(), Err(AttitudeError::NonFinite));
     // Finite garbage gives some unit quaternion, never NaN.
@@ -195,18 +196,18 @@ fn dcm_to_quaternion_with_bad_matrices() {
 #[test]
 fn axis_angle_with_bad_axis_is_identity() {
     assert_eq!(
-        Quaternion::<f32>::from_axis_angle([0.0, 0.0, 0.0], 1.0),
-        Quaternion::IDENTITY
+        UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 0.0], 1.0),
+        UnitQuaternion::IDENTITY
     );
     assert_eq!(
-        Quaternion::<f32>::from_axis_angle([f32::NAN, 0.0, 1.0], 1.0),
-        Quaternion::IDENTITY
+        UnitQuaternion::<f32>::from_axis_angle([f32::NAN, 0.0, 1.0], 1.0),
+        UnitQuaternion::IDENTITY
     );
     assert_eq!(
-        Quaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], f32::NAN),
-        Quaternion::IDENTITY
+        UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], f32::NAN),
+        UnitQuaternion::IDENTITY
     );
-    let q = Quaternion::<f32>::from_axis_angle([1e-30, 0.0, 0.0], 1.0);
+    let q = UnitQuaternion::<f32>::from_axis_angle([1e-30, 0.0, 0.0], 1.0);
     assert!(
         (q.q1 - 0.5f32.sin()).abs() < 1e-7,
         "tiny axis still a direction: {q:?}"
@@ -214,9 +215,19 @@ fn axis_angle_with_bad_axis_is_identity() {
 }
 
 #[test]
-fn dcm_index_is_clamped() {
-    let c = Quaternion::<f32>::IDENTITY.to_dcm();
-    assert_eq!(c.t(0, 0), 1.0);
-    assert_eq!(c.t(9, 9), 1.0);
-    assert_eq!(c.t(1, 7), 0.0);
+fn dcm_elements_are_read_by_name_not_by_a_runtime_index() {
+    // Nine distinct elements, so a swapped accessor cannot pass.
+    let rows = [
+        [11.0f32, 12.0, 13.0],
+        [21.0, 22.0, 23.0],
+        [31.0, 32.0, 33.0],
+    ];
+    let c = Dcm::from_rows(rows);
+    let named = [
+        [c.t11(), c.t12(), c.t13()],
+        [c.t21(), c.t22(), c.t23()],
+        [c.t31(), c.t32(), c.t33()],
+    ];
+    assert_eq!(named, rows);
+    assert_eq!(c.rows(), rows);
 }

@@ -3,6 +3,7 @@
 //! parameter check.
 
 use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams, UpdateOutcome};
+use attitude::UnitQuaternion;
 use attitude::{Quaternion, Real};
 
 const G: f64 = 9.81;
@@ -11,7 +12,7 @@ const MAG_ENU: [f64; 3] = [0.0, 20.0, -40.0];
 const DT: f64 = 0.005;
 
 fn q(axis: [f64; 3], deg: f64) -> Quaternion<f64> {
-    Quaternion::from_axis_angle(axis, deg.to_radians())
+    UnitQuaternion::from_axis_angle(axis, deg.to_radians()).into_inner()
 }
 
 fn cast<F: Real>(v: [f64; 3]) -> [F; 3] {
@@ -93,10 +94,12 @@ fn tracks_a_fast_rotation() {
     let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
     let mut f = filter::<f32>();
     f.initialize(cast(acc), Some(cast(mag))).unwrap();
-    let step = Quaternion::from_axis_angle(w_body, omega * DT);
+    let step = UnitQuaternion::from_axis_angle(w_body, omega * DT);
     let mut worst = 0.0f64;
     for _ in 0..1600 {
-        truth = (truth * step).normalize_or_identity();
+        truth = (truth * step.into_inner())
+            .normalize_or_identity()
+            .into_inner();
         let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
         f.update(cast(w_body), cast(acc), Some(cast(mag)), DT as f32);
         worst = worst.max(to_f64(f.quaternion()).angle_to(&truth).to_degrees());

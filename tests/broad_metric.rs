@@ -5,10 +5,11 @@
 mod metric;
 
 use attitude::Quaternion;
+use attitude::UnitQuaternion;
 use metric::{errors_rad, rmse};
 
 fn q(axis: [f64; 3], deg: f64) -> Quaternion<f64> {
-    Quaternion::from_axis_angle(axis, deg.to_radians())
+    UnitQuaternion::from_axis_angle(axis, deg.to_radians()).into_inner()
 }
 
 /// A spread of reference attitudes, so no case passes only at the identity.

@@ -3,6 +3,7 @@
 
 mod common;
 
+use attitude::UnitQuaternion;
 use attitude::{Dcm, Quaternion};
 use common::strategies::unit_quaternion;
 use common::{angle_diff, rotation_error};
@@ -85,16 +86,16 @@ proptest! {
     fn angles_equal_the_dcm_formulas_away_from_lock(q in unit_quaternion()) {
         let t = q.to_dcm();
         let e = q.to_textbook_euler();
-        if t.t(3, 2).abs() < 80f64.to_radians().sin() {
-            prop_assert!((e.pitch_rad - t.t(3, 2).asin()).abs() < 1e-12);
-            prop_assert!(angle_diff(e.roll_rad, (-t.t(3, 1)).atan2(t.t(3, 3))) < 1e-12);
-            prop_assert!(angle_diff(e.heading_rad, t.t(1, 2).atan2(t.t(2, 2))) < 1e-12);
+        if t.t32().abs() < 80f64.to_radians().sin() {
+            prop_assert!((e.pitch_rad - t.t32().asin()).abs() < 1e-12);
+            prop_assert!(angle_diff(e.roll_rad, (-t.t31()).atan2(t.t33())) < 1e-12);
+            prop_assert!(angle_diff(e.heading_rad, t.t12().atan2(t.t22())) < 1e-12);
         }
         let z = q.to_zyx_euler();
-        if t.t(3, 1).abs() < 80f64.to_radians().sin() {
-            prop_assert!((z.pitch_rad - (-t.t(3, 1)).asin()).abs() < 1e-12);
-            prop_assert!(angle_diff(z.roll_rad, t.t(3, 2).atan2(t.t(3, 3))) < 1e-12);
-            prop_assert!(angle_diff(z.yaw_rad, t.t(2, 1).atan2(t.t(1, 1))) < 1e-12);
+        if t.t31().abs() < 80f64.to_radians().sin() {
+            prop_assert!((z.pitch_rad - (-t.t31()).asin()).abs() < 1e-12);
+            prop_assert!(angle_diff(z.roll_rad, t.t32().atan2(t.t33())) < 1e-12);
+            prop_assert!(angle_diff(z.yaw_rad, t.t21().atan2(t.t11())) < 1e-12);
         }
     }
 
@@ -125,7 +126,7 @@ fn shepperd_handles_every_branch_and_the_half_turns() {
         let mut a = [0.0f64; 3];
         a[axis] = 1.0;
         for angle in [std::f64::consts::PI, 3.0, 0.1] {
-            let q = Quaternion::from_axis_angle(a, angle);
+            let q = UnitQuaternion::from_axis_angle(a, angle);
             let back = q.to_dcm().try_to_quaternion().unwrap();
             assert!(
                 rotation_error(&back, &q) < 1e-14,
@@ -133,5 +134,8 @@ fn shepperd_handles_every_branch_and_the_half_turns() {
             );
         }
     }
-    assert_eq!(Dcm::<f32>::IDENTITY.to_quaternion(), Quaternion::IDENTITY);
+    assert_eq!(
+        Dcm::<f32>::IDENTITY.to_quaternion(),
+        UnitQuaternion::IDENTITY
+    );
 }

@@ -4,6 +4,7 @@ mod common;
 #[path = "../examples/euler/line.rs"]
 mod line;
 
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};
@@ -39,7 +40,12 @@ fn numbers(line: &str) -> Vec<f64> {
 #[test]
 fn converts_each_order_with_ten_significant_digits() {
     // Heading 30°, pitch 10°, roll −5° in the textbook's order, built in f64.
-    let q = attitude::TextbookEuler::<f64>::from_degrees(30.0, 10.0, -5.0).to_quaternion();
+    let q = attitude::TextbookEuler::<f64>::from_degrees(
+        HeadingDeg(30.0),
+        PitchDeg(10.0),
+        RollDeg(-5.0),
+    )
+    .to_quaternion();
     let input = format!("# comment\n\n{},{},{},{}\n", q.q0, q.q1, q.q2, q.q3);
     for precision in ["f32", "f64"] {
         let (code, out, err) = run(&["--order", "textbook", "--precision", precision], &input);
@@ -179,18 +185,19 @@ fn every_backend_answers_within_its_accuracy_of_libm() {
 }
 
 #[test]
-fn fast_is_not_libm_bit_for_bit_but_the_default_is() {
+fn the_default_backend_is_fast_in_f32_and_libm_in_f64() {
     let (_, default, _) = run(&["--order", "zyx"], INPUT);
     let (_, libm, _) = run(&["--order", "zyx", "--backend=libm"], INPUT);
     let (_, fast, _) = run(&["--order", "zyx", "--backend=fast"], INPUT);
-    if cfg!(not(any(
-        feature = "default-fast",
-        feature = "default-micromath"
-    ))) {
-        assert_eq!(default, libm);
-    }
+    assert_eq!(default, fast);
     // Different kernels: the flag really switches the backend.
     assert_ne!(fast, libm);
+    let (_, default64, _) = run(&["--order", "zyx", "--precision", "f64"], INPUT);
+    let (_, libm64, _) = run(
+        &["--order", "zyx", "--precision", "f64", "--backend=libm"],
+        INPUT,
+    );
+    assert_eq!(default64, libm64);
 }
 
 #[test]

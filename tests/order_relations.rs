@@ -2,6 +2,8 @@
 
 mod common;
 
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+use attitude::UnitQuaternion;
 use attitude::{Quaternion, TextbookEuler, ZyxEuler};
 use common::strategies::{angle_deg, unit_quaternion};
 use common::{angle_diff, to_f32};
@@ -10,7 +12,7 @@ use proptest::prelude::*;
 fn about(axis: usize, angle: f64) -> Quaternion<f64> {
     let mut a = [0.0; 3];
     a[axis] = 1.0;
-    Quaternion::from_axis_angle(a, angle)
+    UnitQuaternion::from_axis_angle(a, angle).into_inner()
 }
 
 proptest! {
@@ -86,7 +88,11 @@ fn relabelled_ano_yaw_follows_heading_within_the_tilt_bounds() {
                     let pitch = tilt * (2.0 * i as f64 / n as f64 - 1.0);
                     let roll = tilt * (2.0 * j as f64 / n as f64 - 1.0);
                     let heading = -180.0 + 5.0 * k as f64;
-                    let t = TextbookEuler::<f64>::from_degrees(heading, pitch, roll);
+                    let t = TextbookEuler::<f64>::from_degrees(
+                        HeadingDeg(heading),
+                        PitchDeg(pitch),
+                        RollDeg(roll),
+                    );
                     let a = t.to_quaternion().enu_rfu_to_nwu_flu().to_ano_euler();
                     worst = worst.max(angle_diff(a.yaw_rad, t.heading_rad).to_degrees());
                 }

@@ -97,7 +97,10 @@ fn textbook<F: Real>(rows: &[Reference]) -> Report {
         rows,
         |q| {
             let e = q.to_textbook_euler();
-            ([e.heading_rad, e.pitch_rad, e.roll_rad], e.to_quaternion())
+            (
+                [e.heading_rad, e.pitch_rad, e.roll_rad],
+                e.to_quaternion().into_inner(),
+            )
         },
         |r| r.textbook,
     )
@@ -108,7 +111,10 @@ fn zyx<F: Real>(rows: &[Reference]) -> Report {
         rows,
         |q| {
             let e = q.to_zyx_euler();
-            ([e.yaw_rad, e.pitch_rad, e.roll_rad], e.to_quaternion())
+            (
+                [e.yaw_rad, e.pitch_rad, e.roll_rad],
+                e.to_quaternion().into_inner(),
+            )
         },
         |r| [r.zyx[2], r.zyx[1], r.zyx[0]],
     )

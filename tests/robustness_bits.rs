@@ -12,7 +12,7 @@ mod line;
 
 use attitude::{
     AnoEuler, AttitudeError, Dcm, Fast, Libm, Math, Micromath, Quaternion, Real, TextbookEuler,
-    ZyxEuler,
+    UnitQuaternion, ZyxEuler,
 };
 use line::{parse_line, Line};
 use proptest::prelude::*;
@@ -122,7 +122,7 @@ fn check_normalize<F: Real, M: Math<F>>(
     unit_tol: f64,
 ) -> Result<(), TestCaseError> {
     let k = kind(&q);
-    let r = q.try_normalize_with::<M>();
+    let r = q.with_math::<M>().try_normalize();
     prop_assert_eq!(q.check().is_ok(), k == Kind::Good);
     match (k, r) {
         (Kind::Good, Ok(u)) => {
@@ -143,16 +143,17 @@ fn check_normalize<F: Real, M: Math<F>>(
                     u
                 );
             }
-            prop_assert_eq!(q.try_normalize_with::<M>(), Ok(u));
+            prop_assert_eq!(q.with_math::<M>().try_normalize(), Ok(u));
             prop_assert!(q.normalize_or_identity().norm_squared().is_finite());
         }
         (Kind::Zero, Err(e)) => {
             prop_assert_eq!(e, AttitudeError::Zero);
-            prop_assert_eq!(q.normalize_or_identity(), Quaternion::IDENTITY);
+            prop_assert_eq!(q.normalize_or_identity(), UnitQuaternion::IDENTITY);
         }
         (Kind::NonFinite, Err(e)) => {
             prop_assert_eq!(e, AttitudeError::NonFinite);
-            let fallback = Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO);
+            let fallback =
+                UnitQuaternion::new_unchecked(Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO));
             prop_assert_eq!(q.normalize_or(fallback), fallback);
         }
         (k, r) => prop_assert!(false, "{:?} input {:?} gave {:?}", k, q, r),
@@ -170,9 +171,9 @@ fn check_to_euler<F: Real, M: Math<F>>(
     q: Quaternion<F>,
     rebuilt_tol: f64,
 ) -> Result<(), TestCaseError> {
-    let tb = q.to_textbook_euler_with::<M>();
-    let zyx = q.to_zyx_euler_with::<M>();
-    let ano = q.to_ano_euler_with::<M>();
+    let tb = q.with_math::<M>().to_textbook_euler();
+    let zyx = q.with_math::<M>().to_zyx_euler();
+    let ano = q.with_math::<M>().to_ano_euler();
     let tb_a = [tb.heading_rad, tb.pitch_rad, tb.roll_rad];
     let zyx_a = [zyx.roll_rad, zyx.pitch_rad, zyx.yaw_rad];
     let ano_a = [ano.roll_rad, ano.pitch_rad, ano.yaw_rad];
@@ -195,8 +196,8 @@ fn check_to_euler<F: Real, M: Math<F>>(
     let unit = q
         .try_normalize()
         .map_err(|e| TestCaseError::fail(format!("{e:?}")))?;
-    let tb_err = rotation_error(&tb.to_quaternion_with::<M>(), &unit);
-    let zyx_err = rotation_error(&zyx.to_quaternion_with::<M>(), &unit);
+    let tb_err = rotation_error(&tb.with_math::<M>().to_quaternion(), &unit);
+    let zyx_err = rotation_error(&zyx.with_math::<M>().to_quaternion(), &unit);
     prop_assert!(
         tb_err <= rebuilt_tol,
         "textbook {:?}: rebuilt off by {:e} rad",
@@ -234,18 +235,18 @@ fn check_from_euler<F: Real, M: Math<F>>(a: [F; 3], unit_tol: f64) -> Result<(),
     let results = [
         (
             "textbook",
-            tb.try_to_quaternion_with::<M>(),
-            tb.to_quaternion_with::<M>(),
+            tb.with_math::<M>().try_to_quaternion(),
+            tb.with_math::<M>().to_quaternion(),
         ),
         (
             "zyx",
-            zyx.try_to_quaternion_with::<M>(),
-            zyx.to_quaternion_with::<M>(),
+            zyx.with_math::<M>().try_to_quaternion(),
+            zyx.with_math::<M>().to_quaternion(),
         ),
         (
             "ano",
-            ano.try_to_quaternion_with::<M>(),
-            ano.to_quaternion_with::<M>(),
+            ano.with_math::<M>().try_to_quaternion(),
+            ano.with_math::<M>().to_quaternion(),
         ),
     ];
     for (name, tried, plain) in results {
@@ -262,7 +263,7 @@ fn check_from_euler<F: Real, M: Math<F>>(a: [F; 3], unit_tol: f64) -> Result<(),
             prop_assert_eq!(plain, q);
         } else {
             prop_assert_eq!(tried, Err(AttitudeError::NonFinite));
-            prop_assert_eq!(plain, Quaternion::IDENTITY);
+            prop_assert_eq!(plain, UnitQuaternion::IDENTITY);
         }
     }
     Ok(())
@@ -286,7 +287,7 @@ fn check_dcm_bits<F: Real>(rows: [[F; 3]; 3], unit_tol: f64) -> Result<(), TestC
             if !finite {
                 prop_assert_eq!(e, AttitudeError::NonFinite);
             }
-            prop_assert_eq!(c.to_quaternion(), Quaternion::IDENTITY);
+            prop_assert_eq!(c.to_quaternion(), UnitQuaternion::IDENTITY);
         }
     }
     Ok(())
@@ -505,7 +506,7 @@ fn micromath_from_euler_of_a_huge_finite_angle_is_a_unit_quaternion() {
         pitch_rad: 0.0,
         yaw_rad: 0.0,
     };
-    let q = e.try_to_quaternion_with::<Micromath>().unwrap();
+    let q = e.with_math::<Micromath>().try_to_quaternion().unwrap();
     assert!((q.norm_squared() - 1.0).abs() < 1e-3, "{q:?}");
     let (s, c) = <Micromath as Math<f32>>::sin_cos(1e9);
     assert!((s * s + c * c - 1.0).abs() < 1e-3, "({s}, {c})");

@@ -3,7 +3,9 @@
 
 mod common;
 
-use attitude::{safe_asin, safe_asin_with, Libm, Quaternion, TextbookEuler, ZyxEuler};
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
+use attitude::UnitQuaternion;
+use attitude::{safe_asin, Libm, TextbookEuler, ZyxEuler};
 use common::{rotation_error, to_f32, to_f64};
 
 #[test]
@@ -12,7 +14,7 @@ fn safe_asin_every_f32_near_plus_minus_one() {
     // All 2^20 floats below 1 (down to ≈0.94), 1 itself, and 2^16 above it, both signs.
     for bits in one - (1 << 20)..=one + (1 << 16) {
         for x in [f32::from_bits(bits), -f32::from_bits(bits)] {
-            let got = safe_asin_with::<f32, Libm>(x);
+            let got = attitude::WithMath::<f32, Libm>::new(x).safe_asin();
             assert!(got.is_finite());
             let want = (x as f64).clamp(-1.0, 1.0).asin();
             let ulp = f32::EPSILON as f64 * want.abs();
@@ -44,8 +46,18 @@ fn f32_pitch_through_gimbal_lock() {
                     let third = -180.0 + 30.0 * j as f64 + 0.11;
                     let pitch = sign * (90.0 - off);
                     let qs = [
-                        TextbookEuler::<f64>::from_degrees(first, pitch, third).to_quaternion(),
-                        ZyxEuler::<f64>::from_degrees(third, pitch, first).to_quaternion(),
+                        TextbookEuler::<f64>::from_degrees(
+                            HeadingDeg(first),
+                            PitchDeg(pitch),
+                            RollDeg(third),
+                        )
+                        .to_quaternion(),
+                        ZyxEuler::<f64>::from_degrees(
+                            RollDeg(third),
+                            PitchDeg(pitch),
+                            YawDeg(first),
+                        )
+                        .to_quaternion(),
                     ];
                     for (k, q64) in qs.iter().enumerate() {
                         let q = to_f32(q64);
@@ -87,7 +99,10 @@ fn plain_asin_is_worse_near_lock() {
     let mut worst = 0.0f64;
     for k in 0..2000 {
         let pitch = 89.97 + 0.03 * k as f64 / 2000.0;
-        let q = to_f32(&ZyxEuler::<f64>::from_degrees(12.0, pitch, 40.0).to_quaternion());
+        let q = to_f32(
+            &ZyxEuler::<f64>::from_degrees(RollDeg(12.0), PitchDeg(pitch), YawDeg(40.0))
+                .to_quaternion(),
+        );
         let plain = safe_asin(2.0 * (q.q0 * q.q2 - q.q1 * q.q3)) as f64;
         let exact = to_f64(&q).to_zyx_euler().pitch_rad;
         worst = worst.max((plain - exact).abs());
@@ -103,13 +118,14 @@ fn f32_angles_dense_grid() {
     for i in 0..72 {
         for j in -17..=17 {
             for k in 0..72 {
-                let q64 = Quaternion::<f64>::from_axis_angle([1.0, 0.0, 0.0], 0.0)
+                let q64 = UnitQuaternion::<f64>::from_axis_angle([1.0, 0.0, 0.0], 0.0).into_inner()
                     * ZyxEuler::<f64>::from_degrees(
-                        5.0 * k as f64 - 180.0,
-                        5.0 * j as f64 + 0.3,
-                        5.0 * i as f64 - 179.7,
+                        RollDeg(5.0 * k as f64 - 180.0),
+                        PitchDeg(5.0 * j as f64 + 0.3),
+                        YawDeg(5.0 * i as f64 - 179.7),
                     )
-                    .to_quaternion();
+                    .to_quaternion()
+                    .into_inner();
                 let q = to_f32(&q64);
                 let exact = to_f64(&q);
                 let (a, b) = (q.to_zyx_euler(), exact.to_zyx_euler());

@@ -1,6 +1,7 @@
 //! Tables 9.2.1 (heading) and 9.2.2 (roll) of 秦永元《惯性导航》, row by row: the quadrant the
 //! table assigns from the signs of T22, T12 and T33 is the one the crate returns.
 
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
 use attitude::{Dcm, TextbookEuler};
 
 /// Table 9.2.1 as printed: the principal value Ψ± = arctan(T12/T22), corrected by the signs.
@@ -28,7 +29,8 @@ fn table_roll_deg(t31: f64, t33: f64) -> f64 {
 }
 
 fn dcm_of(h: f64, p: f64, r: f64) -> (TextbookEuler<f64>, Dcm<f64>) {
-    let q = TextbookEuler::<f64>::from_degrees(h, p, r).to_quaternion();
+    let q =
+        TextbookEuler::<f64>::from_degrees(HeadingDeg(h), PitchDeg(p), RollDeg(r)).to_quaternion();
     (q.to_textbook_euler(), q.to_dcm())
 }
 
@@ -47,7 +49,7 @@ fn heading_table_9_2_1_every_row() {
         for pitch in [-60.0, 0.0, 45.0] {
             for roll in [-120.0, 0.0, 30.0] {
                 let (e, c) = dcm_of(heading, pitch, roll);
-                let want = table_heading_deg(c.t(1, 2), c.t(2, 2));
+                let want = table_heading_deg(c.t12(), c.t22());
                 assert!(
                     (e.heading_deg() - want).abs() < 1e-9 && (want - heading).abs() < 1e-9,
                     "{row}: crate {} table {want} true {heading}",
@@ -63,7 +65,7 @@ fn heading_table_9_2_1_dense() {
     for k in -179..=180 {
         let heading = k as f64;
         let (e, c) = dcm_of(heading, 20.0, -10.0);
-        let want = table_heading_deg(c.t(1, 2), c.t(2, 2));
+        let want = table_heading_deg(c.t12(), c.t22());
         assert!((e.heading_deg() - want).abs() < 1e-9, "heading {heading}");
     }
 }
@@ -72,7 +74,7 @@ fn heading_table_9_2_1_dense() {
 fn t22_tending_to_zero_gives_plus_minus_90() {
     // T22 of order 1e-17 (rounding of cos 90°) and exactly 0 through a hand-made matrix.
     let (e, c) = dcm_of(90.0, 10.0, 5.0);
-    assert!(c.t(2, 2).abs() < 1e-15);
+    assert!(c.t22().abs() < 1e-15);
     assert!((e.heading_deg() - 90.0).abs() < 1e-12);
     let (e, _) = dcm_of(-90.0, 10.0, 5.0);
     assert!((e.heading_deg() + 90.0).abs() < 1e-12);
@@ -95,7 +97,7 @@ fn roll_table_9_2_2_every_row() {
         for pitch in [-70.0, 0.0, 30.0] {
             for heading in [-100.0, 0.0, 170.0] {
                 let (e, c) = dcm_of(heading, pitch, roll);
-                let want = table_roll_deg(c.t(3, 1), c.t(3, 3));
+                let want = table_roll_deg(c.t31(), c.t33());
                 assert!(
                     (e.roll_deg() - want).abs() < 1e-9 && (want - roll).abs() < 1e-9,
                     "{row}: crate {} table {want} true {roll}",
@@ -109,7 +111,8 @@ fn roll_table_9_2_2_every_row() {
 #[test]
 fn heading_can_be_read_on_a_compass_scale() {
     for k in -179..=180 {
-        let e = TextbookEuler::<f64>::from_degrees(k as f64, 0.0, 0.0);
+        let e =
+            TextbookEuler::<f64>::from_degrees(HeadingDeg(k as f64), PitchDeg(0.0), RollDeg(0.0));
         let h = e.heading_0_360_deg();
         assert!((0.0..360.0).contains(&h), "{k} -> {h}");
         assert!((h - (k as f64).rem_euclid(360.0)).abs() < 1e-9);

@@ -2,6 +2,7 @@
 //! error measures of one extraction against the `f64` evaluation of the same `f32` input.
 #![allow(dead_code)]
 
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
 use attitude::{Libm, Math, Quaternion, TextbookEuler, ZyxEuler};
 
 /// Pitch values in degrees: every 0.25° in [−90°, 90°], plus 90° − d for
@@ -36,8 +37,10 @@ pub fn sweep_quaternions(step_deg: f64) -> Vec<Quaternion<f32>> {
     for &p in &pitches {
         for &a in &outer {
             for &b in &outer {
-                let zyx = ZyxEuler::<f64>::from_degrees(b, p, a).to_quaternion();
-                let tb = TextbookEuler::<f64>::from_degrees(a, p, b).to_quaternion();
+                let zyx = ZyxEuler::<f64>::from_degrees(RollDeg(b), PitchDeg(p), YawDeg(a))
+                    .to_quaternion();
+                let tb = TextbookEuler::<f64>::from_degrees(HeadingDeg(a), PitchDeg(p), RollDeg(b))
+                    .to_quaternion();
                 for q in [zyx, tb] {
                     out.push(Quaternion::new(
                         q.q0 as f32,
@@ -73,7 +76,7 @@ pub enum Order {
 pub fn angles<F: attitude::Real, M: Math<F>>(q: &Quaternion<F>, order: Order) -> [f64; 3] {
     match order {
         Order::Textbook => {
-            let e = q.to_textbook_euler_with::<M>();
+            let e = q.with_math::<M>().to_textbook_euler();
             [
                 e.pitch_rad.to_f64(),
                 e.heading_rad.to_f64(),
@@ -81,7 +84,7 @@ pub fn angles<F: attitude::Real, M: Math<F>>(q: &Quaternion<F>, order: Order) ->
             ]
         }
         Order::Zyx => {
-            let e = q.to_zyx_euler_with::<M>();
+            let e = q.with_math::<M>().to_zyx_euler();
             [
                 e.pitch_rad.to_f64(),
                 e.yaw_rad.to_f64(),
@@ -89,7 +92,7 @@ pub fn angles<F: attitude::Real, M: Math<F>>(q: &Quaternion<F>, order: Order) ->
             ]
         }
         Order::Ano => {
-            let e = q.to_ano_euler_with::<M>();
+            let e = q.with_math::<M>().to_ano_euler();
             [
                 e.pitch_rad.to_f64(),
                 e.yaw_rad.to_f64(),
@@ -109,7 +112,8 @@ pub fn rebuild(a: [f64; 3], order: Order) -> Option<Quaternion<f64>> {
                 pitch_rad: pitch,
                 roll_rad: third,
             }
-            .to_quaternion(),
+            .to_quaternion()
+            .into_inner(),
         ),
         Order::Zyx => Some(
             ZyxEuler {
@@ -117,7 +121,8 @@ pub fn rebuild(a: [f64; 3], order: Order) -> Option<Quaternion<f64>> {
                 pitch_rad: pitch,
                 yaw_rad: first,
             }
-            .to_quaternion(),
+            .to_quaternion()
+            .into_inner(),
         ),
         Order::Ano => None,
     }
@@ -184,17 +189,20 @@ pub fn measure_f64<M: Math<f64>>(step_deg: f64, order: Order) -> Worst {
                 // first = a (heading/yaw), third = b (roll)
                 let (q, want) = match order {
                     Order::Textbook => (
-                        TextbookEuler::<f64>::from_degrees(a, p, b).to_quaternion(),
+                        TextbookEuler::<f64>::from_degrees(HeadingDeg(a), PitchDeg(p), RollDeg(b))
+                            .to_quaternion(),
                         [p, a, b],
                     ),
                     Order::Zyx => (
-                        ZyxEuler::<f64>::from_degrees(b, p, a).to_quaternion(),
+                        ZyxEuler::<f64>::from_degrees(RollDeg(b), PitchDeg(p), YawDeg(a))
+                            .to_quaternion(),
                         [p, a, b],
                     ),
                     Order::Ano => {
                         // ANO roll and pitch are the Z-Y-X ones; ANO yaw is the Z-Y-X yaw of
                         // the conjugate (CONVENTIONS.md), taken with the half-angle method.
-                        let q = ZyxEuler::<f64>::from_degrees(b, p, a).to_quaternion();
+                        let q = ZyxEuler::<f64>::from_degrees(RollDeg(b), PitchDeg(p), YawDeg(a))
+                            .to_quaternion();
                         let yaw = q.conjugate().to_zyx_euler().yaw_rad.to_degrees();
                         (q, [p, yaw, b])
                     }

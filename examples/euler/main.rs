@@ -6,7 +6,7 @@
 //! ```
 //!
 //! `--backend` picks the math backend (`attitude::Libm`, `Micromath` or `Fast`; default: the
-//! crate's `DefaultMath`, libm unless a `default-*` feature says otherwise). `Micromath` and
+//! scalar type's `Real::DefaultMath`, `Fast` for f32 and `Libm` for f64). `Micromath` and
 //! `Fast` are f32 backends: with `--precision f64` they delegate to libm.
 //!
 //! Reads `q0,q1,q2,q3` (scalar first) per line from standard input and writes `roll,pitch,yaw` in
@@ -113,15 +113,15 @@ fn parse_args(args: &[String]) -> Result<Options, String> {
 fn angles<F: Real, M: Math<F>>(q: &Quaternion<F>, order: Order) -> [F; 3] {
     match order {
         Order::Textbook => {
-            let e = q.to_textbook_euler_with::<M>();
+            let e = q.with_math::<M>().to_textbook_euler();
             [e.roll_rad, e.pitch_rad, e.heading_rad]
         }
         Order::Ano => {
-            let e = q.to_ano_euler_with::<M>();
+            let e = q.with_math::<M>().to_ano_euler();
             [e.roll_rad, e.pitch_rad, e.yaw_rad]
         }
         Order::Zyx => {
-            let e = q.to_zyx_euler_with::<M>();
+            let e = q.with_math::<M>().to_zyx_euler();
             [e.roll_rad, e.pitch_rad, e.yaw_rad]
         }
     }
@@ -196,13 +196,13 @@ fn main() -> ExitCode {
     let stdin = io::stdin().lock();
     let mut stdout = BufWriter::new(io::stdout().lock());
     let (o, out) = (opts.order, &mut stdout);
-    use attitude::{DefaultMath, Fast, Libm, Micromath};
+    use attitude::{Fast, Libm, Micromath, Real};
     let result = match (opts.precision, opts.backend) {
-        (Precision::F32, Backend::Default) => run::<f32, DefaultMath>(o, stdin, out),
+        (Precision::F32, Backend::Default) => run::<f32, <f32 as Real>::DefaultMath>(o, stdin, out),
         (Precision::F32, Backend::Libm) => run::<f32, Libm>(o, stdin, out),
         (Precision::F32, Backend::Micromath) => run::<f32, Micromath>(o, stdin, out),
         (Precision::F32, Backend::Fast) => run::<f32, Fast>(o, stdin, out),
-        (Precision::F64, Backend::Default) => run::<f64, DefaultMath>(o, stdin, out),
+        (Precision::F64, Backend::Default) => run::<f64, <f64 as Real>::DefaultMath>(o, stdin, out),
         (Precision::F64, Backend::Libm) => run::<f64, Libm>(o, stdin, out),
         (Precision::F64, Backend::Micromath) => run::<f64, Micromath>(o, stdin, out),
         (Precision::F64, Backend::Fast) => run::<f64, Fast>(o, stdin, out),

@@ -32,27 +32,25 @@ macro_rules! backend_jobs {
         [
             (
                 concat!($name, "/to_zyx_euler"),
-                (|d: &Data| each(&d.qs, |q| q.to_zyx_euler_with::<$m>())) as fn(&Data),
+                (|d: &Data| each(&d.qs, |q| q.with_math::<$m>().to_zyx_euler())) as fn(&Data),
             ),
             (concat!($name, "/to_textbook_euler"), |d: &Data| {
-                each(&d.qs, |q| q.to_textbook_euler_with::<$m>())
+                each(&d.qs, |q| q.with_math::<$m>().to_textbook_euler())
             }),
             (concat!($name, "/to_ano_euler"), |d: &Data| {
-                each(&d.qs, |q| q.to_ano_euler_with::<$m>())
+                each(&d.qs, |q| q.with_math::<$m>().to_ano_euler())
             }),
             (concat!($name, "/from_zyx_euler"), |d: &Data| {
-                each(&d.angles, |e| e.to_quaternion_with::<$m>())
+                each(&d.angles, |e| e.with_math::<$m>().to_quaternion())
             }),
             (concat!($name, "/normalize"), |d: &Data| {
-                each(&d.qs, |q| q.try_normalize_with::<$m>())
+                each(&d.qs, |q| q.with_math::<$m>().try_normalize())
             }),
             (concat!($name, "/normalize_or_identity"), |d: &Data| {
-                each(&d.qs, |q| {
-                    q.try_normalize_with::<$m>().unwrap_or(Quaternion::IDENTITY)
-                })
+                each(&d.qs, |q| q.with_math::<$m>().normalize_or_identity())
             }),
             (concat!($name, "/dcm_to_quaternion"), |d: &Data| {
-                each(&d.dcms, |m| m.try_to_quaternion_with::<$m>())
+                each(&d.dcms, |m| m.with_math::<$m>().try_to_quaternion())
             }),
             (concat!($name, "/atan2"), |d: &Data| {
                 each(&d.raw, |q| <$m as Math<f32>>::atan2(q[0], q[1]))

@@ -14,7 +14,7 @@ use attitude::{AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEul
 /// `Quaternion::try_normalize_with::<M>`.
 #[inline(never)]
 pub fn normalize<F: Real, M: Math<F>>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeError> {
-    q.try_normalize_with::<M>()
+    q.with_math::<M>().try_normalize()
 }
 
 /// `Quaternion::normalize_or_identity` (default backend).
@@ -38,43 +38,43 @@ pub fn to_dcm_unit_form<F: Real>(q: &Quaternion<F>) -> Dcm<F> {
 /// `Dcm::try_to_quaternion_with::<M>` (Shepperd).
 #[inline(never)]
 pub fn dcm_to_quaternion<F: Real, M: Math<F>>(c: &Dcm<F>) -> Result<Quaternion<F>, AttitudeError> {
-    c.try_to_quaternion_with::<M>()
+    c.with_math::<M>().try_to_quaternion()
 }
 
 /// `Quaternion::to_textbook_euler_with::<M>`.
 #[inline(never)]
 pub fn to_textbook<F: Real, M: Math<F>>(q: &Quaternion<F>) -> TextbookEuler<F> {
-    q.to_textbook_euler_with::<M>()
+    q.with_math::<M>().to_textbook_euler()
 }
 
 /// `Quaternion::to_zyx_euler_with::<M>`.
 #[inline(never)]
 pub fn to_zyx<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ZyxEuler<F> {
-    q.to_zyx_euler_with::<M>()
+    q.with_math::<M>().to_zyx_euler()
 }
 
 /// `Quaternion::to_ano_euler_with::<M>`.
 #[inline(never)]
 pub fn to_ano<F: Real, M: Math<F>>(q: &Quaternion<F>) -> AnoEuler<F> {
-    q.to_ano_euler_with::<M>()
+    q.with_math::<M>().to_ano_euler()
 }
 
 /// `TextbookEuler::to_quaternion_with::<M>` (from_euler).
 #[inline(never)]
 pub fn from_textbook<F: Real, M: Math<F>>(e: &TextbookEuler<F>) -> Quaternion<F> {
-    e.to_quaternion_with::<M>()
+    e.with_math::<M>().to_quaternion()
 }
 
 /// `ZyxEuler::to_quaternion_with::<M>` (from_euler).
 #[inline(never)]
 pub fn from_zyx<F: Real, M: Math<F>>(e: &ZyxEuler<F>) -> Quaternion<F> {
-    e.to_quaternion_with::<M>()
+    e.with_math::<M>().to_quaternion()
 }
 
 /// `AnoEuler::to_quaternion_with::<M>` (from_euler).
 #[inline(never)]
 pub fn from_ano<F: Real, M: Math<F>>(e: &AnoEuler<F>) -> Quaternion<F> {
-    e.to_quaternion_with::<M>()
+    e.with_math::<M>().to_quaternion()
 }
 
 /// The inputs of one `AttitudeFilter::update` (sensor frame; accelerometer +g on z when flat).

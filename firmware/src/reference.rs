@@ -294,7 +294,7 @@ fn widen(q: &Quaternion<f32>) -> Quaternion<f64> {
 
 /// The rotation angle between two f32 quaternions, evaluated in f64 (reference backend).
 pub fn rotation_error(a: &Quaternion<f32>, b: &Quaternion<f32>) -> f64 {
-    widen(a).angle_to_with::<attitude::Libm>(&widen(b))
+    widen(a).with_math::<attitude::Libm>().angle_to(&widen(b))
 }
 
 fn finite(xs: &[f32]) -> bool {
@@ -314,19 +314,19 @@ pub fn row_errors<M: Math<f32>>(row: &Row<'_>, sums: &mut Checksums) -> Errors {
     let [a, b, c, d] = row.q;
     let q = Quaternion::new(a, b, c, d);
 
-    let tb = q.to_textbook_euler_with::<M>();
+    let tb = q.with_math::<M>().to_textbook_euler();
     let tb_out = [tb.heading_rad, tb.pitch_rad, tb.roll_rad];
     sums.textbook.add_all(&tb_out);
-    let zyx = q.to_zyx_euler_with::<M>();
+    let zyx = q.with_math::<M>().to_zyx_euler();
     let zyx_out = [zyx.roll_rad, zyx.pitch_rad, zyx.yaw_rad];
     sums.zyx.add_all(&zyx_out);
-    let ano = q.to_ano_euler_with::<M>();
+    let ano = q.with_math::<M>().to_ano_euler();
     let ano_out = [ano.roll_rad, ano.pitch_rad, ano.yaw_rad];
     sums.ano.add_all(&ano_out);
 
-    let tb_q = tb.to_quaternion_with::<M>();
-    let zyx_q = zyx.to_quaternion_with::<M>();
-    let ano_q = ano.to_quaternion_with::<M>();
+    let tb_q = tb.with_math::<M>().to_quaternion();
+    let zyx_q = zyx.with_math::<M>().to_quaternion();
+    let ano_q = ano.with_math::<M>().to_quaternion();
     for r in [tb_q, zyx_q, ano_q] {
         sums.from_euler.add_all(&r.to_array());
     }
@@ -337,8 +337,8 @@ pub fn row_errors<M: Math<f32>>(row: &Row<'_>, sums: &mut Checksums) -> Errors {
     }
     // The homogeneous DCM is |q|² times a rotation; Shepperd's method expects a rotation, so
     // convert the DCM of the normalized input (what firmware would hold).
-    let unit = q.try_normalize_with::<M>();
-    let dcm_q = unit.map(|u| u.to_dcm().try_to_quaternion_with::<M>());
+    let unit = q.with_math::<M>().try_normalize();
+    let dcm_q = unit.map(|u| u.to_dcm().with_math::<M>().try_to_quaternion());
     match (unit, dcm_q) {
         (Ok(u), Ok(Ok(back))) => {
             sums.normalize.add_all(&u.to_array());

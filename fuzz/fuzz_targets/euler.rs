@@ -24,9 +24,9 @@ fn check_unit(q: Quaternion<f32>, tol: f64, what: &str) {
 macro_rules! one_backend {
     ($m:ty, $q:expr, $angles:expr, $unit_tol:expr) => {{
         let q: Quaternion<f32> = $q;
-        let tb = q.to_textbook_euler_with::<$m>();
-        let zyx = q.to_zyx_euler_with::<$m>();
-        let ano = q.to_ano_euler_with::<$m>();
+        let tb = q.with_math::<$m>().to_textbook_euler();
+        let zyx = q.with_math::<$m>().to_zyx_euler();
+        let ano = q.with_math::<$m>().to_ano_euler();
         if bits::good(&q) {
             check_angles([tb.heading_rad, tb.pitch_rad, tb.roll_rad], "textbook");
             check_angles([zyx.roll_rad, zyx.pitch_rad, zyx.yaw_rad], "zyx");
@@ -44,19 +44,19 @@ macro_rules! one_backend {
                 pitch_rad: a[1],
                 roll_rad: a[2],
             }
-            .to_quaternion_with::<$m>(),
+            .with_math::<$m>().to_quaternion(),
             ZyxEuler {
                 roll_rad: a[0],
                 pitch_rad: a[1],
                 yaw_rad: a[2],
             }
-            .to_quaternion_with::<$m>(),
+            .with_math::<$m>().to_quaternion(),
             AnoEuler {
                 roll_rad: a[0],
                 pitch_rad: a[1],
                 yaw_rad: a[2],
             }
-            .to_quaternion_with::<$m>(),
+            .with_math::<$m>().to_quaternion(),
         ];
         for r in rebuilt {
             if finite {

@@ -63,7 +63,9 @@ pub fn initial_attitude_with<F: Real, M: Math<F>>(
             Dcm {
                 rows: [east_b, north_b, up_b],
             }
-            .try_to_quaternion_with::<M>()
+            .with_math::<M>()
+            .try_to_quaternion()
+            .map(crate::UnitQuaternion::into_inner)
         }
     }
 }
@@ -81,6 +83,8 @@ fn tilt_only<F: Real, M: Math<F>>(up_b: [F; 3]) -> Quaternion<F> {
     // them about their common normal (the half-angle identity); here a × z = (a_y, −a_x, 0).
     let q = Quaternion::new(F::ONE + up_b[2], up_b[1], -up_b[0], F::ZERO);
     // Exactly upside down there is no unique shortest arc: turn 180° about the sensor x axis.
-    q.try_normalize_with::<M>()
+    q.with_math::<M>()
+        .try_normalize()
+        .map(crate::UnitQuaternion::into_inner)
         .unwrap_or(Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO))
 }

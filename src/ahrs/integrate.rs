@@ -1,9 +1,16 @@
 //! Attitude update from the gyroscope: one step q ← q ⊗ Δq.
 //!
 //! The attitude obeys q̇ = ½·q ⊗ (0, ω), ω the body (sensor-frame) rate in rad/s. Each method
-//! below takes the rate samples it needs, returns the *normalized* new attitude, and returns
-//! `Err` (never NaN) when an input is not finite or the result overflows; the caller then keeps
-//! the last good attitude.
+//! below takes the rate samples it needs, returns the new attitude as a [`UnitQuaternion`], and
+//! returns `Err` (never NaN) when an input is not finite or the result overflows; the caller
+//! then keeps the last good attitude. The input q need not be unit (the step normalizes), so a
+//! `&UnitQuaternion` is passed as it is (it derefs to `&Quaternion`).
+//!
+//! With another backend, each step is a method of the view [`WithMath`] under the same name:
+//! `q.with_math::<M>().first_order(gyro_rad_s, dt_s)` for a [`Quaternion`] `q`
+//! (`u.into_inner().with_math::<M>()` for a [`UnitQuaternion`] `u`), and
+//! `WithMath::<UnitQuaternion<F>, M>::rotation_vector_to_quaternion(phi_rad)`;
+//! [`ConingIntegrator`] takes the backend as a type parameter, like the filters.
 //!
 //! | method | rate samples per step | global error, ω varying | ω constant over the step | cost per step |
 //! |---|---|---|---|---|
@@ -28,11 +35,14 @@
 //! (Bortz's rotation-vector equation, truncated: φ = Δθ₁ + Δθ₂ + ⅔·Δθ₁ × Δθ₂ over two samples,
 //! or φₖ = Δθₖ + 1/12·Δθₖ₋₁ × Δθₖ per sample).
 
+use core::marker::PhantomData;
+
 use crate::ahrs::vec3;
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::{unit_from_sin_cos, UnitQuaternion};
 
 /// ½·q ⊗ (0, ω): the quaternion rate for the body rate ω.
 #[inline]
@@ -64,114 +74,69 @@ fn add_scaled<F: Real>(q: &Quaternion<F>, d: &Quaternion<F>, s: F) -> Quaternion
 /// (error (|ω|dt)³/12 per step).
 ///
 /// ```
-/// use attitude::{ahrs::integrate, Quaternion};
-/// let q = integrate::first_order(&Quaternion::<f64>::IDENTITY, [0.0, 0.0, 1.0], 0.001).unwrap();
+/// use attitude::{ahrs::integrate, UnitQuaternion};
+/// let q = integrate::first_order(&UnitQuaternion::<f64>::IDENTITY, [0.0, 0.0, 1.0], 0.001).unwrap();
 /// // 2·atan(0.0005) instead of 0.001: (0.001)³/12 short.
-/// assert!((q.angle_to(&Quaternion::IDENTITY) - 0.001).abs() < 1e-10);
+/// assert!((q.angle_to(&UnitQuaternion::IDENTITY) - 0.001).abs() < 1e-10);
 /// ```
+#[inline(always)]
 pub fn first_order<F: Real>(
     q: &Quaternion<F>,
     gyro_rad_s: [F; 3],
     dt_s: F,
-) -> Result<Quaternion<F>, AttitudeError> {
-    first_order_with::<F, F::DefaultMath>(q, gyro_rad_s, dt_s)
-}
-
-/// [`first_order`] with the math backend `M`.
-#[inline]
-pub fn first_order_with<F: Real, M: Math<F>>(
-    q: &Quaternion<F>,
-    gyro_rad_s: [F; 3],
-    dt_s: F,
-) -> Result<Quaternion<F>, AttitudeError> {
-    add_scaled(q, &rate(q, gyro_rad_s), dt_s).try_normalize_with::<M>()
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    q.with_math::<F::DefaultMath>()
+        .first_order(gyro_rad_s, dt_s)
 }
 
 /// Second-order Runge–Kutta (Heun) step with the rates at the start and at the end of the step,
 /// normalized. Pass the same rate twice when only one sample is known (then it is the
 /// second-order Taylor step).
+#[inline(always)]
 pub fn rk2<F: Real>(
     q: &Quaternion<F>,
     gyro_start_rad_s: [F; 3],
     gyro_end_rad_s: [F; 3],
     dt_s: F,
-) -> Result<Quaternion<F>, AttitudeError> {
-    rk2_with::<F, F::DefaultMath>(q, gyro_start_rad_s, gyro_end_rad_s, dt_s)
-}
-
-/// [`rk2`] with the math backend `M`.
-pub fn rk2_with<F: Real, M: Math<F>>(
-    q: &Quaternion<F>,
-    gyro_start_rad_s: [F; 3],
-    gyro_end_rad_s: [F; 3],
-    dt_s: F,
-) -> Result<Quaternion<F>, AttitudeError> {
-    let k1 = rate(q, gyro_start_rad_s);
-    let k2 = rate(&add_scaled(q, &k1, dt_s), gyro_end_rad_s);
-    let half_dt = dt_s * F::HALF;
-    add_scaled(&add_scaled(q, &k1, half_dt), &k2, half_dt).try_normalize_with::<M>()
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    q.with_math::<F::DefaultMath>()
+        .rk2(gyro_start_rad_s, gyro_end_rad_s, dt_s)
 }
 
 /// Classic fourth-order Runge–Kutta step with the rates at the start, the middle and the end of
 /// the step, normalized. Fourth order only when the middle rate is really measured there
 /// (e.g. take steps over two gyro samples); interpolating it gives second order.
+#[inline(always)]
 pub fn rk4<F: Real>(
     q: &Quaternion<F>,
     gyro_start_rad_s: [F; 3],
     gyro_mid_rad_s: [F; 3],
     gyro_end_rad_s: [F; 3],
     dt_s: F,
-) -> Result<Quaternion<F>, AttitudeError> {
-    rk4_with::<F, F::DefaultMath>(q, gyro_start_rad_s, gyro_mid_rad_s, gyro_end_rad_s, dt_s)
-}
-
-/// [`rk4`] with the math backend `M`.
-pub fn rk4_with<F: Real, M: Math<F>>(
-    q: &Quaternion<F>,
-    gyro_start_rad_s: [F; 3],
-    gyro_mid_rad_s: [F; 3],
-    gyro_end_rad_s: [F; 3],
-    dt_s: F,
-) -> Result<Quaternion<F>, AttitudeError> {
-    let half_dt = dt_s * F::HALF;
-    let k1 = rate(q, gyro_start_rad_s);
-    let k2 = rate(&add_scaled(q, &k1, half_dt), gyro_mid_rad_s);
-    let k3 = rate(&add_scaled(q, &k2, half_dt), gyro_mid_rad_s);
-    let k4 = rate(&add_scaled(q, &k3, dt_s), gyro_end_rad_s);
-    let sixth_dt = dt_s / F::from_f64(6.0);
-    let third_dt = dt_s / F::from_f64(3.0);
-    let q = add_scaled(q, &k1, sixth_dt);
-    let q = add_scaled(&q, &k2, third_dt);
-    let q = add_scaled(&q, &k3, third_dt);
-    add_scaled(&q, &k4, sixth_dt).try_normalize_with::<M>()
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    q.with_math::<F::DefaultMath>()
+        .rk4(gyro_start_rad_s, gyro_mid_rad_s, gyro_end_rad_s, dt_s)
 }
 
 /// The exact step for a rate constant over the step: q ⊗ exp(ω·dt/2), normalized. With the
 /// rate at mid-step it is second order for a varying rate.
 ///
 /// ```
-/// use attitude::{ahrs::integrate, Quaternion};
+/// use attitude::{ahrs::integrate, UnitQuaternion};
 /// // 90°/s about z for one second, in one step: exactly 90°.
 /// let w = core::f64::consts::FRAC_PI_2;
-/// let q = integrate::exponential(&Quaternion::<f64>::IDENTITY, [0.0, 0.0, w], 1.0).unwrap();
-/// let exact = Quaternion::from_axis_angle([0.0, 0.0, 1.0], w);
+/// let q = integrate::exponential(&UnitQuaternion::<f64>::IDENTITY, [0.0, 0.0, w], 1.0).unwrap();
+/// let exact = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], w);
 /// assert!(q.angle_to(&exact) < 1e-15);
 /// ```
+#[inline(always)]
 pub fn exponential<F: Real>(
     q: &Quaternion<F>,
     gyro_rad_s: [F; 3],
     dt_s: F,
-) -> Result<Quaternion<F>, AttitudeError> {
-    exponential_with::<F, F::DefaultMath>(q, gyro_rad_s, dt_s)
-}
-
-/// [`exponential`] with the math backend `M`.
-pub fn exponential_with<F: Real, M: Math<F>>(
-    q: &Quaternion<F>,
-    gyro_rad_s: [F; 3],
-    dt_s: F,
-) -> Result<Quaternion<F>, AttitudeError> {
-    delta_angle_with::<F, M>(q, vec3::scale(gyro_rad_s, dt_s))
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    q.with_math::<F::DefaultMath>()
+        .exponential(gyro_rad_s, dt_s)
 }
 
 /// The rotation by the rotation vector φ (axis φ/|φ|, angle |φ| in radians, body frame) as a unit
@@ -179,69 +144,133 @@ pub fn exponential_with<F: Real, M: Math<F>>(
 /// 0.5 rad in f32 and 0.017 rad in f64 (accurate to rounding, exact identity at φ = 0, and
 /// cheap: no sin_cos call for ordinary gyro steps); `Err` when φ is not finite or |φ|²
 /// overflows.
+#[inline(always)]
 pub fn rotation_vector_to_quaternion<F: Real>(
     phi_rad: [F; 3],
-) -> Result<Quaternion<F>, AttitudeError> {
-    rotation_vector_to_quaternion_with::<F, F::DefaultMath>(phi_rad)
-}
-
-/// [`rotation_vector_to_quaternion`] with the math backend `M`.
-pub fn rotation_vector_to_quaternion_with<F: Real, M: Math<F>>(
-    phi_rad: [F; 3],
-) -> Result<Quaternion<F>, AttitudeError> {
-    let theta2 = vec3::dot(phi_rad, phi_rad);
-    if !theta2.is_finite() {
-        return Err(AttitudeError::NonFinite);
-    }
-    // cos(θ/2) and sin(θ/2)/θ by their series below a type-dependent angle: no division by a
-    // tiny θ, exact at 0, and no sin_cos call for the small steps a fast loop takes (libm's
-    // sincosf costs about 2000 instructions on a Cortex-M4F). The first omitted terms,
-    // θ⁸/10321920 and θ⁶/322560 relative, stay below ε/2 for θ² < 0.25 in f32 (θ < 0.5 rad)
-    // and θ² < 3e-4 in f64.
-    let series_limit = if F::EPSILON.to_f64() > 1e-10 {
-        0.25
-    } else {
-        3e-4
-    };
-    let (c, sinc_half) = if theta2 < F::from_f64(series_limit) {
-        let t4 = theta2 * theta2;
-        let c = F::ONE - theta2 / F::from_f64(8.0) + t4 / F::from_f64(384.0)
-            - t4 * theta2 / F::from_f64(46080.0);
-        let s = F::HALF - theta2 / F::from_f64(48.0) + t4 / F::from_f64(3840.0);
-        (c, s)
-    } else {
-        let theta = M::sqrt(theta2);
-        let (s, c) = M::sin_cos(theta * F::HALF);
-        (c, s / theta)
-    };
-    Ok(Quaternion::new(
-        c,
-        phi_rad[0] * sinc_half,
-        phi_rad[1] * sinc_half,
-        phi_rad[2] * sinc_half,
-    ))
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    WithMath::<UnitQuaternion<F>, F::DefaultMath>::rotation_vector_to_quaternion(phi_rad)
 }
 
 /// One step from an incremental angle Δθ = ∫ω dt over the sample (rad, sensor frame):
 /// q ⊗ exp(Δθ/2), normalized. Exact when the rate axis is fixed during the sample; under
 /// coning use [`ConingIntegrator`].
+#[inline(always)]
 pub fn delta_angle<F: Real>(
     q: &Quaternion<F>,
     delta_theta_rad: [F; 3],
-) -> Result<Quaternion<F>, AttitudeError> {
-    delta_angle_with::<F, F::DefaultMath>(q, delta_theta_rad)
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    q.with_math::<F::DefaultMath>().delta_angle(delta_theta_rad)
 }
 
-/// [`delta_angle`] with the math backend `M`.
-pub fn delta_angle_with<F: Real, M: Math<F>>(
-    q: &Quaternion<F>,
-    delta_theta_rad: [F; 3],
-) -> Result<Quaternion<F>, AttitudeError> {
-    if !vec3::is_finite(delta_theta_rad) {
-        return Err(AttitudeError::NonFinite);
+impl<F: Real, M: Math<F>> WithMath<Quaternion<F>, M> {
+    /// As [`first_order`], with the backend `M`.
+    #[inline]
+    pub fn first_order(
+        self,
+        gyro_rad_s: [F; 3],
+        dt_s: F,
+    ) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let q = self.get();
+        add_scaled(q, &rate(q, gyro_rad_s), dt_s)
+            .with_math::<M>()
+            .try_normalize()
     }
-    let dq = rotation_vector_to_quaternion_with::<F, M>(delta_theta_rad)?;
-    (*q * dq).try_normalize_with::<M>()
+
+    /// As [`rk2`], with the backend `M`.
+    pub fn rk2(
+        self,
+        gyro_start_rad_s: [F; 3],
+        gyro_end_rad_s: [F; 3],
+        dt_s: F,
+    ) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let q = self.get();
+        let k1 = rate(q, gyro_start_rad_s);
+        let k2 = rate(&add_scaled(q, &k1, dt_s), gyro_end_rad_s);
+        let half_dt = dt_s * F::HALF;
+        add_scaled(&add_scaled(q, &k1, half_dt), &k2, half_dt)
+            .with_math::<M>()
+            .try_normalize()
+    }
+
+    /// As [`rk4`], with the backend `M`.
+    pub fn rk4(
+        self,
+        gyro_start_rad_s: [F; 3],
+        gyro_mid_rad_s: [F; 3],
+        gyro_end_rad_s: [F; 3],
+        dt_s: F,
+    ) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let q = self.get();
+        let half_dt = dt_s * F::HALF;
+        let k1 = rate(q, gyro_start_rad_s);
+        let k2 = rate(&add_scaled(q, &k1, half_dt), gyro_mid_rad_s);
+        let k3 = rate(&add_scaled(q, &k2, half_dt), gyro_mid_rad_s);
+        let k4 = rate(&add_scaled(q, &k3, dt_s), gyro_end_rad_s);
+        let sixth_dt = dt_s / F::from_u32(6);
+        let third_dt = dt_s / F::from_u32(3);
+        let q = add_scaled(q, &k1, sixth_dt);
+        let q = add_scaled(&q, &k2, third_dt);
+        let q = add_scaled(&q, &k3, third_dt);
+        add_scaled(&q, &k4, sixth_dt)
+            .with_math::<M>()
+            .try_normalize()
+    }
+
+    /// As [`exponential`], with the backend `M`.
+    #[inline]
+    pub fn exponential(
+        self,
+        gyro_rad_s: [F; 3],
+        dt_s: F,
+    ) -> Result<UnitQuaternion<F>, AttitudeError> {
+        self.delta_angle(vec3::scale(gyro_rad_s, dt_s))
+    }
+
+    /// As [`delta_angle`], with the backend `M`.
+    pub fn delta_angle(self, delta_theta_rad: [F; 3]) -> Result<UnitQuaternion<F>, AttitudeError> {
+        if !vec3::is_finite(delta_theta_rad) {
+            return Err(AttitudeError::NonFinite);
+        }
+        let dq = WithMath::<UnitQuaternion<F>, M>::rotation_vector_to_quaternion(delta_theta_rad)?;
+        (*self.get() * *dq).with_math::<M>().try_normalize()
+    }
+}
+
+impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
+    /// As [`rotation_vector_to_quaternion`], with the backend `M`.
+    pub fn rotation_vector_to_quaternion(
+        phi_rad: [F; 3],
+    ) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let theta2 = vec3::dot(phi_rad, phi_rad);
+        if !theta2.is_finite() {
+            return Err(AttitudeError::NonFinite);
+        }
+        // cos(θ/2) and sin(θ/2)/θ by their series below a type-dependent angle: no division by
+        // a tiny θ, exact at 0, and no sin_cos call for the small steps a fast loop takes.
+        let (c, sinc_half, from_sin_cos) = if theta2 < F::ROTATION_VECTOR_SERIES_MAX_SQUARED {
+            let t4 = theta2 * theta2;
+            let c = F::ONE - theta2 / F::from_u32(8) + t4 / F::from_u32(384)
+                - t4 * theta2 / F::from_u32(46080);
+            let s = F::HALF - theta2 / F::from_u32(48) + t4 / F::from_u32(3840);
+            (c, s, false)
+        } else {
+            let theta = M::sqrt(theta2);
+            let (s, c) = M::sin_cos(theta * F::HALF);
+            (c, s / theta, true)
+        };
+        let q = Quaternion::new(
+            c,
+            phi_rad[0] * sinc_half,
+            phi_rad[1] * sinc_half,
+            phi_rad[2] * sinc_half,
+        );
+        Ok(if from_sin_cos {
+            unit_from_sin_cos::<F, M>(q)
+        } else {
+            // The series is unit to rounding by construction.
+            UnitQuaternion::new_unchecked(q)
+        })
+    }
 }
 
 /// The rotation vector over two consecutive samples with the two-sample coning correction:
@@ -249,12 +278,13 @@ pub fn delta_angle_with<F: Real, M: Math<F>>(
 /// cross term is the rotation-vector (Bortz) correction for a rate varying linearly across
 /// the pair; for a smooth rate the attitude error is fourth order in the sample period
 /// (measured in the tests: halving dt divides it by 16).
+#[must_use]
 pub fn two_sample_rotation_vector<F: Real>(
     delta_theta_1_rad: [F; 3],
     delta_theta_2_rad: [F; 3],
 ) -> [F; 3] {
     let coning = vec3::cross(delta_theta_1_rad, delta_theta_2_rad);
-    let two_thirds = F::TWO / F::from_f64(3.0);
+    let two_thirds = F::TWO / F::from_u32(3);
     vec3::add(
         vec3::add(delta_theta_1_rad, delta_theta_2_rad),
         vec3::scale(coning, two_thirds),
@@ -266,24 +296,36 @@ pub fn two_sample_rotation_vector<F: Real>(
 /// sample, is taken uncorrected). Third order in the sample period for a smooth rate (halving
 /// dt divides the error by 8), against second order without the correction.
 ///
+/// The math backend is the type parameter `M` (the scalar type's default unless given).
+///
 /// ```
-/// use attitude::{ahrs::integrate::ConingIntegrator, Quaternion};
-/// let mut coning = ConingIntegrator::<f64>::new();
-/// let mut q = Quaternion::IDENTITY;
+/// use attitude::{ahrs::integrate::ConingIntegrator, UnitQuaternion};
+/// let mut coning: ConingIntegrator<f64> = ConingIntegrator::new();
+/// let mut q = UnitQuaternion::IDENTITY;
 /// for _ in 0..100 {
 ///     q = coning.step(&q, [0.0, 0.0, 0.01]).unwrap(); // a fixed axis: no correction
 /// }
-/// assert!((q.angle_to(&Quaternion::IDENTITY) - 1.0).abs() < 1e-12);
+/// assert!((q.angle_to(&UnitQuaternion::IDENTITY) - 1.0).abs() < 1e-12);
 /// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct ConingIntegrator<F: Real> {
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ConingIntegrator<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     previous_rad: Option<[F; 3]>,
+    math: PhantomData<M>,
 }
 
-impl<F: Real> ConingIntegrator<F> {
+impl<F: Real, M: Math<F>> Default for ConingIntegrator<F, M> {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl<F: Real, M: Math<F>> ConingIntegrator<F, M> {
     /// No previous sample yet.
     pub const fn new() -> Self {
-        Self { previous_rad: None }
+        Self {
+            previous_rad: None,
+            math: PhantomData,
+        }
     }
 
     /// Forgets the previous sample (after a gap in the data).
@@ -297,27 +339,15 @@ impl<F: Real> ConingIntegrator<F> {
         &mut self,
         q: &Quaternion<F>,
         delta_theta_rad: [F; 3],
-    ) -> Result<Quaternion<F>, AttitudeError> {
-        self.step_with::<F::DefaultMath>(q, delta_theta_rad)
-    }
-
-    /// [`ConingIntegrator::step`] with the math backend `M`.
-    pub fn step_with<M: Math<F>>(
-        &mut self,
-        q: &Quaternion<F>,
-        delta_theta_rad: [F; 3],
-    ) -> Result<Quaternion<F>, AttitudeError> {
+    ) -> Result<UnitQuaternion<F>, AttitudeError> {
         let phi = match self.previous_rad {
             Some(prev) => vec3::add(
                 delta_theta_rad,
-                vec3::scale(
-                    vec3::cross(prev, delta_theta_rad),
-                    F::ONE / F::from_f64(12.0),
-                ),
+                vec3::scale(vec3::cross(prev, delta_theta_rad), F::ONE / F::from_u32(12)),
             ),
             None => delta_theta_rad,
         };
-        match delta_angle_with::<F, M>(q, phi) {
+        match q.with_math::<M>().delta_angle(phi) {
             Ok(next) => {
                 self.previous_rad = Some(delta_theta_rad);
                 Ok(next)

@@ -125,7 +125,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
 
     /// Sets the attitude (sensor relative to ENU, normalized); refuses a zero or non-finite q.
     pub fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q_nwu = nav_frame::enu_to_nwu(&q.try_normalize_with::<M>()?);
+        self.q_nwu = nav_frame::enu_to_nwu(&q.with_math::<M>().try_normalize()?.into_inner());
         Ok(())
     }
 
@@ -180,7 +180,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
                     );
                 }
                 // A zero gradient means the estimate already fits the measurement: no step.
-                if let Ok(step) = grad.try_normalize_with::<M>() {
+                if let Ok(step) = grad.with_math::<M>().try_normalize() {
                     q_dot = Quaternion::new(
                         q_dot.q0 - c.beta * step.q0,
                         q_dot.q1 - c.beta * step.q1,
@@ -197,9 +197,9 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
             q.q2 + q_dot.q2 * dt_s,
             q.q3 + q_dot.q3 * dt_s,
         );
-        match next.try_normalize_with::<M>() {
+        match next.with_math::<M>().try_normalize() {
             Ok(n) => {
-                self.q_nwu = n;
+                self.q_nwu = n.into_inner();
                 outcome
             }
             Err(_) => UpdateOutcome::Rejected,

@@ -32,7 +32,6 @@ use core::marker::PhantomData;
 
 use crate::ahrs::config_error::{check_gain, check_positive, ConfigError};
 use crate::ahrs::init::initial_attitude_with;
-use crate::ahrs::integrate::first_order_with;
 use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::vec3;
 use crate::ahrs::{AttitudeFilter, UpdateOutcome};
@@ -164,7 +163,7 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
 
     /// Sets the attitude (normalized) and clears the integral; refuses a zero or non-finite q.
     pub fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q = q.try_normalize_with::<M>()?;
+        self.q = q.with_math::<M>().try_normalize()?.into_inner();
         self.integral_rad_s = [F::ZERO; 3];
         Ok(())
     }
@@ -226,9 +225,9 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         // The integral (the bias estimate) keeps compensating the gyro while the accelerometer
         // is rejected; the classic code drops it then, which lets the bias back in.
         let omega = vec3::add(vec3::add(gyro_rad_s, integral), proportional);
-        match first_order_with::<F, M>(&self.q, omega, dt_s) {
+        match self.q.with_math::<M>().first_order(omega, dt_s) {
             Ok(q) if vec3::is_finite(integral) => {
-                self.q = q;
+                self.q = q.into_inner();
                 self.integral_rad_s = integral;
                 outcome
             }

@@ -44,15 +44,16 @@ pub(crate) fn is_finite<F: Real>(a: [F; 3]) -> bool {
 #[inline]
 pub(crate) fn unit_and_norm<F: Real, M: Math<F>>(v: [F; 3]) -> Option<([F; 3], F)> {
     let as_q = Quaternion::new(F::ZERO, v[0], v[1], v[2]);
-    let u = as_q.try_normalize_with::<M>().ok()?;
-    Some(([u.q1, u.q2, u.q3], as_q.norm_with::<M>()))
+    let u = as_q.with_math::<M>().try_normalize().ok()?;
+    Some(([u.q1, u.q2, u.q3], as_q.with_math::<M>().norm()))
 }
 
 /// The unit vector along `v`, or `None` for a zero or non-finite vector.
 #[inline]
 pub(crate) fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Option<[F; 3]> {
     let u = Quaternion::new(F::ZERO, v[0], v[1], v[2])
-        .try_normalize_with::<M>()
+        .with_math::<M>()
+        .try_normalize()
         .ok()?;
     Some([u.q1, u.q2, u.q3])
 }

@@ -1,10 +1,12 @@
 //! Order 2, the 匿名 (ANO) flight controller's `to_euler`, formula for formula.
 
+use super::degrees::{closed_deg, pitch_deg, PitchDeg, RollDeg, YawDeg};
 use super::safe_asin::safe_asin_domain;
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 use crate::ZyxEuler;
 
 /// Roll, pitch and yaw as ANO's `Quaternion::to_euler` computes them, in radians.
@@ -23,12 +25,13 @@ use crate::ZyxEuler;
 /// cos(roll)·cos(pitch) ≠ 0, which is what [`AnoEuler::to_quaternion`] inverts.
 ///
 /// ```
-/// use attitude::Quaternion;
+/// use attitude::UnitQuaternion;
 /// // A pure yaw of +30° about z reads as ANO yaw −30°, as in ANO's code.
-/// let q = Quaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 30f32.to_radians());
+/// let q = UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 30f32.to_radians());
 /// assert!((q.to_ano_euler().yaw_deg() + 30.0).abs() < 1e-4);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct AnoEuler<F: Real = f32> {
     /// Roll about the body x (nose) axis, radians, in [−π, π].
     pub roll_rad: F,
@@ -39,52 +42,58 @@ pub struct AnoEuler<F: Real = f32> {
 }
 
 impl<F: Real> AnoEuler<F> {
-    /// Builds the angles from degrees.
-    pub fn from_degrees(roll_deg: F, pitch_deg: F, yaw_deg: F) -> Self {
+    /// Builds the angles from degrees, each named by its type.
+    #[must_use]
+    pub fn from_degrees(roll: RollDeg<F>, pitch: PitchDeg<F>, yaw: YawDeg<F>) -> Self {
         Self {
-            roll_rad: roll_deg * F::RAD_PER_DEG,
-            pitch_rad: pitch_deg * F::RAD_PER_DEG,
-            yaw_rad: yaw_deg * F::RAD_PER_DEG,
+            roll_rad: roll.to_rad(),
+            pitch_rad: pitch.to_rad(),
+            yaw_rad: yaw.to_rad(),
         }
     }
 
-    /// Roll in degrees (what ANO's `to_euler` writes).
+    /// Roll in degrees (what ANO's `to_euler` writes), [−180°, 180°].
+    #[must_use]
     pub fn roll_deg(&self) -> F {
-        self.roll_rad * F::DEG_PER_RAD
+        closed_deg(self.roll_rad, F::PI, F::HALF_TURN_DEG)
     }
 
-    /// Pitch in degrees.
+    /// Pitch in degrees, [−90°, 90°].
+    #[must_use]
     pub fn pitch_deg(&self) -> F {
-        self.pitch_rad * F::DEG_PER_RAD
+        pitch_deg(self.pitch_rad)
     }
 
-    /// Yaw in degrees.
+    /// Yaw in degrees, [−180°, 180°].
+    #[must_use]
     pub fn yaw_deg(&self) -> F {
-        self.yaw_rad * F::DEG_PER_RAD
+        closed_deg(self.yaw_rad, F::PI, F::HALF_TURN_DEG)
     }
+}
 
-    /// The unit quaternion whose ANO angles these are, or [`AttitudeError::NonFinite`].
+impl<F: Real, M: Math<F>> WithMath<AnoEuler<F>, M> {
+    /// As [`AnoEuler::try_to_quaternion`], with the backend `M`.
     ///
     /// Roll and pitch fix the third row of C_b^n; the Z-Y-X yaw ψ is then the one solution of
     /// atan2(T12, T11) = ANO yaw, unique while cos(roll)·cos(pitch) ≠ 0 and increasingly
     /// ill-conditioned towards roll or pitch ±90° (where ANO's yaw stops depending on ψ).
     ///
     /// ```
-    /// use attitude::AnoEuler;
-    /// let e = AnoEuler::<f64>::from_degrees(25.0, -40.0, 120.0);
-    /// let back = e.to_quaternion().to_ano_euler();
+    /// use attitude::euler::{PitchDeg, RollDeg, YawDeg};
+    /// use attitude::{AnoEuler, Libm};
+    /// let e = AnoEuler::<f64>::from_degrees(RollDeg(25.0), PitchDeg(-40.0), YawDeg(120.0));
+    /// let back = e.with_math::<Libm>().to_quaternion().to_ano_euler();
     /// assert!((back.yaw_deg() - 120.0).abs() < 1e-10);
     /// assert!((back.roll_deg() - 25.0).abs() < 1e-10);
     /// ```
-    ///
-    /// With the math backend `M`.
-    pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
-        if !(self.roll_rad.is_finite() && self.pitch_rad.is_finite() && self.yaw_rad.is_finite()) {
+    pub fn try_to_quaternion(self) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let e = self.into_inner();
+        if !(e.roll_rad.is_finite() && e.pitch_rad.is_finite() && e.yaw_rad.is_finite()) {
             return Err(AttitudeError::NonFinite);
         }
-        let (sr, cr) = M::sin_cos(self.roll_rad);
-        let (sp, cp) = M::sin_cos(self.pitch_rad);
-        let (sy, cy) = M::sin_cos(self.yaw_rad);
+        let (sr, cr) = M::sin_cos(e.roll_rad);
+        let (sp, cp) = M::sin_cos(e.pitch_rad);
+        let (sy, cy) = M::sin_cos(e.yaw_rad);
         // Of Rz(ψ)·Ry(θ)·Rx(φ): T11 = cθ·cψ and T12 = sθ·sφ·cψ − cφ·sψ, a linear map of
         // (cψ, sψ) with determinant −cθ·cφ. Invert it for the direction (cos yaw, sin yaw).
         let sign = if cr < F::ZERO { -F::ONE } else { F::ONE };
@@ -92,17 +101,18 @@ impl<F: Real> AnoEuler<F> {
         let sin_psi = -sign * (cp * sy - sp * sr * cy);
         let psi = M::atan2(sin_psi, cos_psi);
         ZyxEuler {
-            roll_rad: self.roll_rad,
-            pitch_rad: self.pitch_rad,
+            roll_rad: e.roll_rad,
+            pitch_rad: e.pitch_rad,
             yaw_rad: psi,
         }
-        .try_to_quaternion_with::<M>()
+        .with_math::<M>()
+        .try_to_quaternion()
     }
 }
 
 quaternion_conversions!(AnoEuler);
 
-impl<F: Real> Quaternion<F> {
+euler_extraction! {
     /// ANO's `to_euler`, formula for formula ([`AnoEuler`]), on q as it is (not normalized
     /// first: a port must give what ANO gives).
     ///
@@ -111,42 +121,37 @@ impl<F: Real> Quaternion<F> {
     /// policy `safe_asin` already applies to pitch.
     ///
     /// ```
-    /// use attitude::Quaternion;
+    /// use attitude::UnitQuaternion;
     /// // About the body x axis: ANO calls it roll (the textbook calls it pitch).
-    /// let q = Quaternion::<f32>::from_axis_angle([1.0, 0.0, 0.0], 0.2);
-    /// assert!((q.to_ano_euler().roll_rad - 0.2).abs() < 1e-6);
+    /// let q = UnitQuaternion::<f32>::from_axis_angle([1.0, 0.0, 0.0], 0.2);
+    /// assert!((q.into_inner().to_ano_euler().roll_rad - 0.2).abs() < 1e-6);
     /// ```
-    pub fn to_ano_euler(&self) -> AnoEuler<F> {
-        self.to_ano_euler_with::<F::DefaultMath>()
-    }
+    to_ano_euler -> AnoEuler, super::finite_nonzero, ano_formulas
+}
 
-    /// [`Quaternion::to_ano_euler`] with the math backend `M`.
-    #[inline]
-    pub fn to_ano_euler_with<M: Math<F>>(&self) -> AnoEuler<F> {
-        if self.check().is_err() {
-            return AnoEuler::default();
-        }
-        let Quaternion { q0, q1, q2, q3 } = *self;
-        let (one, two) = (F::ONE, F::TWO);
-        // safe_asin, split so that the backend's asin shares one call with the two atan2.
-        let domain = safe_asin_domain(two * (q0 * q2 - q1 * q3));
-        let [roll, yaw, asin] = M::atan2_2_asin(
-            [two * (q0 * q1 + q2 * q3), two * (q1 * q2 - q0 * q3)],
-            [
-                one - two * (q1 * q1 + q2 * q2),
-                two * (q0 * q0 + q1 * q1) - one,
-            ],
-            domain.unwrap_or(F::ZERO),
-        );
-        let pitch = match domain {
-            Ok(_) => asin,
-            Err(constant) => constant,
-        };
-        AnoEuler {
-            roll_rad: zero_if_nan(roll),
-            pitch_rad: pitch,
-            yaw_rad: zero_if_nan(yaw),
-        }
+/// ANO's formulas on a finite, nonzero q.
+#[inline]
+fn ano_formulas<F: Real, M: Math<F>>(q: &Quaternion<F>) -> AnoEuler<F> {
+    let Quaternion { q0, q1, q2, q3 } = *q;
+    let (one, two) = (F::ONE, F::TWO);
+    // safe_asin, split so that the backend's asin shares one call with the two atan2.
+    let domain = safe_asin_domain(two * (q0 * q2 - q1 * q3));
+    let [roll, yaw, asin] = M::atan2_2_asin(
+        [two * (q0 * q1 + q2 * q3), two * (q1 * q2 - q0 * q3)],
+        [
+            one - two * (q1 * q1 + q2 * q2),
+            two * (q0 * q0 + q1 * q1) - one,
+        ],
+        domain.unwrap_or(F::ZERO),
+    );
+    let pitch = match domain {
+        Ok(_) => asin,
+        Err(constant) => constant,
+    };
+    AnoEuler {
+        roll_rad: zero_if_nan(roll),
+        pitch_rad: pitch,
+        yaw_rad: zero_if_nan(yaw),
     }
 }
 

@@ -6,6 +6,11 @@
 //! | [`ZyxEuler`] | yaw ψ, pitch θ, roll φ (aerospace, ArduPilot, PX4) | NED/FRD, NWU/FLU or ENU | Rz(ψ)·Ry(θ)·Rx(φ) |
 //! | [`AnoEuler`] | roll, pitch, yaw of ANO's `to_euler` | FLU body, z-up navigation | none: not one sequence |
 //!
+//! Built from radians with a struct literal (`ZyxEuler { roll_rad, pitch_rad, yaw_rad }`) or
+//! from degrees with one newtype per angle (`ZyxEuler::from_degrees(RollDeg(10.0),
+//! PitchDeg(20.0), YawDeg(30.0))`), so that no two orders read the same three numbers
+//! differently and swapping two angles does not compile.
+//!
 //! The textbook and Z-Y-X extractions take the angles straight from the quaternion
 //! (the half-sum/half-difference method of Bernardes & Viollet 2022): pitch comes from an atan2
 //! of two well-conditioned quantities, so it stays accurate through ±90°, where eq. 9.2.41's
@@ -20,40 +25,140 @@
 //! angles 0 (never NaN); call [`Quaternion::check`](crate::Quaternion::check) first to tell it
 //! apart. A finite, nonzero, non-unit q yields the angles of q/|q| in the textbook and Z-Y-X
 //! orders (the extraction is scale-free); the ANO order evaluates ANO's formulas on q as it is.
+//! A [`UnitQuaternion`](crate::UnitQuaternion) needs none of these checks, and its extractions
+//! skip them.
+//!
+//! **Degrees.** The `_deg` getters keep the documented ranges after the conversion's rounding:
+//! (−180°, 180°] and [−90°, 90°].
 
-/// The three conversions every angle type offers on top of its own `try_to_quaternion_with`:
-/// the default backend, and the infallible form that falls back to the identity.
-macro_rules! quaternion_conversions {
-    ($ty:ident) => {
-        impl<F: Real> $ty<F> {
-            /// The unit quaternion of these angles; [`Quaternion::IDENTITY`] if an angle is NaN
-            #[doc = concat!("or infinite (see [`", stringify!($ty), "::try_to_quaternion`]).")]
-            pub fn to_quaternion(&self) -> Quaternion<F> {
-                self.to_quaternion_with::<F::DefaultMath>()
+/// The extraction `$method` on [`Quaternion`] (checked by `$prepare`, then `$kernel`), on
+/// [`UnitQuaternion`] (`$kernel` alone), and on both views; the documentation given is the
+/// `Quaternion` method's.
+macro_rules! euler_extraction {
+    ($(#[$doc:meta])* $method:ident -> $angles:ident, $prepare:path, $kernel:ident) => {
+        impl<F: Real> Quaternion<F> {
+            $(#[$doc])*
+            #[must_use]
+            #[inline(always)]
+            pub fn $method(&self) -> $angles<F> {
+                self.with_math::<F::DefaultMath>().$method()
             }
+        }
 
-            #[doc = concat!("[`", stringify!($ty), "::to_quaternion`] with the math backend `M`.")]
-            pub fn to_quaternion_with<M: Math<F>>(&self) -> Quaternion<F> {
-                self.try_to_quaternion_with::<M>()
-                    .unwrap_or(Quaternion::IDENTITY)
+        impl<F: Real, M: Math<F>> WithMath<Quaternion<F>, M> {
+            #[doc = concat!("As [`Quaternion::", stringify!($method), "`], with the backend `M`.")]
+            #[must_use]
+            #[inline]
+            pub fn $method(self) -> $angles<F> {
+                match $prepare(self.get()) {
+                    Ok(q) => $kernel::<F, M>(&q),
+                    Err(_) => $angles::default(),
+                }
             }
+        }
 
-            /// The unit quaternion, or [`AttitudeError::NonFinite`] if an angle is NaN or
-            /// infinite.
-            pub fn try_to_quaternion(&self) -> Result<Quaternion<F>, AttitudeError> {
-                self.try_to_quaternion_with::<F::DefaultMath>()
+        impl<F: Real> UnitQuaternion<F> {
+            #[doc = concat!("As [`Quaternion::", stringify!($method), "`], without its input checks (a unit quaternion passes them).")]
+            #[must_use]
+            #[inline(always)]
+            pub fn $method(&self) -> $angles<F> {
+                self.with_math::<F::DefaultMath>().$method()
+            }
+        }
+
+        impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
+            #[doc = concat!("As [`UnitQuaternion::", stringify!($method), "`], with the backend `M`.")]
+            #[must_use]
+            #[inline]
+            pub fn $method(self) -> $angles<F> {
+                $kernel::<F, M>(self.get())
             }
         }
     };
 }
 
+/// The conversions every angle type offers on top of the view's own `try_to_quaternion`: the
+/// default backend, the infallible form that falls back to the identity, and `with_math`.
+macro_rules! quaternion_conversions {
+    ($ty:ident) => {
+        impl<F: Real> $ty<F> {
+            /// The unit quaternion of these angles; [`UnitQuaternion::IDENTITY`] if an angle is
+            #[doc = concat!("NaN or infinite (see [`", stringify!($ty), "::try_to_quaternion`]).")]
+            #[must_use]
+            #[inline(always)]
+            pub fn to_quaternion(&self) -> UnitQuaternion<F> {
+                self.with_math::<F::DefaultMath>().to_quaternion()
+            }
+
+            /// The unit quaternion, or [`AttitudeError::NonFinite`] if an angle is NaN or
+            /// infinite.
+            #[inline(always)]
+            pub fn try_to_quaternion(&self) -> Result<UnitQuaternion<F>, AttitudeError> {
+                self.with_math::<F::DefaultMath>().try_to_quaternion()
+            }
+
+            /// These angles seen through the math backend `M` (see [`WithMath`]).
+            #[inline(always)]
+            pub const fn with_math<M: Math<F>>(self) -> WithMath<Self, M> {
+                WithMath::new(self)
+            }
+        }
+
+        impl<F: Real, M: Math<F>> WithMath<$ty<F>, M> {
+            #[doc = concat!("As [`", stringify!($ty), "::to_quaternion`], with the backend `M`.")]
+            #[must_use]
+            #[inline]
+            pub fn to_quaternion(self) -> UnitQuaternion<F> {
+                self.try_to_quaternion().unwrap_or(UnitQuaternion::IDENTITY)
+            }
+        }
+    };
+}
+
+/// A newtype for one angle in degrees, so that constructors taking several cannot be called
+/// with them in the wrong order.
+macro_rules! degrees_newtype {
+    ($(#[$doc:meta])* $name:ident) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, Default, PartialEq, PartialOrd)]
+        #[repr(transparent)]
+        pub struct $name<F: Real = f32>(pub F);
+
+        impl<F: Real> $name<F> {
+            #[inline(always)]
+            pub(crate) fn to_rad(self) -> F {
+                self.0 * F::RAD_PER_DEG
+            }
+        }
+    };
+}
+
+use crate::error::AttitudeError;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+
+/// The input check of the scale-free extractions: q rescaled by a power of two into the range
+/// where their kernel neither overflows nor underflows.
+#[inline(always)]
+fn safe_range<F: Real>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeError> {
+    q.scaled_into_safe_range().map(|(scaled, _)| scaled)
+}
+
+/// The input check of ANO's formulas, which take q as it is: finite and nonzero.
+#[inline(always)]
+fn finite_nonzero<F: Real>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeError> {
+    q.check()
+}
+
 mod ano;
+mod degrees;
 mod half_angle;
 mod safe_asin;
 mod textbook;
 mod zyx;
 
 pub use ano::AnoEuler;
-pub use safe_asin::{safe_asin, safe_asin_with};
+pub use degrees::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
+pub use safe_asin::safe_asin;
 pub use textbook::TextbookEuler;
 pub use zyx::ZyxEuler;

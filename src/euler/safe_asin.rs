@@ -1,6 +1,6 @@
 //! `safe_asin`, as ArduPilot's AP_Math defines it and ANO copied it.
 
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::real::Real;
 
 /// Arcsine that never returns NaN: NaN → 0, x ≥ 1 → π/2, x ≤ −1 → −π/2, else asin(x).
@@ -16,16 +16,28 @@ use crate::real::Real;
 /// assert_eq!(safe_asin(f32::NAN), 0.0);
 /// assert_eq!(safe_asin(-2.0f64), -core::f64::consts::FRAC_PI_2);
 /// ```
+///
+/// With another backend: `WithMath::<F, M>::new(x).safe_asin()`.
+#[must_use]
+#[inline(always)]
 pub fn safe_asin<F: Real>(x: F) -> F {
-    safe_asin_with::<F, F::DefaultMath>(x)
+    WithMath::<F, F::DefaultMath>::new(x).safe_asin()
 }
 
-/// [`safe_asin`] with the math backend `M`.
-#[inline]
-pub fn safe_asin_with<F: Real, M: Math<F>>(x: F) -> F {
-    match safe_asin_domain(x) {
-        Ok(inside) => M::asin(inside),
-        Err(constant) => constant,
+impl<F: Real, M: Math<F>> WithMath<F, M> {
+    /// As [`safe_asin`], with the backend `M`.
+    ///
+    /// ```
+    /// use attitude::{Libm, WithMath};
+    /// assert_eq!(WithMath::<f32, Libm>::new(2.0).safe_asin(), core::f32::consts::FRAC_PI_2);
+    /// ```
+    #[must_use]
+    #[inline]
+    pub fn safe_asin(self) -> F {
+        match safe_asin_domain(self.into_inner()) {
+            Ok(inside) => M::asin(inside),
+            Err(constant) => constant,
+        }
     }
 }
 

@@ -1,10 +1,12 @@
 //! Order 1, the textbook's: heading Ψ, pitch θ, roll γ in ENU / right-forward-up (秦永元 §9.2.2).
 
+use super::degrees::{half_open_deg, pitch_deg, HeadingDeg, PitchDeg, RollDeg};
 use super::half_angle::tait_bryan;
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::{unit_from_sin_cos, UnitQuaternion};
 
 /// Heading, pitch and roll of 秦永元《惯性导航》eq. 9.2.41, in radians.
 ///
@@ -14,14 +16,16 @@ use crate::real::Real;
 /// Ranges: θ ∈ [−π/2, π/2], Ψ and γ ∈ (−π, π]. scipy: `as_euler('ZXY')` = [−Ψ, θ, γ].
 ///
 /// ```
-/// use attitude::{Quaternion, TextbookEuler};
-/// let e = TextbookEuler::<f32>::from_degrees(30.0, 10.0, -5.0);
+/// use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+/// use attitude::TextbookEuler;
+/// let e = TextbookEuler::<f32>::from_degrees(HeadingDeg(30.0), PitchDeg(10.0), RollDeg(-5.0));
 /// let back = e.to_quaternion().to_textbook_euler();
 /// assert!((back.heading_deg() - 30.0).abs() < 1e-4);
 /// assert!((back.pitch_deg() - 10.0).abs() < 1e-4);
 /// assert!((back.roll_deg() + 5.0).abs() < 1e-4);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct TextbookEuler<F: Real = f32> {
     /// Heading Ψ, radians, north-by-east positive, in (−π, π].
     pub heading_rad: F,
@@ -32,28 +36,32 @@ pub struct TextbookEuler<F: Real = f32> {
 }
 
 impl<F: Real> TextbookEuler<F> {
-    /// Builds the angles from degrees.
-    pub fn from_degrees(heading_deg: F, pitch_deg: F, roll_deg: F) -> Self {
+    /// Builds the angles from degrees, each named by its type.
+    #[must_use]
+    pub fn from_degrees(heading: HeadingDeg<F>, pitch: PitchDeg<F>, roll: RollDeg<F>) -> Self {
         Self {
-            heading_rad: heading_deg * F::RAD_PER_DEG,
-            pitch_rad: pitch_deg * F::RAD_PER_DEG,
-            roll_rad: roll_deg * F::RAD_PER_DEG,
+            heading_rad: heading.to_rad(),
+            pitch_rad: pitch.to_rad(),
+            roll_rad: roll.to_rad(),
         }
     }
 
     /// Heading Ψ in degrees, (−180°, 180°].
+    #[must_use]
     pub fn heading_deg(&self) -> F {
-        self.heading_rad * F::DEG_PER_RAD
+        half_open_deg(self.heading_rad)
     }
 
     /// Heading Ψ in degrees as a compass reads it, in [0°, 360°).
     ///
     /// ```
-    /// let e = attitude::TextbookEuler::<f64>::from_degrees(-90.0, 0.0, 0.0);
+    /// use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+    /// let e = attitude::TextbookEuler::<f64>::from_degrees(HeadingDeg(-90.0), PitchDeg(0.0), RollDeg(0.0));
     /// assert!((e.heading_0_360_deg() - 270.0).abs() < 1e-12);
     /// ```
+    #[must_use]
     pub fn heading_0_360_deg(&self) -> F {
-        let full = F::from_f64(360.0);
+        let full = F::FULL_TURN_DEG;
         let h = self.heading_deg();
         let h = if h < F::ZERO { h + full } else { h };
         // A tiny negative heading plus 360 can round up to 360 itself.
@@ -64,70 +72,67 @@ impl<F: Real> TextbookEuler<F> {
         }
     }
 
-    /// Pitch θ in degrees.
+    /// Pitch θ in degrees, [−90°, 90°].
+    #[must_use]
     pub fn pitch_deg(&self) -> F {
-        self.pitch_rad * F::DEG_PER_RAD
+        pitch_deg(self.pitch_rad)
     }
 
-    /// Roll γ in degrees.
+    /// Roll γ in degrees, (−180°, 180°].
+    #[must_use]
     pub fn roll_deg(&self) -> F {
-        self.roll_rad * F::DEG_PER_RAD
+        half_open_deg(self.roll_rad)
     }
+}
 
-    /// [`TextbookEuler::try_to_quaternion`] with the math backend `M`.
-    pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
-        if !(self.heading_rad.is_finite()
-            && self.pitch_rad.is_finite()
-            && self.roll_rad.is_finite())
-        {
+impl<F: Real, M: Math<F>> WithMath<TextbookEuler<F>, M> {
+    /// As [`TextbookEuler::try_to_quaternion`], with the backend `M`.
+    pub fn try_to_quaternion(self) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let e = self.into_inner();
+        if !(e.heading_rad.is_finite() && e.pitch_rad.is_finite() && e.roll_rad.is_finite()) {
             return Err(AttitudeError::NonFinite);
         }
         // qz(−Ψ) ⊗ qx(θ) ⊗ qy(γ), multiplied out.
-        let (sz, cz) = M::sin_cos(-self.heading_rad * F::HALF);
-        let (sx, cx) = M::sin_cos(self.pitch_rad * F::HALF);
-        let (sy, cy) = M::sin_cos(self.roll_rad * F::HALF);
-        Ok(Quaternion::new(
+        let (sz, cz) = M::sin_cos(-e.heading_rad * F::HALF);
+        let (sx, cx) = M::sin_cos(e.pitch_rad * F::HALF);
+        let (sy, cy) = M::sin_cos(e.roll_rad * F::HALF);
+        Ok(unit_from_sin_cos::<F, M>(Quaternion::new(
             cz * cx * cy - sz * sx * sy,
             cz * sx * cy - sz * cx * sy,
             cz * cx * sy + sz * sx * cy,
             sz * cx * cy + cz * sx * sy,
-        ))
+        )))
     }
 }
 
 quaternion_conversions!(TextbookEuler);
 
-impl<F: Real> Quaternion<F> {
+euler_extraction! {
     /// Heading, pitch and roll in the textbook's order and frames ([`TextbookEuler`]).
     ///
     /// Accurate through ±90° pitch; see the [module notes](crate::euler) for the gimbal-lock and
     /// bad-input policies.
     ///
     /// ```
-    /// use attitude::Quaternion;
+    /// use attitude::UnitQuaternion;
     /// // Nose up 90°: a rotation about the body x (right-wing) axis.
-    /// let q = Quaternion::<f32>::from_axis_angle([1.0, 0.0, 0.0], core::f32::consts::FRAC_PI_2);
-    /// let e = q.to_textbook_euler();
+    /// let q = UnitQuaternion::<f32>::from_axis_angle([1.0, 0.0, 0.0], core::f32::consts::FRAC_PI_2);
+    /// let e = q.into_inner().to_textbook_euler();
     /// assert!((e.pitch_deg() - 90.0).abs() < 1e-5);
     /// assert_eq!((e.heading_rad, e.roll_rad), (0.0, 0.0));
     /// ```
-    pub fn to_textbook_euler(&self) -> TextbookEuler<F> {
-        self.to_textbook_euler_with::<F::DefaultMath>()
-    }
+    to_textbook_euler -> TextbookEuler, super::safe_range, textbook_from_safe_range
+}
 
-    /// [`Quaternion::to_textbook_euler`] with the math backend `M`.
-    #[inline]
-    pub fn to_textbook_euler_with<M: Math<F>>(&self) -> TextbookEuler<F> {
-        let Ok((q, _)) = self.scaled_into_safe_range() else {
-            return TextbookEuler::default();
-        };
-        // Extrinsic Y-X-Z in Bernardes & Viollet's notation (i = y, j = x, k = z, sign −1).
-        let (heading_rad, pitch_rad, roll_rad) =
-            tait_bryan::<F, M>(q.q0 - q.q1, q.q2 - q.q3, q.q1 + q.q0, -q.q3 - q.q2);
-        TextbookEuler {
-            heading_rad,
-            pitch_rad,
-            roll_rad,
-        }
+/// The textbook angles of a finite q with |q|² in the kernel's safe range (a unit q is).
+#[inline]
+fn textbook_from_safe_range<F: Real, M: Math<F>>(q: &Quaternion<F>) -> TextbookEuler<F> {
+    // Extrinsic Y-X-Z in Bernardes & Viollet's notation (i = y, j = x, k = z, sign −1).
+    let (heading_rad, pitch_rad, roll_rad) =
+        tait_bryan::<F, M>(q.q0 - q.q1, q.q2 - q.q3, q.q1 + q.q0, -q.q3 - q.q2);
+    TextbookEuler {
+        heading_rad,
+        pitch_rad,
+        roll_rad,
     }
 }

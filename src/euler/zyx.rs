@@ -1,10 +1,12 @@
 //! Order 3, aerospace Z-Y-X: yaw ψ, pitch θ, roll φ (ArduPilot, PX4, Fusion, scipy 'ZYX').
 
+use super::degrees::{half_open_deg, pitch_deg, PitchDeg, RollDeg, YawDeg};
 use super::half_angle::tait_bryan;
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::{unit_from_sin_cos, UnitQuaternion};
 
 /// Roll, pitch and yaw of C_b^n = Rz(ψ)·Ry(θ)·Rx(φ), in radians.
 ///
@@ -14,14 +16,16 @@ use crate::real::Real;
 /// nose down. Ranges: θ ∈ [−π/2, π/2], φ and ψ ∈ (−π, π]. scipy: `as_euler('ZYX')` = [ψ, θ, φ].
 ///
 /// ```
+/// use attitude::euler::{PitchDeg, RollDeg, YawDeg};
 /// use attitude::ZyxEuler;
-/// let e = ZyxEuler::<f64>::from_degrees(10.0, -20.0, 135.0);
+/// let e = ZyxEuler::<f64>::from_degrees(RollDeg(10.0), PitchDeg(-20.0), YawDeg(135.0));
 /// let back = e.to_quaternion().to_zyx_euler();
 /// assert!((back.roll_deg() - 10.0).abs() < 1e-12);
 /// assert!((back.pitch_deg() + 20.0).abs() < 1e-12);
 /// assert!((back.yaw_deg() - 135.0).abs() < 1e-12);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[repr(C)]
 pub struct ZyxEuler<F: Real = f32> {
     /// Roll φ about the body x axis, radians, in (−π, π].
     pub roll_rad: F,
@@ -32,51 +36,58 @@ pub struct ZyxEuler<F: Real = f32> {
 }
 
 impl<F: Real> ZyxEuler<F> {
-    /// Builds the angles from degrees.
-    pub fn from_degrees(roll_deg: F, pitch_deg: F, yaw_deg: F) -> Self {
+    /// Builds the angles from degrees, each named by its type.
+    #[must_use]
+    pub fn from_degrees(roll: RollDeg<F>, pitch: PitchDeg<F>, yaw: YawDeg<F>) -> Self {
         Self {
-            roll_rad: roll_deg * F::RAD_PER_DEG,
-            pitch_rad: pitch_deg * F::RAD_PER_DEG,
-            yaw_rad: yaw_deg * F::RAD_PER_DEG,
+            roll_rad: roll.to_rad(),
+            pitch_rad: pitch.to_rad(),
+            yaw_rad: yaw.to_rad(),
         }
     }
 
-    /// Roll φ in degrees.
+    /// Roll φ in degrees, (−180°, 180°].
+    #[must_use]
     pub fn roll_deg(&self) -> F {
-        self.roll_rad * F::DEG_PER_RAD
+        half_open_deg(self.roll_rad)
     }
 
-    /// Pitch θ in degrees.
+    /// Pitch θ in degrees, [−90°, 90°].
+    #[must_use]
     pub fn pitch_deg(&self) -> F {
-        self.pitch_rad * F::DEG_PER_RAD
+        pitch_deg(self.pitch_rad)
     }
 
-    /// Yaw ψ in degrees.
+    /// Yaw ψ in degrees, (−180°, 180°].
+    #[must_use]
     pub fn yaw_deg(&self) -> F {
-        self.yaw_rad * F::DEG_PER_RAD
+        half_open_deg(self.yaw_rad)
     }
+}
 
-    /// [`ZyxEuler::try_to_quaternion`] with the math backend `M`.
-    pub fn try_to_quaternion_with<M: Math<F>>(&self) -> Result<Quaternion<F>, AttitudeError> {
-        if !(self.roll_rad.is_finite() && self.pitch_rad.is_finite() && self.yaw_rad.is_finite()) {
+impl<F: Real, M: Math<F>> WithMath<ZyxEuler<F>, M> {
+    /// As [`ZyxEuler::try_to_quaternion`], with the backend `M`.
+    pub fn try_to_quaternion(self) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let e = self.into_inner();
+        if !(e.roll_rad.is_finite() && e.pitch_rad.is_finite() && e.yaw_rad.is_finite()) {
             return Err(AttitudeError::NonFinite);
         }
         // qz(ψ) ⊗ qy(θ) ⊗ qx(φ), multiplied out.
-        let (sr, cr) = M::sin_cos(self.roll_rad * F::HALF);
-        let (sp, cp) = M::sin_cos(self.pitch_rad * F::HALF);
-        let (sy, cy) = M::sin_cos(self.yaw_rad * F::HALF);
-        Ok(Quaternion::new(
+        let (sr, cr) = M::sin_cos(e.roll_rad * F::HALF);
+        let (sp, cp) = M::sin_cos(e.pitch_rad * F::HALF);
+        let (sy, cy) = M::sin_cos(e.yaw_rad * F::HALF);
+        Ok(unit_from_sin_cos::<F, M>(Quaternion::new(
             cr * cp * cy + sr * sp * sy,
             sr * cp * cy - cr * sp * sy,
             cr * sp * cy + sr * cp * sy,
             cr * cp * sy - sr * sp * cy,
-        ))
+        )))
     }
 }
 
 quaternion_conversions!(ZyxEuler);
 
-impl<F: Real> Quaternion<F> {
+euler_extraction! {
     /// Roll, pitch and yaw in the aerospace Z-Y-X order ([`ZyxEuler`]).
     ///
     /// Accurate through ±90° pitch; see the [module notes](crate::euler) for the gimbal-lock and
@@ -90,23 +101,18 @@ impl<F: Real> Quaternion<F> {
     /// assert!((e.pitch_deg() + 90.0).abs() < 1e-3);
     /// assert!(e.roll_rad.is_finite() && e.yaw_rad.is_finite());
     /// ```
-    pub fn to_zyx_euler(&self) -> ZyxEuler<F> {
-        self.to_zyx_euler_with::<F::DefaultMath>()
-    }
+    to_zyx_euler -> ZyxEuler, super::safe_range, zyx_from_safe_range
+}
 
-    /// [`Quaternion::to_zyx_euler`] with the math backend `M`.
-    #[inline]
-    pub fn to_zyx_euler_with<M: Math<F>>(&self) -> ZyxEuler<F> {
-        let Ok((q, _)) = self.scaled_into_safe_range() else {
-            return ZyxEuler::default();
-        };
-        // Extrinsic X-Y-Z in Bernardes & Viollet's notation (i = x, j = y, k = z, sign +1).
-        let (yaw_rad, pitch_rad, roll_rad) =
-            tait_bryan::<F, M>(q.q0 - q.q2, q.q1 + q.q3, q.q2 + q.q0, q.q3 - q.q1);
-        ZyxEuler {
-            roll_rad,
-            pitch_rad,
-            yaw_rad,
-        }
+/// The Z-Y-X angles of a finite q with |q|² in the kernel's safe range (a unit q is).
+#[inline]
+fn zyx_from_safe_range<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ZyxEuler<F> {
+    // Extrinsic X-Y-Z in Bernardes & Viollet's notation (i = x, j = y, k = z, sign +1).
+    let (yaw_rad, pitch_rad, roll_rad) =
+        tait_bryan::<F, M>(q.q0 - q.q2, q.q1 + q.q3, q.q2 + q.q0, q.q3 - q.q1);
+    ZyxEuler {
+        roll_rad,
+        pitch_rad,
+        yaw_rad,
     }
 }

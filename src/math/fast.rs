@@ -1,5 +1,6 @@
 //! The crate's own fast backend: f32-only polynomial kernels with a proven (swept) error.
 
+use super::hooks::Hooks;
 use super::{fast_atan2, fast_sincos, fast_sqrt, Math};
 
 /// Fast f32 kernels written for the Cortex-M4F: only f32 multiplies, adds, one division per
@@ -26,7 +27,7 @@ use super::{fast_atan2, fast_sincos, fast_sqrt, Math};
 /// ```
 /// use attitude::{Fast, Quaternion};
 /// let q = Quaternion::new(0.9f32, 0.1, 0.3, -0.2).normalize_or_identity();
-/// let fast = q.to_zyx_euler_with::<Fast>();
+/// let fast = q.with_math::<Fast>().to_zyx_euler();
 /// let libm = q.to_zyx_euler();
 /// assert!((fast.yaw_rad - libm.yaw_rad).abs() < 1e-6);
 /// ```
@@ -51,6 +52,9 @@ impl Math<f32> for Fast {
     fn sin_cos(x: f32) -> (f32, f32) {
         fast_sincos::sin_cos(x)
     }
+}
+
+impl Hooks<f32> for Fast {
     #[inline(always)]
     fn atan2_3(y: [f32; 3], x: [f32; 3]) -> [f32; 3] {
         fast_atan2::atan2_3(y, x)
@@ -69,3 +73,50 @@ impl Math<f32> for Fast {
 
 // The f32-only kernels have nothing to offer in f64: reference accuracy there.
 f64_through_libm!(Fast);
+
+#[cfg(test)]
+mod tests {
+    extern crate std;
+    use super::{Fast, Hooks, Math};
+    use std::println;
+
+    fn ulps(got: f32, want: f32) -> u32 {
+        (got.to_bits() as i64 - want.to_bits() as i64).unsigned_abs() as u32
+    }
+
+    /// Worst ulp error of sqrt and 1/sqrt over every `stride`-th f32 in [1, 4). (On x86 and
+    /// AArch64 hosts `Fast::sqrt` is libm's hardware root; the Newton kernel the Cortex-M runs
+    /// has its own unit tests in src/math/fast_sqrt.rs. `inv_sqrt` is the Newton kernel everywhere.) (one period of the
+    /// bit trick, so it covers every mantissa pattern either exponent parity sees).
+    fn sqrt_sweep(stride: u32) -> (u32, u32) {
+        let (lo, hi) = (1.0f32.to_bits(), 4.0f32.to_bits());
+        let (mut ws, mut wi) = (0, 0);
+        let mut b = lo;
+        while b < hi {
+            let x = f32::from_bits(b);
+            let exact = (x as f64).sqrt();
+            ws = ws.max(ulps(<Fast as Math<f32>>::sqrt(x), exact as f32));
+            wi = wi.max(ulps(
+                <Fast as Hooks<f32>>::inv_sqrt(x),
+                (1.0 / exact) as f32,
+            ));
+            b += stride;
+        }
+        (ws, wi)
+    }
+
+    #[test]
+    fn sqrt_within_1_ulp_and_inv_sqrt_within_2_ulp() {
+        let (ws, wi) = sqrt_sweep(7);
+        assert!(ws <= 1, "sqrt worst {ws} ulp");
+        assert!(wi <= 2, "inv_sqrt worst {wi} ulp");
+    }
+
+    #[test]
+    #[ignore = "exhaustive over [1, 4); run in release"]
+    fn sqrt_and_inv_sqrt_for_every_f32_in_one_to_four() {
+        let (ws, wi) = sqrt_sweep(1);
+        println!("every f32 in [1, 4): sqrt worst {ws} ulp, inv_sqrt worst {wi} ulp");
+        assert!(ws <= 1 && wi <= 2);
+    }
+}

@@ -1,5 +1,6 @@
 //! The reference backend: the `libm` crate (a port of musl), correctly rounded or within 1 ulp.
 
+use super::hooks::Hooks;
 use super::Math;
 
 /// The `libm` crate: reference accuracy.
@@ -29,6 +30,10 @@ impl Math<f32> for Libm {
         libm::sincosf(x)
     }
 }
+
+// libm is correctly rounded already: the defaults (1/sqrt, three atan2) are its best.
+impl Hooks<f32> for Libm {}
+impl Hooks<f64> for Libm {}
 
 impl Math<f64> for Libm {
     #[inline]

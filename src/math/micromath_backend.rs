@@ -1,5 +1,6 @@
 //! The `micromath` crate's approximations, as they are.
 
+use super::hooks::Hooks;
 use super::Math;
 use micromath::F32Ext;
 
@@ -14,12 +15,16 @@ use micromath::F32Ext;
 /// (∞, ∞) beyond about 1e9 rad, which made `to_quaternion` of such finite angles a zero or NaN
 /// quaternion.
 ///
+/// Normalization keeps the unit-norm invariant anyway: micromath's inverse square root (about
+/// 5 % off) is refined by three Newton steps, each squaring the relative error, so a quaternion
+/// normalized with this backend is unit to within 1e-6 like with every other backend.
+///
 /// `Math<f64>` delegates to [`Libm`](crate::Libm): micromath has no `f64` functions.
 ///
 /// ```
-/// use attitude::{Micromath, Quaternion};
-/// let q = Quaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 0.5);
-/// let yaw = q.to_zyx_euler_with::<Micromath>().yaw_rad;
+/// use attitude::{Micromath, UnitQuaternion};
+/// let q = UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 0.5);
+/// let yaw = q.with_math::<Micromath>().to_zyx_euler().yaw_rad;
 /// assert!((yaw - 0.5).abs() < 0.05);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -47,9 +52,20 @@ impl Math<f32> for Micromath {
             <crate::Fast as Math<f32>>::sin_cos(x)
         }
     }
+}
+
+impl Hooks<f32> for Micromath {
+    // sin² + cos² is up to 0.4 % off 1 within ±1024 rad.
+    const SIN_COS_ON_UNIT_CIRCLE: bool = false;
     #[inline]
     fn inv_sqrt(x: f32) -> f32 {
-        F32Ext::invsqrt(x)
+        // Newton on 1/y² = x: y ← y·(3 − x·y²)/2 takes a relative error e to about 1.5·e², so
+        // 5 % becomes 4e-3, 2e-5, then f32 rounding.
+        let mut y = F32Ext::invsqrt(x);
+        for _ in 0..3 {
+            y = y * (1.5 - 0.5 * x * y * y);
+        }
+        y
     }
 }
 

@@ -1,10 +1,13 @@
 //! Math backends: every transcendental the crate evaluates goes through [`Math`].
 //!
 //! All backends are compiled into every build, so one test run or one benchmark can compare
-//! them on the same inputs; the cargo feature `default-libm` only picks [`DefaultMath`], the
-//! backend behind the plain methods such as
-//! [`Quaternion::to_zyx_euler`](crate::Quaternion::to_zyx_euler). Each method that computes a
-//! transcendental also has a `_with::<M>()` twin that takes the backend as a type parameter.
+//! them on the same inputs. The plain methods (such as
+//! [`Quaternion::to_zyx_euler`](crate::Quaternion::to_zyx_euler)) use the scalar type's
+//! [`Real::DefaultMath`](crate::Real::DefaultMath): [`Fast`] for `f32`, [`Libm`] for `f64`. No
+//! cargo feature changes that, so one crate's choice never changes another's results.
+//!
+//! Any other backend is picked per call through the one view [`WithMath`]: `value.with_math::<M>()`
+//! offers every backend-dependent operation of `value` under the same name.
 
 /// `Math<f64>` for a backend whose own kernels are f32-only: every call goes to [`Libm`].
 macro_rules! f64_through_libm {
@@ -27,6 +30,7 @@ macro_rules! f64_through_libm {
                 <$crate::math::Libm as $crate::math::Math<f64>>::sin_cos(x)
             }
         }
+        impl $crate::math::hooks::Hooks<f64> for $backend {}
     };
 }
 
@@ -36,38 +40,76 @@ mod fast_sincos;
 mod fast_sqrt;
 mod libm_backend;
 mod micromath_backend;
+mod with_math;
 
 pub use fast::Fast;
 pub use libm_backend::Libm;
 pub use micromath_backend::Micromath;
+pub use with_math::WithMath;
 
-#[cfg(all(feature = "default-micromath", feature = "default-fast"))]
-compile_error!(
-    "features `default-micromath` and `default-fast` are mutually exclusive: enable at most one"
-);
+/// The crate-internal kernels a backend may specialize: kept off the public [`Math`] surface
+/// (a sealed supertrait), so they can change without a breaking release.
+pub(crate) mod hooks {
+    use crate::real::Real;
 
-/// The backend behind the plain methods, picked by cargo feature: [`Libm`] (`default-libm`, on
-/// by default), [`Micromath`] (`default-micromath`) or [`Fast`] (`default-fast`). Either of the
-/// last two takes priority over `default-libm`; both at once is a compile error.
-#[cfg(not(any(feature = "default-micromath", feature = "default-fast")))]
-pub type DefaultMath = Libm;
-/// The backend behind the plain methods, picked by cargo feature: here `default-micromath`.
-#[cfg(all(feature = "default-micromath", not(feature = "default-fast")))]
-pub type DefaultMath = Micromath;
-/// The backend behind the plain methods, picked by cargo feature: here `default-fast`.
-#[cfg(all(feature = "default-fast", not(feature = "default-micromath")))]
-pub type DefaultMath = Fast;
+    /// Batched and reciprocal kernels with defaults built on [`super::Math`]'s functions.
+    pub trait Hooks<F> {
+        /// Whether sin² + cos² of [`super::Math::sin_cos`] is 1 to within a few ulp, so that a
+        /// quaternion built from its values is unit without normalizing.
+        const SIN_COS_ON_UNIT_CIRCLE: bool = true;
+        /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), atan2(y[2], x[2])]`, the three arctangents
+        /// of an Euler extraction; a backend may share work across the three (same values).
+        #[inline]
+        fn atan2_3(y: [F; 3], x: [F; 3]) -> [F; 3]
+        where
+            Self: super::Math<F>,
+            F: Copy,
+        {
+            [
+                Self::atan2(y[0], x[0]),
+                Self::atan2(y[1], x[1]),
+                Self::atan2(y[2], x[2]),
+            ]
+        }
+        /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for s ∈ [−1, 1]: the three
+        /// transcendentals of ANO's `to_euler`.
+        #[inline]
+        fn atan2_2_asin(y: [F; 2], x: [F; 2], s: F) -> [F; 3]
+        where
+            Self: super::Math<F>,
+            F: Copy,
+        {
+            [
+                Self::atan2(y[0], x[0]),
+                Self::atan2(y[1], x[1]),
+                Self::asin(s),
+            ]
+        }
+        /// 1/√x within 1e-7 relative for x in [2^-40, 2^40], the range normalization feeds it:
+        /// the unit-norm invariant of every backend rests on this bound.
+        #[inline]
+        fn inv_sqrt(x: F) -> F
+        where
+            Self: super::Math<F>,
+            F: Real,
+        {
+            F::ONE / Self::sqrt(x)
+        }
+    }
+}
 
 /// The transcendental functions the crate needs, for one scalar type `F`.
 ///
-/// A backend is a zero-sized marker type implementing `Math<f32>` and `Math<f64>`.
+/// A backend is a zero-sized marker type implementing `Math<f32>` and `Math<f64>`: [`Fast`],
+/// [`Libm`] or [`Micromath`]. The trait is sealed (its internal kernels are not public), so the
+/// set of backends is this crate's; pick one per call with [`WithMath`].
 ///
 /// ```
 /// use attitude::{Libm, Math};
 /// let (s, c) = <Libm as Math<f32>>::sin_cos(0.5);
 /// assert!((s * s + c * c - 1.0).abs() < 1e-6);
 /// ```
-pub trait Math<F> {
+pub trait Math<F>: hooks::Hooks<F> {
     /// Square root; NaN for negative input.
     fn sqrt(x: F) -> F;
     /// Four-quadrant arctangent of `y/x` in [−π, π].
@@ -76,41 +118,4 @@ pub trait Math<F> {
     fn asin(x: F) -> F;
     /// `(sin x, cos x)`.
     fn sin_cos(x: F) -> (F, F);
-    /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), atan2(y[2], x[2])]`, the three arctangents of
-    /// an Euler extraction. The default calls [`Math::atan2`] three times; a backend may
-    /// override it to share work across the three (it must return the same values).
-    #[inline]
-    fn atan2_3(y: [F; 3], x: [F; 3]) -> [F; 3]
-    where
-        F: Copy,
-    {
-        [
-            Self::atan2(y[0], x[0]),
-            Self::atan2(y[1], x[1]),
-            Self::atan2(y[2], x[2]),
-        ]
-    }
-    /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for s ∈ [−1, 1]: the three
-    /// transcendentals of ANO's `to_euler`. The default calls the three functions; a backend
-    /// may override it to share work between them (it must return the same values).
-    #[inline]
-    fn atan2_2_asin(y: [F; 2], x: [F; 2], s: F) -> [F; 3]
-    where
-        F: Copy,
-    {
-        [
-            Self::atan2(y[0], x[0]),
-            Self::atan2(y[1], x[1]),
-            Self::asin(s),
-        ]
-    }
-    /// 1/√x, used by normalization. The default is `1 / sqrt(x)` (two roundings); a backend
-    /// may override it with a cheaper approximation and must state its error.
-    #[inline]
-    fn inv_sqrt(x: F) -> F
-    where
-        F: crate::real::Real,
-    {
-        F::ONE / Self::sqrt(x)
-    }
 }

@@ -101,7 +101,12 @@ pub mod strategies {
             .prop_filter("not near zero", |c| {
                 c.iter().map(|x| x * x).sum::<f64>() > 0.01
             })
-            .prop_map(|c| Quaternion::from_array(c).try_normalize().unwrap())
+            .prop_map(|c| {
+                Quaternion::from_array(c)
+                    .try_normalize()
+                    .unwrap()
+                    .into_inner()
+            })
     }
 
     /// Degrees in [−lim, lim] converted to radians.

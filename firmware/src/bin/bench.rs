@@ -238,9 +238,9 @@ fn main() -> ! {
             );
             bench.report($name, "to_zyx", &quats, hot::to_zyx::<f32, $backend>);
             bench.report($name, "to_ano", &quats, hot::to_ano::<f32, $backend>);
-            let tb = quats.map(|q| q.to_textbook_euler_with::<$backend>());
-            let zyx = quats.map(|q| q.to_zyx_euler_with::<$backend>());
-            let ano = quats.map(|q| q.to_ano_euler_with::<$backend>());
+            let tb = quats.map(|q| q.with_math::<$backend>().to_textbook_euler());
+            let zyx = quats.map(|q| q.with_math::<$backend>().to_zyx_euler());
+            let ano = quats.map(|q| q.with_math::<$backend>().to_ano_euler());
             bench.report(
                 $name,
                 "from_textbook",

@@ -8,6 +8,8 @@
 #![no_std]
 #![no_main]
 
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
+use attitude::UnitQuaternion;
 use attitude::ahrs::{
     self, integrate, nav_frame, AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick,
     MadgwickConfig, Mahony, MahonyConfig, SampleGate,
@@ -72,13 +74,13 @@ fn exercise<F: Real, M: Math<F>>() {
     keep(q.try_normalize());
     keep(q.normalize_or(other));
     keep(q.norm_squared());
-    keep(q.norm_with::<M>());
+    keep(q.with_math::<M>().norm());
     keep(q.dot(&other));
     keep(q.conjugate());
     keep(q.canonical());
     keep(q * other);
     keep(-q);
-    keep(q.angle_to_with::<M>(&other));
+    keep(q.with_math::<M>().angle_to(&other));
     keep(q.rotate_body_to_nav([input(1.0), input(2.0), input(3.0)]));
     keep(q.rotate_nav_to_body([input(1.0), input(2.0), input(3.0)]));
     keep(Quaternion::from_axis_angle_with::<M>(
@@ -111,9 +113,9 @@ fn exercise<F: Real, M: Math<F>>() {
     keep(dcm.orthonormality_error());
     keep(dcm.to_quaternion());
     keep(dcm.try_to_quaternion());
-    keep(Dcm::from_rows(black_box(dcm.rows)).try_to_quaternion_with::<M>());
+    keep(Dcm::from_rows(black_box(dcm.rows)).with_math::<M>().try_to_quaternion());
 
-    keep(tb.try_to_quaternion_with::<M>());
+    keep(tb.with_math::<M>().try_to_quaternion());
     keep(tb.to_quaternion());
     keep((
         tb.heading_deg(),
@@ -122,28 +124,28 @@ fn exercise<F: Real, M: Math<F>>() {
         tb.roll_deg(),
     ));
     keep(TextbookEuler::from_degrees(
-        input::<F>(10.0),
-        input(20.0),
-        input(30.0),
+        HeadingDeg(input::<F>(10.0)),
+        PitchDeg(input(20.0)),
+        RollDeg(input(30.0)),
     ));
-    keep(zyx.try_to_quaternion_with::<M>());
+    keep(zyx.with_math::<M>().try_to_quaternion());
     keep(zyx.to_quaternion());
     keep((zyx.roll_deg(), zyx.pitch_deg(), zyx.yaw_deg()));
     keep(ZyxEuler::from_degrees(
-        input::<F>(10.0),
-        input(20.0),
-        input(30.0),
+        RollDeg(input::<F>(10.0)),
+        PitchDeg(input(20.0)),
+        YawDeg(input(30.0)),
     ));
-    keep(ano.try_to_quaternion_with::<M>());
+    keep(ano.with_math::<M>().try_to_quaternion());
     keep(ano.to_quaternion());
     keep((ano.roll_deg(), ano.pitch_deg(), ano.yaw_deg()));
     keep(AnoEuler::from_degrees(
-        input::<F>(10.0),
-        input(20.0),
-        input(30.0),
+        RollDeg(input::<F>(10.0)),
+        PitchDeg(input(20.0)),
+        YawDeg(input(30.0)),
     ));
 
-    keep(attitude::safe_asin_with::<F, M>(input(1.5)));
+    keep(attitude::WithMath::<F, M>::new(input(1.5)).safe_asin());
     keep(attitude::safe_asin(input::<F>(-0.3)));
 
     exercise_ahrs::<F, M>(q);
@@ -201,11 +203,11 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(hot::initial_attitude::<F, M>(&marg));
     keep(hot::initial_attitude::<F, M>(&imu));
     keep(integrate::first_order(&q, gyro, dt));
-    keep(integrate::rk2_with::<F, M>(&q, gyro, gyro, dt));
+    keep(q.with_math::<M>().rk2(gyro, gyro, dt));
     keep(integrate::rk4(&q, gyro, gyro, gyro, dt));
-    keep(integrate::exponential_with::<F, M>(&q, gyro, dt));
-    keep(integrate::rotation_vector_to_quaternion_with::<F, M>(gyro));
-    keep(integrate::delta_angle_with::<F, M>(&q, gyro));
+    keep(q.with_math::<M>().exponential(gyro, dt));
+    keep(attitude::WithMath::<attitude::UnitQuaternion<F>, M>::rotation_vector_to_quaternion(gyro));
+    keep(q.with_math::<M>().delta_angle(gyro));
     keep(integrate::two_sample_rotation_vector(gyro, mag));
     keep(ahrs::initial_attitude(accel, Some(mag)));
 

@@ -55,7 +55,6 @@ mod vec3;
 
 pub use params::DecoupledParams;
 
-use super::integrate::rotation_vector_to_quaternion_with;
 use super::{AttitudeFilter, ConfigError, UpdateOutcome};
 use crate::error::AttitudeError;
 use crate::math::Math;
@@ -272,8 +271,10 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
         // Finite and bounded (|ω| ≤ 100 rad/s, dt ≤ max_dt_s), so this cannot fail; the state
         // is kept if it ever did.
-        if let Ok(dq) = rotation_vector_to_quaternion_with::<F, M>(theta) {
-            self.q_gyr = renormalize::<F, M>(self.q_gyr * dq, self.q_gyr);
+        if let Ok(dq) =
+            crate::WithMath::<crate::UnitQuaternion<F>, M>::rotation_vector_to_quaternion(theta)
+        {
+            self.q_gyr = renormalize::<F, M>(self.q_gyr * dq.into_inner(), self.q_gyr);
         }
 
         if let Some(a) = acc {
