@@ -51,6 +51,68 @@ pub use quaternion::Quaternion;
 pub use real::Real;
 pub use unit_quaternion::UnitQuaternion;
 
+/// What the types forbid, checked as `compile_fail` doctests (the first block of each pair
+/// compiles, so the failures are the ones described).
+///
+/// Swapped angles do not compile:
+///
+/// ```
+/// use attitude::euler::{PitchDeg, RollDeg, YawDeg};
+/// let _ = attitude::ZyxEuler::<f32>::from_degrees(RollDeg(10.0), PitchDeg(20.0), YawDeg(30.0));
+/// ```
+/// ```compile_fail
+/// use attitude::euler::{PitchDeg, RollDeg, YawDeg};
+/// let _ = attitude::ZyxEuler::<f32>::from_degrees(PitchDeg(20.0), RollDeg(10.0), YawDeg(30.0));
+/// ```
+///
+/// A discarded result of a pure method is an error under `deny(unused_must_use)`:
+///
+/// ```
+/// #![deny(unused_must_use)]
+/// let q = attitude::Quaternion::new(1.0f32, 0.0, 0.0, 0.0);
+/// let _ = q.to_zyx_euler();
+/// ```
+/// ```compile_fail
+/// #![deny(unused_must_use)]
+/// let q = attitude::Quaternion::new(1.0f32, 0.0, 0.0, 0.0);
+/// q.to_zyx_euler();
+/// ```
+///
+/// `AttitudeError` is `#[non_exhaustive]`: a match needs a wildcard arm.
+///
+/// ```
+/// fn name(e: attitude::AttitudeError) -> &'static str {
+///     match e {
+///         attitude::AttitudeError::Zero => "zero",
+///         _ => "other",
+///     }
+/// }
+/// ```
+/// ```compile_fail
+/// fn name(e: attitude::AttitudeError) -> &'static str {
+///     match e {
+///         attitude::AttitudeError::Zero => "zero",
+///         attitude::AttitudeError::NonFinite => "non-finite",
+///         attitude::AttitudeError::NotRotation => "not a rotation",
+///     }
+/// }
+/// ```
+///
+/// A `UnitQuaternion` cannot be built from its components without saying so:
+///
+/// ```compile_fail
+/// let u = attitude::UnitQuaternion { q: attitude::Quaternion::new(2.0f32, 0.0, 0.0, 0.0) };
+/// ```
+///
+/// The backend hooks are not public:
+///
+/// ```compile_fail
+/// use attitude::Math;
+/// let _ = <attitude::Fast as Math<f32>>::inv_sqrt(2.0);
+/// ```
+#[cfg(doctest)]
+struct ApiCompileFail;
+
 /// The README's Rust snippets, compiled and run as doctests.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]

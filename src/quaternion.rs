@@ -277,7 +277,7 @@ impl<F: Real> Quaternion<F> {
     ///
     /// ```
     /// use attitude::Quaternion;
-    /// let q = Quaternion::<f64>::from_axis_angle([0.0, 1.0, 0.0], 0.25);
+    /// let q = attitude::UnitQuaternion::<f64>::from_axis_angle([0.0, 1.0, 0.0], 0.25).into_inner();
     /// assert!((q.angle_to(&Quaternion::IDENTITY) - 0.25).abs() < 1e-15);
     /// assert_eq!(q.angle_to(&-q), 0.0);
     /// ```

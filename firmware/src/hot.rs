@@ -5,21 +5,24 @@
 //! bench calls it through a function pointer against an empty function of the same signature.
 //! Everything takes and returns by reference or value exactly as firmware would.
 
-use attitude::ahrs::integrate::{first_order_with, rk4_with};
 use attitude::ahrs::{
     initial_attitude_with, AttitudeFilter, DecoupledFilter, Madgwick, Mahony, UpdateOutcome,
 };
-use attitude::{AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
+use attitude::{
+    AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEuler, UnitQuaternion, ZyxEuler,
+};
 
-/// `Quaternion::try_normalize_with::<M>`.
+/// `Quaternion::with_math::<M>().try_normalize`.
 #[inline(never)]
-pub fn normalize<F: Real, M: Math<F>>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeError> {
+pub fn normalize<F: Real, M: Math<F>>(
+    q: &Quaternion<F>,
+) -> Result<UnitQuaternion<F>, AttitudeError> {
     q.with_math::<M>().try_normalize()
 }
 
 /// `Quaternion::normalize_or_identity` (default backend).
 #[inline(never)]
-pub fn normalize_or_identity<F: Real>(q: &Quaternion<F>) -> Quaternion<F> {
+pub fn normalize_or_identity<F: Real>(q: &Quaternion<F>) -> UnitQuaternion<F> {
     q.normalize_or_identity()
 }
 
@@ -35,45 +38,47 @@ pub fn to_dcm_unit_form<F: Real>(q: &Quaternion<F>) -> Dcm<F> {
     q.to_dcm_unit_form()
 }
 
-/// `Dcm::try_to_quaternion_with::<M>` (Shepperd).
+/// `Dcm::with_math::<M>().try_to_quaternion` (Shepperd).
 #[inline(never)]
-pub fn dcm_to_quaternion<F: Real, M: Math<F>>(c: &Dcm<F>) -> Result<Quaternion<F>, AttitudeError> {
+pub fn dcm_to_quaternion<F: Real, M: Math<F>>(
+    c: &Dcm<F>,
+) -> Result<UnitQuaternion<F>, AttitudeError> {
     c.with_math::<M>().try_to_quaternion()
 }
 
-/// `Quaternion::to_textbook_euler_with::<M>`.
+/// `Quaternion::with_math::<M>().to_textbook_euler`.
 #[inline(never)]
 pub fn to_textbook<F: Real, M: Math<F>>(q: &Quaternion<F>) -> TextbookEuler<F> {
     q.with_math::<M>().to_textbook_euler()
 }
 
-/// `Quaternion::to_zyx_euler_with::<M>`.
+/// `Quaternion::with_math::<M>().to_zyx_euler`.
 #[inline(never)]
 pub fn to_zyx<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ZyxEuler<F> {
     q.with_math::<M>().to_zyx_euler()
 }
 
-/// `Quaternion::to_ano_euler_with::<M>`.
+/// `Quaternion::with_math::<M>().to_ano_euler`.
 #[inline(never)]
 pub fn to_ano<F: Real, M: Math<F>>(q: &Quaternion<F>) -> AnoEuler<F> {
     q.with_math::<M>().to_ano_euler()
 }
 
-/// `TextbookEuler::to_quaternion_with::<M>` (from_euler).
+/// `TextbookEuler::with_math::<M>().to_quaternion` (from_euler).
 #[inline(never)]
-pub fn from_textbook<F: Real, M: Math<F>>(e: &TextbookEuler<F>) -> Quaternion<F> {
+pub fn from_textbook<F: Real, M: Math<F>>(e: &TextbookEuler<F>) -> UnitQuaternion<F> {
     e.with_math::<M>().to_quaternion()
 }
 
-/// `ZyxEuler::to_quaternion_with::<M>` (from_euler).
+/// `ZyxEuler::with_math::<M>().to_quaternion` (from_euler).
 #[inline(never)]
-pub fn from_zyx<F: Real, M: Math<F>>(e: &ZyxEuler<F>) -> Quaternion<F> {
+pub fn from_zyx<F: Real, M: Math<F>>(e: &ZyxEuler<F>) -> UnitQuaternion<F> {
     e.with_math::<M>().to_quaternion()
 }
 
-/// `AnoEuler::to_quaternion_with::<M>` (from_euler).
+/// `AnoEuler::with_math::<M>().to_quaternion` (from_euler).
 #[inline(never)]
-pub fn from_ano<F: Real, M: Math<F>>(e: &AnoEuler<F>) -> Quaternion<F> {
+pub fn from_ano<F: Real, M: Math<F>>(e: &AnoEuler<F>) -> UnitQuaternion<F> {
     e.with_math::<M>().to_quaternion()
 }
 
@@ -120,27 +125,33 @@ pub fn decoupled_update<F: Real, M: Math<F>>(
     step(f, s)
 }
 
-/// `ahrs::integrate::first_order_with::<M>`: one gyro integration step, kept on success.
+/// `q.with_math::<M>().first_order` (`ahrs::integrate::first_order` with backend M): one gyro integration step, kept on success.
 #[inline(never)]
 pub fn integrate_first_order<F: Real, M: Math<F>>(
     q: &mut Quaternion<F>,
     s: &ImuSample<F>,
 ) -> Result<(), AttitudeError> {
-    *q = first_order_with::<F, M>(q, s.gyro_rad_s, s.dt_s)?;
+    *q = q
+        .with_math::<M>()
+        .first_order(s.gyro_rad_s, s.dt_s)?
+        .into_inner();
     Ok(())
 }
 
-/// `ahrs::integrate::rk4_with::<M>` (gyro held constant over the step), kept on success.
+/// `q.with_math::<M>().rk4` (`ahrs::integrate::rk4` with backend M) (gyro held constant over the step), kept on success.
 #[inline(never)]
 pub fn integrate_rk4<F: Real, M: Math<F>>(
     q: &mut Quaternion<F>,
     s: &ImuSample<F>,
 ) -> Result<(), AttitudeError> {
-    *q = rk4_with::<F, M>(q, s.gyro_rad_s, s.gyro_rad_s, s.gyro_rad_s, s.dt_s)?;
+    *q = q
+        .with_math::<M>()
+        .rk4(s.gyro_rad_s, s.gyro_rad_s, s.gyro_rad_s, s.dt_s)?
+        .into_inner();
     Ok(())
 }
 
-/// `ahrs::initial_attitude_with::<M>`: tilt from the accelerometer, heading from the magnetometer.
+/// `ahrs::with_math::<M>().initial_attitude`: tilt from the accelerometer, heading from the magnetometer.
 #[inline(never)]
 pub fn initial_attitude<F: Real, M: Math<F>>(
     s: &ImuSample<F>,

@@ -4,7 +4,7 @@
 
 mod bits;
 
-use attitude::{AttitudeError, Dcm, Quaternion};
+use attitude::{AttitudeError, Dcm, Quaternion, UnitQuaternion};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -27,7 +27,7 @@ fuzz_target!(|data: &[u8]| {
             if !finite {
                 assert_eq!(e, AttitudeError::NonFinite);
             }
-            assert_eq!(c.to_quaternion(), Quaternion::IDENTITY);
+            assert_eq!(c.to_quaternion(), UnitQuaternion::IDENTITY);
         }
     }
 
@@ -38,7 +38,7 @@ fuzz_target!(|data: &[u8]| {
             .try_to_quaternion()
             .expect("a rotation matrix converts");
         let w = |q: Quaternion<f32>| Quaternion::<f64>::from_array(q.to_array().map(f64::from));
-        let err = w(back).angle_to(&w(unit));
+        let err = w(back.into_inner()).angle_to(&w(unit.into_inner()));
         assert!(err <= 2e-6, "{q:?}: DCM round trip off by {err:e} rad");
     }
 });

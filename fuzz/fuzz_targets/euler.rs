@@ -4,7 +4,9 @@
 
 mod bits;
 
-use attitude::{AnoEuler, Fast, Libm, Micromath, Quaternion, TextbookEuler, ZyxEuler};
+use attitude::{
+    AnoEuler, Fast, Libm, Micromath, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler,
+};
 use core::f32::consts::{FRAC_PI_2, PI};
 use libfuzzer_sys::fuzz_target;
 
@@ -44,25 +46,28 @@ macro_rules! one_backend {
                 pitch_rad: a[1],
                 roll_rad: a[2],
             }
-            .with_math::<$m>().to_quaternion(),
+            .with_math::<$m>()
+            .to_quaternion(),
             ZyxEuler {
                 roll_rad: a[0],
                 pitch_rad: a[1],
                 yaw_rad: a[2],
             }
-            .with_math::<$m>().to_quaternion(),
+            .with_math::<$m>()
+            .to_quaternion(),
             AnoEuler {
                 roll_rad: a[0],
                 pitch_rad: a[1],
                 yaw_rad: a[2],
             }
-            .with_math::<$m>().to_quaternion(),
+            .with_math::<$m>()
+            .to_quaternion(),
         ];
         for r in rebuilt {
             if finite {
-                check_unit(r, $unit_tol, "from_euler");
+                check_unit(r.into_inner(), $unit_tol, "from_euler");
             } else {
-                assert_eq!(r, Quaternion::IDENTITY);
+                assert_eq!(r, UnitQuaternion::IDENTITY);
             }
         }
     }};
@@ -75,6 +80,6 @@ fuzz_target!(|data: &[u8]| {
     let eps = f64::from(f32::EPSILON);
     one_backend!(Libm, q, angles, 8.0 * eps);
     one_backend!(Fast, q, angles, 8.0 * eps);
-    // micromath's sin/cos are good to 2.4e-3 (see its backend), so |q|² to about 6 × that.
-    one_backend!(Micromath, q, angles, 0.02);
+    // micromath's sin/cos are only good to 2.4e-3, but from_euler normalizes after them.
+    one_backend!(Micromath, q, angles, 8.0 * eps);
 });

@@ -3,7 +3,7 @@
 
 mod bits;
 
-use attitude::{AttitudeError, Quaternion};
+use attitude::{AttitudeError, Quaternion, UnitQuaternion};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -18,7 +18,7 @@ fuzz_target!(|data: &[u8]| {
         }
         Err(e) => {
             assert!(!bits::good(&q32), "{q32:?}: {e:?}");
-            assert_eq!(q32.normalize_or_identity(), Quaternion::IDENTITY);
+            assert_eq!(q32.normalize_or_identity(), UnitQuaternion::IDENTITY);
         }
     }
     let q64 = Quaternion::from_array(bits::f64s::<4>(data));
@@ -29,5 +29,6 @@ fuzz_target!(|data: &[u8]| {
         ),
         Err(AttitudeError::Zero) => assert!(q64.to_array().iter().all(|&x| x == 0.0)),
         Err(AttitudeError::NonFinite) => assert!(q64.to_array().iter().any(|x| !x.is_finite())),
+        Err(e) => panic!("{q64:?}: a quaternion cannot fail with {e}"),
     }
 });

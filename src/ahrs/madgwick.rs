@@ -93,7 +93,7 @@ impl<F: Real> Default for MadgwickConfig<F> {
 /// use attitude::ahrs::{AttitudeFilter, Madgwick, MadgwickConfig};
 /// let mut f = Madgwick::<f64>::new(MadgwickConfig::new(0.12)).unwrap();
 /// // Start 90° off in heading and let the magnetometer pull it to north.
-/// f.set_quaternion(attitude::Quaternion::from_axis_angle([0.0, 0.0, 1.0], 1.5)).unwrap();
+/// f.set_quaternion(attitude::UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 1.5).into_inner()).unwrap();
 /// for _ in 0..20_000 {
 ///     f.update([0.0; 3], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.0035);
 /// }

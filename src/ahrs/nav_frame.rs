@@ -14,7 +14,7 @@ use crate::real::Real;
 ///
 /// ```
 /// use attitude::{ahrs::nav_frame, Quaternion};
-/// let q_enu = Quaternion::<f64>::from_axis_angle([0.3, -0.2, 0.9], 0.7);
+/// let q_enu = attitude::UnitQuaternion::<f64>::from_axis_angle([0.3, -0.2, 0.9], 0.7).into_inner();
 /// let v_b = [0.1, 0.5, -0.8];
 /// let enu = q_enu.rotate_body_to_nav(v_b);
 /// let ned = nav_frame::enu_to_ned(&q_enu).rotate_body_to_nav(v_b);

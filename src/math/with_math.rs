@@ -21,7 +21,7 @@ use core::marker::PhantomData;
 /// let libm = q.with_math::<Libm>().to_zyx_euler();
 /// assert!((fast.yaw_rad - libm.yaw_rad).abs() < 1e-6);
 /// let z = WithMath::<UnitQuaternion<f32>, Micromath>::from_axis_angle([0.0, 0.0, 1.0], 0.5);
-/// assert!((z.to_zyx_euler().yaw_rad - 0.5).abs() < 1e-5);
+/// assert!((z.to_zyx_euler().yaw_rad - 0.5).abs() < 5e-3); // micromath: about 2e-3 rad
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[must_use]

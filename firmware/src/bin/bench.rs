@@ -12,7 +12,7 @@
 use attitude::ahrs::{
     DecoupledFilter, DecoupledParams, Madgwick, MadgwickConfig, Mahony, MahonyConfig, UpdateOutcome,
 };
-use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, ZyxEuler};
+use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
 use core::hint::black_box;
 use cortex_m::peripheral::syst::SystClkSource;
@@ -44,7 +44,17 @@ impl Blank for Dcm<f32> {
         Dcm::IDENTITY
     }
 }
+impl Blank for UnitQuaternion<f32> {
+    fn blank() -> Self {
+        UnitQuaternion::IDENTITY
+    }
+}
 impl Blank for Result<Quaternion<f32>, AttitudeError> {
+    fn blank() -> Self {
+        Err(AttitudeError::Zero)
+    }
+}
+impl Blank for Result<UnitQuaternion<f32>, AttitudeError> {
     fn blank() -> Self {
         Err(AttitudeError::Zero)
     }

@@ -8,12 +8,12 @@
 #![no_std]
 #![no_main]
 
-use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
-use attitude::UnitQuaternion;
 use attitude::ahrs::{
     self, integrate, nav_frame, AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick,
     MadgwickConfig, Mahony, MahonyConfig, SampleGate,
 };
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
+use attitude::UnitQuaternion;
 use attitude::{AnoEuler, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot};
 use core::hint::black_box;
@@ -72,7 +72,7 @@ fn exercise<F: Real, M: Math<F>>() {
     // The rest of the public surface firmware is likely to call.
     keep(q.check());
     keep(q.try_normalize());
-    keep(q.normalize_or(other));
+    keep(q.normalize_or(UnitQuaternion::new_unchecked(other)));
     keep(q.norm_squared());
     keep(q.with_math::<M>().norm());
     keep(q.dot(&other));
@@ -83,7 +83,7 @@ fn exercise<F: Real, M: Math<F>>() {
     keep(q.with_math::<M>().angle_to(&other));
     keep(q.rotate_body_to_nav([input(1.0), input(2.0), input(3.0)]));
     keep(q.rotate_nav_to_body([input(1.0), input(2.0), input(3.0)]));
-    keep(Quaternion::from_axis_angle_with::<M>(
+    keep(attitude::WithMath::<UnitQuaternion<F>, M>::from_axis_angle(
         [input(0.0), input(0.6), input(0.8)],
         input(1.2),
     ));
@@ -104,8 +104,8 @@ fn exercise<F: Real, M: Math<F>>() {
         black_box(u.to_ano_euler());
     }
 
-    keep(dcm.t(black_box(3), black_box(2)));
-    keep(dcm.t(black_box(0), black_box(99)));
+    keep((dcm.t11(), dcm.t12(), dcm.t13(), dcm.t21(), dcm.t22()));
+    keep((dcm.t23(), dcm.t31(), dcm.t32(), dcm.t33(), dcm.rows()));
     keep(dcm.transpose());
     keep(dcm.mul_vec([input(1.0), input(0.0), input(0.0)]));
     keep(dcm.mul_dcm(&dcm));
@@ -113,7 +113,11 @@ fn exercise<F: Real, M: Math<F>>() {
     keep(dcm.orthonormality_error());
     keep(dcm.to_quaternion());
     keep(dcm.try_to_quaternion());
-    keep(Dcm::from_rows(black_box(dcm.rows)).with_math::<M>().try_to_quaternion());
+    keep(
+        Dcm::from_rows(black_box(dcm.rows))
+            .with_math::<M>()
+            .try_to_quaternion(),
+    );
 
     keep(tb.with_math::<M>().try_to_quaternion());
     keep(tb.to_quaternion());
