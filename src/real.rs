@@ -169,7 +169,7 @@ impl Real for f32 {
 
 impl sealed::Sealed for f32 {
     const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
-    const SAFE_NORM_SQUARED_MIN: Self = 9.094_947_017_729_282e-13; // 2^-40
+    const SAFE_NORM_SQUARED_MIN: Self = 1.0 / 1_099_511_627_776.0; // 2^-40, exact
     const SAFE_NORM_SQUARED_MAX: Self = 1_099_511_627_776.0; // 2^40
     const FULL_TURN_DEG: Self = 360.0;
     const HALF_TURN_DEG: Self = 180.0;
@@ -247,7 +247,7 @@ impl Real for f64 {
 
 impl sealed::Sealed for f64 {
     const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
-    const SAFE_NORM_SQUARED_MIN: Self = 9.094_947_017_729_282e-13; // 2^-40
+    const SAFE_NORM_SQUARED_MIN: Self = 1.0 / 1_099_511_627_776.0; // 2^-40, exact
     const SAFE_NORM_SQUARED_MAX: Self = 1_099_511_627_776.0; // 2^40
     const FULL_TURN_DEG: Self = 360.0;
     const HALF_TURN_DEG: Self = 180.0;
