@@ -167,13 +167,20 @@ impl Real for f32 {
     }
 }
 
+/// The kernel constants whose value is the same number in `f32` and `f64`.
+macro_rules! same_in_both_precisions {
+    () => {
+        const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
+        const SAFE_NORM_SQUARED_MIN: Self = 1.0 / 1_099_511_627_776.0; // 2^-40, exact
+        const SAFE_NORM_SQUARED_MAX: Self = 1_099_511_627_776.0; // 2^40
+        const FULL_TURN_DEG: Self = 360.0;
+        const HALF_TURN_DEG: Self = 180.0;
+        const ROTATION_TOLERANCE: Self = 1e-3;
+    };
+}
+
 impl sealed::Sealed for f32 {
-    const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
-    const SAFE_NORM_SQUARED_MIN: Self = 1.0 / 1_099_511_627_776.0; // 2^-40, exact
-    const SAFE_NORM_SQUARED_MAX: Self = 1_099_511_627_776.0; // 2^40
-    const FULL_TURN_DEG: Self = 360.0;
-    const HALF_TURN_DEG: Self = 180.0;
-    const ROTATION_TOLERANCE: Self = 1e-3;
+    same_in_both_precisions!();
     const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self = 0.25; // θ < 0.5 rad
     #[inline]
     fn recip_pow2(m: Self) -> Option<Self> {
@@ -246,12 +253,7 @@ impl Real for f64 {
 }
 
 impl sealed::Sealed for f64 {
-    const TWO_POW_64: Self = 18_446_744_073_709_551_616.0;
-    const SAFE_NORM_SQUARED_MIN: Self = 1.0 / 1_099_511_627_776.0; // 2^-40, exact
-    const SAFE_NORM_SQUARED_MAX: Self = 1_099_511_627_776.0; // 2^40
-    const FULL_TURN_DEG: Self = 360.0;
-    const HALF_TURN_DEG: Self = 180.0;
-    const ROTATION_TOLERANCE: Self = 1e-3;
+    same_in_both_precisions!();
     const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self = 3e-4;
     #[inline]
     fn recip_pow2(m: Self) -> Option<Self> {

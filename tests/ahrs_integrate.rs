@@ -142,17 +142,13 @@ fn constant_rate_matches_the_closed_form_rotation() {
     let rate = [axis[0] * w, axis[1] * w, axis[2] * w];
     let (n, h) = (2000, 0.001);
     let exact = UnitQuaternion::from_axis_angle(axis, w * n as f64 * h);
-    let mut q = [Quaternion::<f64>::IDENTITY; 5];
+    let mut q = [UnitQuaternion::<f64>::IDENTITY; 5];
     for _ in 0..n {
-        q[0] = integrate::first_order(&q[0], rate, h).unwrap().into_inner();
-        q[1] = integrate::rk2(&q[1], rate, rate, h).unwrap().into_inner();
-        q[2] = integrate::rk4(&q[2], rate, rate, rate, h)
-            .unwrap()
-            .into_inner();
-        q[3] = integrate::exponential(&q[3], rate, h).unwrap().into_inner();
-        q[4] = integrate::delta_angle(&q[4], [rate[0] * h, rate[1] * h, rate[2] * h])
-            .unwrap()
-            .into_inner();
+        q[0] = integrate::first_order(&q[0], rate, h).unwrap();
+        q[1] = integrate::rk2(&q[1], rate, rate, h).unwrap();
+        q[2] = integrate::rk4(&q[2], rate, rate, rate, h).unwrap();
+        q[3] = integrate::exponential(&q[3], rate, h).unwrap();
+        q[4] = integrate::delta_angle(&q[4], [rate[0] * h, rate[1] * h, rate[2] * h]).unwrap();
     }
     let err: Vec<f64> = q.iter().map(|q| q.angle_to(&exact)).collect();
     // First order: per step |ω|h − 2·atan(|ω|h/2) ≈ (|ω|h)³/12, times n steps.
@@ -208,18 +204,16 @@ fn coning_corrections_raise_the_order_for_delta_angles() {
 fn norm_stays_one_over_a_million_steps_f32() {
     let rate = [0.3f32, -1.1, 0.7];
     let h = 0.001f32;
-    let mut q = [Quaternion::<f32>::IDENTITY; 4];
+    let mut q = [UnitQuaternion::<f32>::IDENTITY; 4];
     let mut raw = Quaternion::<f32>::IDENTITY;
     let dq =
         integrate::rotation_vector_to_quaternion([rate[0] * h, rate[1] * h, rate[2] * h]).unwrap();
     let mut worst = [0.0f32; 4];
     for _ in 0..1_000_000 {
-        q[0] = integrate::first_order(&q[0], rate, h).unwrap().into_inner();
-        q[1] = integrate::rk2(&q[1], rate, rate, h).unwrap().into_inner();
-        q[2] = integrate::rk4(&q[2], rate, rate, rate, h)
-            .unwrap()
-            .into_inner();
-        q[3] = integrate::exponential(&q[3], rate, h).unwrap().into_inner();
+        q[0] = integrate::first_order(&q[0], rate, h).unwrap();
+        q[1] = integrate::rk2(&q[1], rate, rate, h).unwrap();
+        q[2] = integrate::rk4(&q[2], rate, rate, rate, h).unwrap();
+        q[3] = integrate::exponential(&q[3], rate, h).unwrap();
         raw = raw * dq.into_inner();
         for (w, q) in worst.iter_mut().zip(q.iter()) {
             *w = w.max((q.norm() - 1.0).abs());

@@ -2,29 +2,19 @@
 //! `Dcm::try_to_quaternion` accepts only rotations, the degree getters keep their ranges, and
 //! the view `with_math` computes what the plain method computes.
 
+mod common;
+
 use attitude::ahrs::integrate;
 use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
 use attitude::{
     AnoEuler, AttitudeError, Dcm, Fast, Libm, Math, Micromath, Quaternion, Real, TextbookEuler,
     UnitQuaternion, WithMath, ZyxEuler,
 };
+use common::SplitMix;
 
-/// A small deterministic generator (SplitMix64), so the inputs are the same every run.
-struct SplitMix(u64);
-impl SplitMix {
-    fn next_f64(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^= z >> 31;
-        // Uniform in [−1, 1).
-        (z >> 11) as f64 / (1u64 << 52) as f64 - 1.0
-    }
-    fn quaternion<F: Real>(&mut self, scale: f64) -> Quaternion<F> {
-        let c = [0; 4].map(|_: i32| F::from_f64(self.next_f64() * scale));
-        Quaternion::from_array(c)
-    }
+/// Four components uniform in [−scale, scale).
+fn random_quaternion<F: Real>(rng: &mut SplitMix, scale: f64) -> Quaternion<F> {
+    Quaternion::from_array([0; 4].map(|_: i32| F::from_f64(rng.next_f64() * scale)))
 }
 
 fn unit_error<F: Real>(q: &Quaternion<F>) -> f64 {
@@ -50,7 +40,7 @@ fn worst_normalization<F: Real, M: Math<F>>() -> f64 {
     check(issue);
     for &scale in &[1e-30, 1e-6, 0.5, 1.0, 3.0, 1e6, 1e30] {
         for _ in 0..20_000 {
-            check(rng.quaternion::<F>(scale));
+            check(random_quaternion::<F>(&mut rng, scale));
         }
     }
     worst
@@ -103,7 +93,7 @@ fn worst_dcm_round_trip<M: Math<f32>>() -> f64 {
     let mut rng = SplitMix(3);
     let mut worst = 0.0f64;
     for _ in 0..20_000 {
-        let Ok(u) = rng.quaternion::<f32>(1.0).try_normalize() else {
+        let Ok(u) = random_quaternion::<f32>(&mut rng, 1.0).try_normalize() else {
             continue;
         };
         let back = u.to_dcm().with_math::<M>().try_to_quaternion().unwrap();
@@ -231,7 +221,7 @@ fn degree_getters_keep_their_documented_ranges() {
         }
     }
     for _ in 0..20_000 {
-        check(rng.quaternion(1.0));
+        check(random_quaternion(&mut rng, 1.0));
     }
 }
 
@@ -262,7 +252,7 @@ fn degree_constructors_name_each_angle() {
 fn the_view_computes_what_the_plain_method_computes() {
     let mut rng = SplitMix(13);
     for _ in 0..5000 {
-        let q = rng.quaternion::<f32>(2.0);
+        let q = random_quaternion::<f32>(&mut rng, 2.0);
         assert_eq!(q.to_zyx_euler(), q.with_math::<Fast>().to_zyx_euler());
         assert_eq!(
             q.to_textbook_euler(),
@@ -270,7 +260,7 @@ fn the_view_computes_what_the_plain_method_computes() {
         );
         assert_eq!(q.to_ano_euler(), q.with_math::<Fast>().to_ano_euler());
         assert_eq!(q.try_normalize(), q.with_math::<Fast>().try_normalize());
-        let q64 = rng.quaternion::<f64>(2.0);
+        let q64 = random_quaternion::<f64>(&mut rng, 2.0);
         assert_eq!(q64.to_zyx_euler(), q64.with_math::<Libm>().to_zyx_euler());
         assert_eq!(q64.norm(), q64.with_math::<Libm>().norm());
         let dcm = q64.normalize_or_identity().to_dcm();
@@ -282,7 +272,7 @@ fn the_view_computes_what_the_plain_method_computes() {
 fn unit_quaternion_extractions_equal_the_checked_ones() {
     let mut rng = SplitMix(17);
     for _ in 0..20_000 {
-        let Ok(u) = rng.quaternion::<f32>(1.0).try_normalize() else {
+        let Ok(u) = random_quaternion::<f32>(&mut rng, 1.0).try_normalize() else {
             continue;
         };
         let q = u.into_inner();
@@ -298,7 +288,7 @@ fn unit_quaternion_extractions_equal_the_checked_ones() {
 fn rotate_is_the_unit_form_matrix_for_any_quaternion() {
     let mut rng = SplitMix(19);
     for _ in 0..5000 {
-        let q = rng.quaternion::<f64>(3.0);
+        let q = random_quaternion::<f64>(&mut rng, 3.0);
         let v = [rng.next_f64(), rng.next_f64(), rng.next_f64()];
         let by_matrix = q.to_dcm_unit_form().mul_vec(v);
         let rotated = q.rotate_body_to_nav(v);

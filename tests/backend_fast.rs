@@ -4,10 +4,12 @@
 //! The exhaustive variants (every f32 in the range) are `#[ignore]`d because they take about a
 //! minute in release: `cargo test --release --test backend_fast -- --include-ignored`.
 
+mod common;
 #[path = "../examples/accuracy/sweep.rs"]
 mod sweep;
 
 use attitude::{Fast, Libm, Math, Quaternion};
+use common::SplitMix;
 use sweep::{ano_singularity_deg, measure_f32, sweep_quaternions, Order};
 
 type F = Fast;
@@ -47,26 +49,6 @@ fn atan2_within_1e6_rad_for_every_f32_ratio() {
     let worst = atan2_core_sweep(1);
     println!("atan2 worst over every f32 t in [0, 1], 4 quadrants, both octants: {worst:e} rad");
     assert!(worst < 1e-6, "atan2 worst {worst:e} rad");
-}
-
-/// A small deterministic generator (SplitMix64), so the random pairs are the same every run.
-struct SplitMix(u64);
-impl SplitMix {
-    fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    /// A random finite f32 with a uniformly random exponent in [2^-60, 2^60] and sign.
-    fn wide_f32(&mut self) -> f32 {
-        let r = self.next();
-        let mantissa = (r & 0x7f_ffff) as u32;
-        let exp = 67 + ((r >> 23) % 121) as u32;
-        let sign = ((r >> 40) & 1) as u32;
-        f32::from_bits((sign << 31) | (exp << 23) | mantissa)
-    }
 }
 
 #[test]

@@ -114,3 +114,27 @@ pub mod strategies {
         (-lim..=lim).prop_map(f64::to_radians)
     }
 }
+
+/// A small deterministic generator (SplitMix64), so the random inputs are the same every run.
+pub struct SplitMix(pub u64);
+impl SplitMix {
+    pub fn next(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// A random finite f32 with a uniformly random exponent in [2^-60, 2^60] and sign.
+    pub fn wide_f32(&mut self) -> f32 {
+        let r = self.next();
+        let mantissa = (r & 0x7f_ffff) as u32;
+        let exp = 67 + ((r >> 23) % 121) as u32;
+        let sign = ((r >> 40) & 1) as u32;
+        f32::from_bits((sign << 31) | (exp << 23) | mantissa)
+    }
+    /// Uniform in [−1, 1) with 52 random bits.
+    pub fn next_f64(&mut self) -> f64 {
+        (self.next() >> 11) as f64 / (1u64 << 52) as f64 - 1.0
+    }
+}
