@@ -86,28 +86,34 @@ impl<F: Real, M: Math<F>> WithMath<AnoEuler<F>, M> {
     /// assert!((back.yaw_deg() - 120.0).abs() < 1e-10);
     /// assert!((back.roll_deg() - 25.0).abs() < 1e-10);
     /// ```
+    #[inline(always)]
     pub fn try_to_quaternion(self) -> Result<UnitQuaternion<F>, AttitudeError> {
-        let e = self.into_inner();
-        if !(e.roll_rad.is_finite() && e.pitch_rad.is_finite() && e.yaw_rad.is_finite()) {
-            return Err(AttitudeError::NonFinite);
-        }
-        let (sr, cr) = M::sin_cos(e.roll_rad);
-        let (sp, cp) = M::sin_cos(e.pitch_rad);
-        let (sy, cy) = M::sin_cos(e.yaw_rad);
-        // Of Rz(ψ)·Ry(θ)·Rx(φ): T11 = cθ·cψ and T12 = sθ·sφ·cψ − cφ·sψ, a linear map of
-        // (cψ, sψ) with determinant −cθ·cφ. Invert it for the direction (cos yaw, sin yaw).
-        let sign = if cr < F::ZERO { -F::ONE } else { F::ONE };
-        let cos_psi = cr.abs() * cy;
-        let sin_psi = -sign * (cp * sy - sp * sr * cy);
-        let psi = M::atan2(sin_psi, cos_psi);
-        ZyxEuler {
-            roll_rad: e.roll_rad,
-            pitch_rad: e.pitch_rad,
-            yaw_rad: psi,
-        }
-        .with_math::<M>()
-        .try_to_quaternion()
+        ano_to_quaternion::<F, M>(self.get())
     }
+}
+
+fn ano_to_quaternion<F: Real, M: Math<F>>(
+    e: &AnoEuler<F>,
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    if !super::all_finite(e.roll_rad, e.pitch_rad, e.yaw_rad) {
+        return Err(AttitudeError::NonFinite);
+    }
+    let (sr, cr) = M::sin_cos(e.roll_rad);
+    let (sp, cp) = M::sin_cos(e.pitch_rad);
+    let (sy, cy) = M::sin_cos(e.yaw_rad);
+    // Of Rz(ψ)·Ry(θ)·Rx(φ): T11 = cθ·cψ and T12 = sθ·sφ·cψ − cφ·sψ, a linear map of
+    // (cψ, sψ) with determinant −cθ·cφ. Invert it for the direction (cos yaw, sin yaw).
+    let sign = if cr < F::ZERO { -F::ONE } else { F::ONE };
+    let cos_psi = cr.abs() * cy;
+    let sin_psi = -sign * (cp * sy - sp * sr * cy);
+    let psi = M::atan2(sin_psi, cos_psi);
+    ZyxEuler {
+        roll_rad: e.roll_rad,
+        pitch_rad: e.pitch_rad,
+        yaw_rad: psi,
+    }
+    .with_math::<M>()
+    .try_to_quaternion()
 }
 
 quaternion_conversions!(AnoEuler);

@@ -150,6 +150,14 @@ fn finite_nonzero<F: Real>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeE
     q.check()
 }
 
+/// Whether three angles are all finite, in one floating-point test: x − x is +0 for a finite x
+/// and NaN otherwise. Three bit tests cost the Cortex-M4F more, and LLVM turns them into
+/// branch-free selects as soon as the angles are a local copy.
+#[inline(always)]
+fn all_finite<F: Real>(a: F, b: F, c: F) -> bool {
+    (a - a) + (b - b) + (c - c) == F::ZERO
+}
+
 mod ano;
 mod degrees;
 mod half_angle;

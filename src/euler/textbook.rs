@@ -87,22 +87,28 @@ impl<F: Real> TextbookEuler<F> {
 
 impl<F: Real, M: Math<F>> WithMath<TextbookEuler<F>, M> {
     /// As [`TextbookEuler::try_to_quaternion`], with the backend `M`.
+    #[inline(always)]
     pub fn try_to_quaternion(self) -> Result<UnitQuaternion<F>, AttitudeError> {
-        let e = self.into_inner();
-        if !(e.heading_rad.is_finite() && e.pitch_rad.is_finite() && e.roll_rad.is_finite()) {
-            return Err(AttitudeError::NonFinite);
-        }
-        // qz(−Ψ) ⊗ qx(θ) ⊗ qy(γ), multiplied out.
-        let (sz, cz) = M::sin_cos(-e.heading_rad * F::HALF);
-        let (sx, cx) = M::sin_cos(e.pitch_rad * F::HALF);
-        let (sy, cy) = M::sin_cos(e.roll_rad * F::HALF);
-        Ok(unit_from_sin_cos::<F, M>(Quaternion::new(
-            cz * cx * cy - sz * sx * sy,
-            cz * sx * cy - sz * cx * sy,
-            cz * cx * sy + sz * sx * cy,
-            sz * cx * cy + cz * sx * sy,
-        )))
+        textbook_to_quaternion::<F, M>(self.get())
     }
+}
+
+fn textbook_to_quaternion<F: Real, M: Math<F>>(
+    e: &TextbookEuler<F>,
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    if !super::all_finite(e.heading_rad, e.pitch_rad, e.roll_rad) {
+        return Err(AttitudeError::NonFinite);
+    }
+    // qz(−Ψ) ⊗ qx(θ) ⊗ qy(γ), multiplied out.
+    let (sz, cz) = M::sin_cos(-e.heading_rad * F::HALF);
+    let (sx, cx) = M::sin_cos(e.pitch_rad * F::HALF);
+    let (sy, cy) = M::sin_cos(e.roll_rad * F::HALF);
+    Ok(unit_from_sin_cos::<F, M>(Quaternion::new(
+        cz * cx * cy - sz * sx * sy,
+        cz * sx * cy - sz * cx * sy,
+        cz * cx * sy + sz * sx * cy,
+        sz * cx * cy + cz * sx * sy,
+    )))
 }
 
 quaternion_conversions!(TextbookEuler);

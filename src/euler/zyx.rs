@@ -67,22 +67,28 @@ impl<F: Real> ZyxEuler<F> {
 
 impl<F: Real, M: Math<F>> WithMath<ZyxEuler<F>, M> {
     /// As [`ZyxEuler::try_to_quaternion`], with the backend `M`.
+    #[inline(always)]
     pub fn try_to_quaternion(self) -> Result<UnitQuaternion<F>, AttitudeError> {
-        let e = self.into_inner();
-        if !(e.roll_rad.is_finite() && e.pitch_rad.is_finite() && e.yaw_rad.is_finite()) {
-            return Err(AttitudeError::NonFinite);
-        }
-        // qz(ψ) ⊗ qy(θ) ⊗ qx(φ), multiplied out.
-        let (sr, cr) = M::sin_cos(e.roll_rad * F::HALF);
-        let (sp, cp) = M::sin_cos(e.pitch_rad * F::HALF);
-        let (sy, cy) = M::sin_cos(e.yaw_rad * F::HALF);
-        Ok(unit_from_sin_cos::<F, M>(Quaternion::new(
-            cr * cp * cy + sr * sp * sy,
-            sr * cp * cy - cr * sp * sy,
-            cr * sp * cy + sr * cp * sy,
-            cr * cp * sy - sr * sp * cy,
-        )))
+        zyx_to_quaternion::<F, M>(self.get())
     }
+}
+
+fn zyx_to_quaternion<F: Real, M: Math<F>>(
+    e: &ZyxEuler<F>,
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    if !super::all_finite(e.roll_rad, e.pitch_rad, e.yaw_rad) {
+        return Err(AttitudeError::NonFinite);
+    }
+    // qz(ψ) ⊗ qy(θ) ⊗ qx(φ), multiplied out.
+    let (sr, cr) = M::sin_cos(e.roll_rad * F::HALF);
+    let (sp, cp) = M::sin_cos(e.pitch_rad * F::HALF);
+    let (sy, cy) = M::sin_cos(e.yaw_rad * F::HALF);
+    Ok(unit_from_sin_cos::<F, M>(Quaternion::new(
+        cr * cp * cy + sr * sp * sy,
+        sr * cp * cy - cr * sp * sy,
+        cr * sp * cy + sr * cp * sy,
+        cr * cp * sy - sr * sp * cy,
+    )))
 }
 
 quaternion_conversions!(ZyxEuler);
