@@ -191,13 +191,19 @@ impl<F: Real> Dcm<F> {
     /// The largest element of |C·Cᵀ − I|: 0 for an orthonormal matrix.
     #[must_use]
     pub fn orthonormality_error(&self) -> F {
-        let p = self.mul_dcm(&self.transpose());
+        let r = &self.rows;
+        let dot = |a: &[F; 3], b: &[F; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        // C·Cᵀ is symmetric to the bit (its (i, j) and (j, i) sums have the same terms in the
+        // same order), so its upper triangle is all there is to measure. A sum of squares
+        // that overflows makes its diagonal term ∞, so no overflow hides behind a NaN.
+        let diagonal = [dot(&r[0], &r[0]), dot(&r[1], &r[1]), dot(&r[2], &r[2])];
+        let off = [dot(&r[0], &r[1]), dot(&r[0], &r[2]), dot(&r[1], &r[2])];
         let mut worst = F::ZERO;
-        for (i, row) in p.rows.iter().enumerate() {
-            for (j, &x) in row.iter().enumerate() {
-                let target = if i == j { F::ONE } else { F::ZERO };
-                worst = worst.max((x - target).abs());
-            }
+        for d in diagonal {
+            worst = worst.max((d - F::ONE).abs());
+        }
+        for o in off {
+            worst = worst.max(o.abs());
         }
         worst
     }

@@ -150,12 +150,12 @@ fn finite_nonzero<F: Real>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeE
     q.check()
 }
 
-/// Whether three angles are all finite, in one floating-point test: x − x is +0 for a finite x
+/// Whether three angles are all finite, in one floating-point test: x·0 is ±0 for a finite x
 /// and NaN otherwise. Three bit tests cost the Cortex-M4F more, and LLVM turns them into
 /// branch-free selects as soon as the angles are a local copy.
 #[inline(always)]
 fn all_finite<F: Real>(a: F, b: F, c: F) -> bool {
-    (a - a) + (b - b) + (c - c) == F::ZERO
+    a * F::ZERO + b * F::ZERO + c * F::ZERO == F::ZERO
 }
 
 mod ano;
