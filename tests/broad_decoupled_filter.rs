@@ -3,7 +3,7 @@
 //! parameter check.
 
 use attitude::ahrs::{AccelStatus, AttitudeFilter, DecoupledFilter, DecoupledParams, MagStatus};
-use attitude::{Quaternion, Real};
+use attitude::{Quaternion, Real, UnitQuaternion};
 
 const G: f64 = 9.81;
 /// Earth's field in ENU, µT: north and down (dip about 63°).
@@ -11,7 +11,7 @@ const MAG_ENU: [f64; 3] = [0.0, 20.0, -40.0];
 const DT: f64 = 0.005;
 
 fn q(axis: [f64; 3], deg: f64) -> Quaternion<f64> {
-    Quaternion::from_axis_angle(axis, deg.to_radians())
+    UnitQuaternion::from_axis_angle(axis, deg.to_radians()).into_inner()
 }
 
 fn cast<F: Real>(v: [f64; 3]) -> [F; 3] {
@@ -56,7 +56,7 @@ fn starts_at_the_attitude_the_first_sample_shows_and_stays_there() {
             let mut f = filter::<F>();
             f.initialize(cast(acc), Some(cast(mag))).unwrap();
             assert!(
-                to_f64(f.quaternion()).angle_to(&truth) < 1e-3,
+                to_f64(f.quaternion().into_inner()).angle_to(&truth) < 1e-3,
                 "init {truth:?}"
             );
             for _ in 0..2000 {
@@ -64,7 +64,7 @@ fn starts_at_the_attitude_the_first_sample_shows_and_stays_there() {
                 assert_eq!((out.accel, out.mag), (AccelStatus::Used, MagStatus::Used));
             }
             assert!(
-                to_f64(f.quaternion()).angle_to(&truth) < 1e-3,
+                to_f64(f.quaternion().into_inner()).angle_to(&truth) < 1e-3,
                 "after {truth:?}"
             );
         }
@@ -79,7 +79,7 @@ fn update_without_initialize_starts_from_the_first_sample() {
     let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
     let mut f = filter::<f64>();
     f.update([0.0; 3], acc, Some(mag), DT);
-    assert!(f.quaternion().angle_to(&truth) < 1e-6);
+    assert!(f.quaternion().into_inner().angle_to(&truth) < 1e-6);
 }
 
 #[test]
@@ -93,13 +93,19 @@ fn tracks_a_fast_rotation() {
     let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
     let mut f = filter::<f32>();
     f.initialize(cast(acc), Some(cast(mag))).unwrap();
-    let step = Quaternion::from_axis_angle(w_body, omega * DT);
+    let step = UnitQuaternion::from_axis_angle(w_body, omega * DT);
     let mut worst = 0.0f64;
     for _ in 0..1600 {
-        truth = (truth * step).normalize_or_identity();
+        truth = (truth * step.into_inner())
+            .normalize_or_identity()
+            .into_inner();
         let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
         f.update(cast(w_body), cast(acc), Some(cast(mag)), DT as f32);
-        worst = worst.max(to_f64(f.quaternion()).angle_to(&truth).to_degrees());
+        worst = worst.max(
+            to_f64(f.quaternion().into_inner())
+                .angle_to(&truth)
+                .to_degrees(),
+        );
     }
     assert!(worst < 0.1, "worst error {worst:.3}°");
 }
@@ -120,7 +126,7 @@ fn horizontal_acceleration_barely_tilts_the_estimate() {
         let (acc, mag) = sense(truth, lin, MAG_ENU);
         f.update([0.0f32; 3], cast(acc), Some(cast(mag)), DT as f32);
         if t > 10.0 {
-            worst_incl = worst_incl.max(split_error(to_f64(f.quaternion()), truth).1);
+            worst_incl = worst_incl.max(split_error(to_f64(f.quaternion().into_inner()), truth).1);
             // What trusting each accelerometer sample would give: the tilt of the specific force.
             let up = truth.rotate_body_to_nav(acc);
             let n = (up[0] * up[0] + up[1] * up[1] + up[2] * up[2]).sqrt();
@@ -155,7 +161,7 @@ fn learns_the_gyro_bias_at_rest() {
     for k in 0..3 {
         assert!((f64::from(b[k]) - bias[k]).abs() < 5e-4, "bias {b:?}");
     }
-    let (heading, incl) = split_error(to_f64(f.quaternion()), truth);
+    let (heading, incl) = split_error(to_f64(f.quaternion().into_inner()), truth);
     assert!(
         heading < 6.0,
         "heading drifted {heading:.2}° (49° without the bias estimate)"
@@ -182,7 +188,7 @@ fn rejects_a_magnetic_disturbance() {
         for _ in 0..2000 {
             outcomes.push(f.update([0.0; 3], acc, Some(disturbed), DT));
         }
-        (split_error(f.quaternion(), truth).0, outcomes)
+        (split_error(f.quaternion().into_inner(), truth).0, outcomes)
     };
     let (heading, outcomes) = run(DecoupledParams::default());
     assert!(heading < 0.5, "heading pulled {heading:.2}°");
@@ -210,7 +216,7 @@ fn bad_samples_never_make_the_state_nan() {
         let mut f = filter::<F>();
         f.initialize(acc, Some(mag)).unwrap();
         f.update([F::ZERO; 3], acc, Some(mag), dt);
-        let before = f.quaternion();
+        let before = f.quaternion().into_inner();
 
         // Whole sample rejected, state unchanged.
         for (g, d) in [
@@ -223,7 +229,7 @@ fn bad_samples_never_make_the_state_nan() {
             ([F::ZERO; 3], F::from_f64(10.0)),
         ] {
             assert!(f.update(g, acc, Some(mag), d).is_rejected());
-            assert_eq!(f.quaternion(), before);
+            assert_eq!(f.quaternion().into_inner(), before);
         }
         // Correction skipped, gyro integrated.
         for (a, m) in [
@@ -237,7 +243,7 @@ fn bad_samples_never_make_the_state_nan() {
             let r = f.update([F::ZERO; 3], a, m, dt);
             assert!(!r.is_rejected() && (r.accel != AccelStatus::Used || r.mag != MagStatus::Used));
         }
-        assert!(to_f64(f.quaternion()).angle_to(&truth) < 1e-3);
+        assert!(to_f64(f.quaternion().into_inner()).angle_to(&truth) < 1e-3);
         // Without a magnetometer the sample is still fully used.
         let r = f.update([F::ZERO; 3], acc, None, dt);
         assert_eq!((r.accel, r.mag), (AccelStatus::Used, MagStatus::Absent));
@@ -269,7 +275,7 @@ fn bad_samples_never_make_the_state_nan() {
             let m = [pick(), pick(), pick()];
             let d = pick();
             f.update(g, a, Some(m), d);
-            let e = f.quaternion();
+            let e = f.quaternion().into_inner();
             let n2 = e.norm_squared().to_f64();
             assert!(n2.is_finite() && (n2 - 1.0).abs() < 1e-3, "{e:?}");
         }
@@ -277,7 +283,12 @@ fn bad_samples_never_make_the_state_nan() {
         for _ in 0..20_000 {
             f.update([F::ZERO; 3], acc, Some(mag), dt);
         }
-        assert!(to_f64(f.quaternion()).angle_to(&truth).to_degrees() < 1.0);
+        assert!(
+            to_f64(f.quaternion().into_inner())
+                .angle_to(&truth)
+                .to_degrees()
+                < 1.0
+        );
     }
     check::<f32>();
     check::<f64>();
@@ -289,14 +300,14 @@ fn initialize_refuses_unusable_vectors_and_keeps_the_state() {
     let truth = q([0.0, 1.0, 0.0], 30.0);
     let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
     f.initialize(cast(acc), Some(cast(mag))).unwrap();
-    let before = f.quaternion();
+    let before = f.quaternion().into_inner();
     assert!(f.initialize([0.0; 3], None).is_err());
     assert!(f.initialize([f32::NAN, 0.0, 1.0], None).is_err());
     assert!(f.initialize(cast(acc), Some([0.0; 3])).is_err());
     assert!(f
         .initialize(cast(acc), Some([f32::INFINITY, 0.0, 0.0]))
         .is_err());
-    assert_eq!(f.quaternion(), before);
+    assert_eq!(f.quaternion().into_inner(), before);
 }
 
 #[test]

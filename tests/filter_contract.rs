@@ -8,7 +8,8 @@ use attitude::ahrs::{
     GyroStatus, InitError, MadgwickConfig, MagStatus, Mahony, MahonyConfig, SampleGate,
     UpdateReport,
 };
-use attitude::{AttitudeError, Quaternion, Real, TextbookEuler};
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+use attitude::{AttitudeError, Quaternion, Real, TextbookEuler, UnitQuaternion};
 
 const G: f64 = 9.80665;
 /// Berlin-like field in ENU, µT: north and down (dip ≈ 68°).
@@ -61,7 +62,9 @@ fn filters<F: Real>() -> Vec<(&'static str, Make<F>)> {
 }
 
 fn truth() -> Quaternion<f64> {
-    TextbookEuler::<f64>::from_degrees(30.0, 20.0, -10.0).to_quaternion()
+    TextbookEuler::<f64>::from_degrees(HeadingDeg(30.0), PitchDeg(20.0), RollDeg(-10.0))
+        .to_quaternion()
+        .into_inner()
 }
 
 /// What a still sensor at attitude `q` (sensor relative to ENU) measures.
@@ -430,16 +433,16 @@ fn an_update_before_any_start_starts_the_filter_from_its_sample() {
             "{name}: {r:?}"
         );
         assert!(
-            f.quaternion().angle_to(&q) < 1e-3,
+            f.quaternion().into_inner().angle_to(&q) < 1e-3,
             "{name}: {}",
-            f.quaternion().angle_to(&q)
+            f.quaternion().into_inner().angle_to(&q)
         );
         let r = f.update([0.0; 3], a, Some(m), DT);
         assert!(!r.initialising && r.is_reliable(), "{name}: {r:?}");
         // reset: back to the state of new().
         f.reset();
         assert!(
-            f.quaternion().angle_to(&Quaternion::IDENTITY) < 1e-12,
+            f.quaternion().into_inner().angle_to(&Quaternion::IDENTITY) < 1e-12,
             "{name}"
         );
         assert_eq!(f.gyro_bias_rad_s(), [0.0; 3], "{name}");
@@ -473,10 +476,16 @@ fn set_quaternion_and_set_heading_take_good_input_and_refuse_bad() {
             assert_eq!(f.quaternion(), before, "{name}");
         }
         // A non-unit quaternion is normalized.
-        let other = TextbookEuler::<f64>::from_degrees(-120.0, 5.0, 15.0).to_quaternion();
+        let other =
+            TextbookEuler::<f64>::from_degrees(HeadingDeg(-120.0), PitchDeg(5.0), RollDeg(15.0))
+                .to_quaternion()
+                .into_inner();
         let scaled = Quaternion::from_array(other.to_array().map(|x| 3.0 * x));
         f.set_quaternion(scaled).unwrap();
-        assert!(f.quaternion().angle_to(&other) < 1e-12, "{name}");
+        assert!(
+            f.quaternion().into_inner().angle_to(&other) < 1e-12,
+            "{name}"
+        );
         assert!((f.quaternion().norm() - 1.0).abs() < 1e-12, "{name}");
 
         // set_heading turns about the vertical only: pitch and roll stay.
@@ -498,12 +507,15 @@ fn set_quaternion_and_set_heading_take_good_input_and_refuse_bad() {
         f.set_heading(0.0).unwrap();
         let right_after = f.quaternion();
         f.update([0.0; 3], a, Some(m), DT);
-        assert!(f.quaternion().angle_to(&right_after) < 0.01, "{name}");
-        let off = f.quaternion().angle_to(&q);
+        assert!(
+            f.quaternion().into_inner().angle_to(&right_after) < 0.01,
+            "{name}"
+        );
+        let off = f.quaternion().into_inner().angle_to(&q);
         for _ in 0..30_000 {
             f.update([0.0; 3], a, Some(m), DT);
         }
-        let back = f.quaternion().angle_to(&q);
+        let back = f.quaternion().into_inner().angle_to(&q);
         assert!(back < off / 10.0 && back < 0.05, "{name}: {off} -> {back}");
     }
 }
@@ -539,7 +551,9 @@ fn linear_acceleration_is_the_measurement_minus_gravity() {
 
 #[test]
 fn gyro_bias_estimates() {
-    let q = TextbookEuler::<f64>::from_degrees(10.0, 0.0, 0.0).to_quaternion();
+    let q = TextbookEuler::<f64>::from_degrees(HeadingDeg(10.0), PitchDeg(0.0), RollDeg(0.0))
+        .to_quaternion()
+        .into_inner();
     let (a, m) = measure(&q);
     let bias = [0.01, -0.015, 0.008];
     // Mahony's bias is its integral: a faster integral gain than BROAD's (whose time
@@ -597,7 +611,7 @@ fn error_after_clipped_spin(make: Make<f64>, range: Option<f64>) -> (f64, Vec<Up
     let mut truth = start;
     while t < 0.2 {
         t += DT;
-        truth = Quaternion::from_axis_angle([1.0, 0.0, 0.0], rate * t);
+        truth = UnitQuaternion::from_axis_angle([1.0, 0.0, 0.0], rate * t).into_inner();
         let (a, m) = measure(&truth);
         reports.push(f.update([rate.min(RANGE_RAD_S), 0.0, 0.0], a, Some(m), DT));
     }
@@ -606,7 +620,7 @@ fn error_after_clipped_spin(make: Make<f64>, range: Option<f64>) -> (f64, Vec<Up
     for i in 0..(5.0 / DT) as usize {
         reports.push(f.update([0.0; 3], a, Some(m), DT));
         if i == (1.0 / DT) as usize {
-            error_1s = f.quaternion().angle_to(&truth).to_degrees();
+            error_1s = f.quaternion().into_inner().angle_to(&truth).to_degrees();
         }
     }
     (error_1s, reports)

@@ -20,6 +20,7 @@ use crate::dcm::Dcm;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
 /// The sensor attitude relative to ENU from one accelerometer sample (any unit; only its
 /// direction is used) and optionally one magnetometer sample (any unit).
@@ -48,7 +49,7 @@ use crate::real::Real;
 pub fn initial_attitude<F: Real>(
     accel: [F; 3],
     mag: Option<[F; 3]>,
-) -> Result<Quaternion<F>, InitError> {
+) -> Result<UnitQuaternion<F>, InitError> {
     initial_attitude_with::<F, F::DefaultMath>(accel, mag)
 }
 
@@ -56,7 +57,7 @@ pub fn initial_attitude<F: Real>(
 pub fn initial_attitude_with<F: Real, M: Math<F>>(
     accel: [F; 3],
     mag: Option<[F; 3]>,
-) -> Result<Quaternion<F>, InitError> {
+) -> Result<UnitQuaternion<F>, InitError> {
     let (up_b, mag_b) = SampleGate::default().judge_start::<M>(accel, mag)?;
     Ok(attitude_from_directions::<F, M>(up_b, mag_b))
 }
@@ -66,25 +67,32 @@ pub fn initial_attitude_with<F: Real, M: Math<F>>(
 pub(crate) fn attitude_from_directions<F: Real, M: Math<F>>(
     up_b: [F; 3],
     mag_b: Option<[F; 3]>,
-) -> Quaternion<F> {
+) -> UnitQuaternion<F> {
     let with_heading = mag_b.and_then(|m_b| {
         let east_b = vec3::unit::<F, M>(vec3::cross(m_b, up_b))?;
         let north_b = vec3::cross(up_b, east_b);
         Dcm {
             rows: [east_b, north_b, up_b],
         }
-        .try_to_quaternion_with::<M>()
+        .with_math::<M>()
+        .try_to_quaternion()
         .ok()
     });
     with_heading.unwrap_or_else(|| tilt_only::<F, M>(up_b))
 }
 
 /// The shortest-arc rotation taking the unit vector `up_b` (sensor frame) to (0, 0, 1).
-fn tilt_only<F: Real, M: Math<F>>(up_b: [F; 3]) -> Quaternion<F> {
+fn tilt_only<F: Real, M: Math<F>>(up_b: [F; 3]) -> UnitQuaternion<F> {
     // For unit vectors a, b, (1 + a·b, a × b) normalized is the rotation by the angle between
     // them about their common normal (the half-angle identity); here a × z = (a_y, −a_x, 0).
     let q = Quaternion::new(F::ONE + up_b[2], up_b[1], -up_b[0], F::ZERO);
     // Exactly upside down there is no unique shortest arc: turn 180° about the sensor x axis.
-    q.try_normalize_with::<M>()
-        .unwrap_or(Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO))
+    q.with_math::<M>()
+        .try_normalize()
+        .unwrap_or(UnitQuaternion::new_unchecked(Quaternion::new(
+            F::ZERO,
+            F::ONE,
+            F::ZERO,
+            F::ZERO,
+        )))
 }

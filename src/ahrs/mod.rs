@@ -51,6 +51,7 @@
 use crate::error::AttitudeError;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
 /// An orientation estimator. The estimate is the sensor (body) frame relative to ENU
 /// (x east, y north, z up); sensor convention: the accelerometer reads +g on z when flat.
@@ -76,7 +77,7 @@ pub trait AttitudeFilter<F: Real> {
         dt_s: F,
     ) -> UpdateReport;
     /// The current estimate (unit quaternion, sensor relative to ENU).
-    fn quaternion(&self) -> Quaternion<F>;
+    fn quaternion(&self) -> UnitQuaternion<F>;
     /// Back to the state of `new`: identity attitude, nothing learned, not started
     /// (configuration kept).
     fn reset(&mut self);

@@ -10,10 +10,10 @@
 #![no_main]
 
 use attitude::ahrs::{
-    AccelStatus, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError, MagStatus,
-    Madgwick, MadgwickConfig, Mahony, MahonyConfig, UpdateReport,
+    AccelStatus, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError, Madgwick,
+    MadgwickConfig, MagStatus, Mahony, MahonyConfig, UpdateReport,
 };
-use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, ZyxEuler};
+use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
 use core::hint::black_box;
 use cortex_m::peripheral::syst::SystClkSource;
@@ -45,14 +45,24 @@ impl Blank for Dcm<f32> {
         Dcm::IDENTITY
     }
 }
+impl Blank for UnitQuaternion<f32> {
+    fn blank() -> Self {
+        UnitQuaternion::IDENTITY
+    }
+}
 impl Blank for Result<Quaternion<f32>, AttitudeError> {
     fn blank() -> Self {
         Err(AttitudeError::Zero)
     }
 }
-impl Blank for Result<Quaternion<f32>, InitError> {
+impl Blank for Result<UnitQuaternion<f32>, InitError> {
     fn blank() -> Self {
         Err(InitError::ZeroAccel)
+    }
+}
+impl Blank for Result<UnitQuaternion<f32>, AttitudeError> {
+    fn blank() -> Self {
+        Err(AttitudeError::Zero)
     }
 }
 impl Blank for Result<(), AttitudeError> {
@@ -251,9 +261,9 @@ fn main() -> ! {
             );
             bench.report($name, "to_zyx", &quats, hot::to_zyx::<f32, $backend>);
             bench.report($name, "to_ano", &quats, hot::to_ano::<f32, $backend>);
-            let tb = quats.map(|q| q.to_textbook_euler_with::<$backend>());
-            let zyx = quats.map(|q| q.to_zyx_euler_with::<$backend>());
-            let ano = quats.map(|q| q.to_ano_euler_with::<$backend>());
+            let tb = quats.map(|q| q.with_math::<$backend>().to_textbook_euler());
+            let zyx = quats.map(|q| q.with_math::<$backend>().to_zyx_euler());
+            let ano = quats.map(|q| q.with_math::<$backend>().to_ano_euler());
             bench.report(
                 $name,
                 "from_textbook",

@@ -5,14 +5,14 @@ use super::vec3::{dot, renormalize, sub};
 use super::DecoupledFilter;
 use crate::ahrs::heading::turn_to_heading;
 use crate::ahrs::init_error::InitError;
-use crate::ahrs::integrate::rotation_vector_to_quaternion_with;
 use crate::ahrs::report::{AccelStatus, GyroStatus, MagStatus, UpdateReport};
 use crate::ahrs::sample_gate::{SampleGate, STANDARD_GRAVITY_M_S2};
 use crate::ahrs::AttitudeFilter;
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// After `set_quaternion` / `set_heading` the given heading is trusted: the magnetometer
@@ -71,8 +71,8 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
         // Finite and bounded (each axis ≤ max_rate_rad_s, dt ≤ max_dt_s), so this cannot
         // fail; the state is kept if it ever did.
-        if let Ok(dq) = rotation_vector_to_quaternion_with::<F, M>(theta) {
-            self.q_gyr = renormalize::<F, M>(self.q_gyr * dq, self.q_gyr);
+        if let Ok(dq) = WithMath::<UnitQuaternion<F>, M>::rotation_vector_to_quaternion(theta) {
+            self.q_gyr = renormalize::<F, M>(self.q_gyr * dq.into_inner(), self.q_gyr);
         }
 
         if let Some(a) = acc {
@@ -90,8 +90,9 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         report
     }
 
-    fn quaternion(&self) -> Quaternion<F> {
-        self.estimate
+    fn quaternion(&self) -> UnitQuaternion<F> {
+        // `refresh_estimate` is the only writer, and it normalizes.
+        UnitQuaternion::new_unchecked(self.estimate)
     }
 
     fn reset(&mut self) {
@@ -101,8 +102,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
     /// The gyro frame restarts at `q` (inclination and heading corrections cleared, the
     /// accelerometer low-pass set to gravity straight up); bias and magnetic reference kept.
     fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        let q = q.try_normalize_with::<M>()?;
-        self.q_gyr = q;
+        self.q_gyr = q.with_math::<M>().try_normalize()?.into_inner();
         self.q_inc = Quaternion::IDENTITY;
         self.heading_half = [F::ONE, F::ZERO];
         let up = [F::ZERO, F::ZERO, F::from_f64(STANDARD_GRAVITY_M_S2)];
