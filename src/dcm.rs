@@ -49,6 +49,7 @@ impl<F: Real> Dcm<F> {
     };
 
     /// Wraps row-major elements.
+    #[must_use]
     #[inline]
     pub const fn from_rows(rows: [[F; 3]; 3]) -> Self {
         Self { rows }

@@ -19,6 +19,7 @@ impl<F: Real> Quaternion<F> {
     /// let ano = q.enu_rfu_to_nwu_flu().to_ano_euler();
     /// assert!((ano.pitch_rad + 0.3).abs() < 1e-15);
     /// ```
+    #[must_use]
     #[inline]
     pub fn enu_rfu_to_nwu_flu(&self) -> Self {
         Self::new(self.q0, self.q2, -self.q1, self.q3)
@@ -26,6 +27,7 @@ impl<F: Real> Quaternion<F> {
 
     /// From north-west-up / forward-left-up back to east-north-up / right-forward-up:
     /// the inverse of [`Quaternion::enu_rfu_to_nwu_flu`].
+    #[must_use]
     #[inline]
     pub fn nwu_flu_to_enu_rfu(&self) -> Self {
         Self::new(self.q0, -self.q2, self.q1, self.q3)
@@ -33,6 +35,7 @@ impl<F: Real> Quaternion<F> {
 
     /// From north-west-up / forward-left-up to north-east-down / forward-right-down:
     /// x' = x, y' = −y, z' = −z (S = Rx(180°)). Its own inverse.
+    #[must_use]
     #[inline]
     pub fn nwu_flu_to_ned_frd(&self) -> Self {
         Self::new(self.q0, self.q1, -self.q2, -self.q3)
@@ -49,6 +52,7 @@ impl<F: Real> Quaternion<F> {
     ///     .to_quaternion();
     /// assert!((q.enu_rfu_to_ned_frd().to_zyx_euler().yaw_deg() - 30.0).abs() < 1e-12);
     /// ```
+    #[must_use]
     #[inline]
     pub fn enu_rfu_to_ned_frd(&self) -> Self {
         Self::new(self.q0, self.q2, self.q1, -self.q3)

@@ -55,18 +55,21 @@ impl<F: Real> Quaternion<F> {
     /// let q = attitude::Quaternion::new(1.0f32, 0.0, 0.0, 0.0);
     /// assert_eq!(q, attitude::Quaternion::IDENTITY);
     /// ```
+    #[must_use]
     #[inline]
     pub const fn new(q0: F, q1: F, q2: F, q3: F) -> Self {
         Self { q0, q1, q2, q3 }
     }
 
     /// Builds a quaternion from `[q0, q1, q2, q3]`.
+    #[must_use]
     #[inline]
     pub const fn from_array(q: [F; 4]) -> Self {
         Self::new(q[0], q[1], q[2], q[3])
     }
 
     /// The components as `[q0, q1, q2, q3]`.
+    #[must_use]
     #[inline]
     pub const fn to_array(self) -> [F; 4] {
         [self.q0, self.q1, self.q2, self.q3]
