@@ -102,7 +102,8 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
     /// The gyro frame restarts at `q` (inclination and heading corrections cleared, the
     /// accelerometer low-pass set to gravity straight up); bias and magnetic reference kept.
     fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q_gyr = q.with_math::<M>().try_normalize()?.into_inner();
+        let q = q.with_math::<M>().try_normalize()?.into_inner();
+        self.q_gyr = q;
         self.q_inc = Quaternion::IDENTITY;
         self.heading_half = [F::ONE, F::ZERO];
         let up = [F::ZERO, F::ZERO, F::from_f64(STANDARD_GRAVITY_M_S2)];
