@@ -5,12 +5,10 @@
 //! bench calls it through a function pointer against an empty function of the same signature.
 //! Everything takes and returns by reference or value exactly as firmware would.
 
-use attitude::ahrs::{
-    initial_attitude_with, AttitudeFilter, DecoupledFilter, InitError, Madgwick, Mahony,
-    UpdateReport,
-};
+use attitude::ahrs::{AttitudeFilter, DecoupledFilter, InitError, Madgwick, Mahony, UpdateReport};
 use attitude::{
-    AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEuler, UnitQuaternion, ZyxEuler,
+    AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEuler, UnitQuaternion, WithMath,
+    ZyxEuler,
 };
 
 /// `Quaternion::with_math::<M>().try_normalize`.
@@ -157,5 +155,5 @@ pub fn integrate_rk4<F: Real, M: Math<F>>(
 pub fn initial_attitude<F: Real, M: Math<F>>(
     s: &ImuSample<F>,
 ) -> Result<UnitQuaternion<F>, InitError> {
-    initial_attitude_with::<F, M>(s.accel_m_s2, s.mag)
+    WithMath::<UnitQuaternion<F>, M>::initial_attitude(s.accel_m_s2, s.mag)
 }

@@ -17,7 +17,7 @@ use crate::ahrs::init_error::InitError;
 use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::vec3;
 use crate::dcm::Dcm;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
@@ -50,16 +50,18 @@ pub fn initial_attitude<F: Real>(
     accel: [F; 3],
     mag: Option<[F; 3]>,
 ) -> Result<UnitQuaternion<F>, InitError> {
-    initial_attitude_with::<F, F::DefaultMath>(accel, mag)
+    WithMath::<UnitQuaternion<F>, F::DefaultMath>::initial_attitude(accel, mag)
 }
 
-/// [`initial_attitude`] with the math backend `M`.
-pub fn initial_attitude_with<F: Real, M: Math<F>>(
-    accel: [F; 3],
-    mag: Option<[F; 3]>,
-) -> Result<UnitQuaternion<F>, InitError> {
-    let (up_b, mag_b) = SampleGate::default().judge_start::<M>(accel, mag)?;
-    Ok(attitude_from_directions::<F, M>(up_b, mag_b))
+impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
+    /// As [`initial_attitude`], with the backend `M`.
+    pub fn initial_attitude(
+        accel: [F; 3],
+        mag: Option<[F; 3]>,
+    ) -> Result<UnitQuaternion<F>, InitError> {
+        let (up_b, mag_b) = SampleGate::default().judge_start::<M>(accel, mag)?;
+        Ok(attitude_from_directions::<F, M>(up_b, mag_b))
+    }
 }
 
 /// The attitude from the unit up direction and the unit field direction (sensor frame) that

@@ -141,7 +141,7 @@ pub mod sample_gate;
 mod vec3;
 
 pub use config_error::ConfigError;
-pub use init::{initial_attitude, initial_attitude_with};
+pub use init::initial_attitude;
 pub use init_error::InitError;
 pub use madgwick::{Madgwick, MadgwickConfig};
 pub use mahony::{Mahony, MahonyConfig};
