@@ -7,7 +7,13 @@
 //!
 //! `no_std`, no allocation, no `unsafe`, and no panic reachable from any public function.
 //! Generic over `f32` (firmware) and `f64` (host reference) through [`Real`]; every
-//! transcendental goes through a [`Math`] backend.
+//! transcendental goes through a [`Math`] backend: by default [`Fast`] for `f32` (pure f32,
+//! nothing a Cortex-M4F emulates in software) and [`Libm`] for `f64`; any other for one call
+//! through the view [`WithMath`] (`q.with_math::<Libm>().to_zyx_euler()`).
+//!
+//! Invariants live in types: [`UnitQuaternion`] is a quaternion of norm 1 (what normalization,
+//! the integrators and the Euler → quaternion conversions return), [`Dcm::try_to_quaternion`]
+//! accepts only rotation matrices, and the Euler constructors take one newtype per angle.
 //!
 //! ```
 //! use attitude::Quaternion;
@@ -22,7 +28,8 @@
 //! samples (gyro integration, Mahony, Madgwick, and the recommended
 //! [`ahrs::DecoupledFilter`]).
 //!
-//! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`] and the README.
+//! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`], `docs/frames.md`
+//! and `docs/accuracy.md`.
 #![no_std]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -35,15 +42,85 @@ mod frames;
 mod math;
 mod quaternion;
 mod real;
+mod unit_quaternion;
 
 pub use dcm::Dcm;
 pub use error::AttitudeError;
-pub use euler::{safe_asin, safe_asin_with, AnoEuler, TextbookEuler, ZyxEuler};
-pub use math::{DefaultMath, Fast, Libm, Math, Micromath};
+pub use euler::{safe_asin, AnoEuler, TextbookEuler, ZyxEuler};
+pub use math::{Fast, Libm, Math, Micromath, WithMath};
 pub use quaternion::Quaternion;
 pub use real::Real;
+pub use unit_quaternion::UnitQuaternion;
+
+/// What the types forbid, checked as `compile_fail` doctests (the first block of each pair
+/// compiles, so the failures are the ones described).
+///
+/// Swapped angles do not compile:
+///
+/// ```
+/// use attitude::euler::{PitchDeg, RollDeg, YawDeg};
+/// let _ = attitude::ZyxEuler::<f32>::from_degrees(RollDeg(10.0), PitchDeg(20.0), YawDeg(30.0));
+/// ```
+/// ```compile_fail
+/// use attitude::euler::{PitchDeg, RollDeg, YawDeg};
+/// let _ = attitude::ZyxEuler::<f32>::from_degrees(PitchDeg(20.0), RollDeg(10.0), YawDeg(30.0));
+/// ```
+///
+/// A discarded result of a pure method is an error under `deny(unused_must_use)`:
+///
+/// ```
+/// #![deny(unused_must_use)]
+/// let q = attitude::Quaternion::new(1.0f32, 0.0, 0.0, 0.0);
+/// let _ = q.to_zyx_euler();
+/// ```
+/// ```compile_fail
+/// #![deny(unused_must_use)]
+/// let q = attitude::Quaternion::new(1.0f32, 0.0, 0.0, 0.0);
+/// q.to_zyx_euler();
+/// ```
+///
+/// `AttitudeError` is `#[non_exhaustive]`: a match needs a wildcard arm.
+///
+/// ```
+/// fn name(e: attitude::AttitudeError) -> &'static str {
+///     match e {
+///         attitude::AttitudeError::Zero => "zero",
+///         _ => "other",
+///     }
+/// }
+/// ```
+/// ```compile_fail
+/// fn name(e: attitude::AttitudeError) -> &'static str {
+///     match e {
+///         attitude::AttitudeError::Zero => "zero",
+///         attitude::AttitudeError::NonFinite => "non-finite",
+///         attitude::AttitudeError::NotRotation => "not a rotation",
+///     }
+/// }
+/// ```
+///
+/// A `UnitQuaternion` cannot be built from its components without saying so:
+///
+/// ```compile_fail
+/// let u = attitude::UnitQuaternion { q: attitude::Quaternion::new(2.0f32, 0.0, 0.0, 0.0) };
+/// ```
+///
+/// The backend hooks are not public:
+///
+/// ```compile_fail
+/// use attitude::Math;
+/// let _ = <attitude::Fast as Math<f32>>::inv_sqrt(2.0);
+/// ```
+#[cfg(doctest)]
+struct ApiCompileFail;
 
 /// The README's Rust snippets, compiled and run as doctests.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
 struct ReadmeDoctests;
+
+/// The Rust snippets of docs/, compiled and run as doctests.
+#[cfg(doctest)]
+#[doc = include_str!("../docs/accuracy.md")]
+#[doc = include_str!("../docs/estimation.md")]
+struct DocsDoctests;

@@ -1,9 +1,12 @@
-//! Mahony and Madgwick: ENU frames, initialization, convergence, bias learning, bad samples.
+//! Mahony and Madgwick: ENU frames, initialization, convergence, bias learning. The answers to
+//! bad samples, shared with the decoupled filter, are in `filter_contract.rs`.
 
 use attitude::ahrs::{
-    initial_attitude, integrate, nav_frame, AttitudeFilter, ConfigError, Madgwick, MadgwickConfig,
-    Mahony, MahonyConfig, SampleGate, UpdateOutcome,
+    initial_attitude, nav_frame, AccelStatus, AttitudeFilter, ConfigError, Madgwick,
+    MadgwickConfig, MagStatus, Mahony, MahonyConfig, SampleGate,
 };
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+use attitude::UnitQuaternion;
 use attitude::{Quaternion, TextbookEuler};
 
 const G: f64 = 9.80665;
@@ -37,7 +40,11 @@ fn attitudes() -> Vec<Quaternion<f64>> {
         (10.0, 80.0, 5.0),
         (-60.0, 10.0, 170.0),
     ] {
-        v.push(TextbookEuler::from_degrees(h, p, r).to_quaternion());
+        v.push(
+            TextbookEuler::from_degrees(HeadingDeg(h), PitchDeg(p), RollDeg(r))
+                .to_quaternion()
+                .into_inner(),
+        );
     }
     v
 }
@@ -46,34 +53,34 @@ fn attitudes() -> Vec<Quaternion<f64>> {
 fn flat_sensor_with_field_along_y_is_identity_and_rotated_90_is_heading_90() {
     // Flat, magnetometer's horizontal part along sensor +y: sensor axes = ENU axes.
     let q = initial_attitude::<f64>([0.0, 0.0, G], Some([0.0, 20.0, -40.0])).unwrap();
-    assert!(q.angle_to(&Quaternion::IDENTITY) < 1e-12);
+    assert!(q.into_inner().angle_to(&Quaternion::IDENTITY) < 1e-12);
     // Turned 90° clockwise (nose east): the field arrives along sensor −x... measured, not
     // assumed: rotate the ENU field into the turned sensor.
-    let turned = TextbookEuler::<f64>::from_degrees(90.0, 0.0, 0.0).to_quaternion();
+    let turned = TextbookEuler::<f64>::from_degrees(HeadingDeg(90.0), PitchDeg(0.0), RollDeg(0.0))
+        .to_quaternion();
     let (a, m) = measure(&turned);
     assert!(m[0] < -10.0 && m[1].abs() < 1e-9); // north is to the sensor's left
     let q = initial_attitude(a, Some(m)).unwrap();
     assert!((q.to_textbook_euler().heading_deg() - 90.0).abs() < 1e-9);
     // The filters hold those attitudes (no drift from a consistent, still sample).
-    for truth in [Quaternion::IDENTITY, turned] {
+    for truth in [Quaternion::IDENTITY, turned.into_inner()] {
         let (a, m) = measure(&truth);
         let mut f1 = mahony();
         let mut f2 = madgwick();
         f1.initialize(a, Some(m)).unwrap();
         f2.initialize(a, Some(m)).unwrap();
         for _ in 0..2000 {
-            assert_eq!(
+            for r in [
                 f1.update([0.0; 3], a, Some(m), DT),
-                UpdateOutcome::Corrected
-            );
-            assert_eq!(
                 f2.update([0.0; 3], a, Some(m), DT),
-                UpdateOutcome::Corrected
-            );
+            ] {
+                assert_eq!((r.accel, r.mag), (AccelStatus::Used, MagStatus::Used));
+                assert!(r.is_reliable());
+            }
         }
-        assert!(f1.quaternion().angle_to(&truth) < 1e-9);
+        assert!(f1.quaternion().into_inner().angle_to(&truth) < 1e-9);
         // Madgwick's normalized step chatters at the β·dt level around the optimum.
-        assert!(f2.quaternion().angle_to(&truth) < 2.0 * 0.12 * DT);
+        assert!(f2.quaternion().into_inner().angle_to(&truth) < 2.0 * 0.12 * DT);
     }
 }
 
@@ -82,7 +89,7 @@ fn initialization_recovers_any_attitude_and_tilt_only_keeps_heading_free() {
     for truth in attitudes() {
         let (a, m) = measure(&truth);
         let q = initial_attitude(a, Some(m)).unwrap();
-        assert!(q.angle_to(&truth) < 1e-9, "{truth:?} -> {q:?}");
+        assert!(q.into_inner().angle_to(&truth) < 1e-9, "{truth:?} -> {q:?}");
         // Without magnetometer: same up direction, heading unconstrained.
         let q = initial_attitude::<f64>(a, None).unwrap();
         let up = q.rotate_body_to_nav([a[0] / G, a[1] / G, a[2] / G]);
@@ -93,14 +100,14 @@ fn initialization_recovers_any_attitude_and_tilt_only_keeps_heading_free() {
     assert!((q.rotate_body_to_nav([0.0, 0.0, -1.0])[2] - 1.0).abs() < 1e-6);
     // f32 too.
     let q = initial_attitude::<f32>([0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0])).unwrap();
-    assert!(q.angle_to(&Quaternion::IDENTITY) < 1e-6);
+    assert!(q.into_inner().angle_to(&Quaternion::IDENTITY) < 1e-6);
 }
 
 #[test]
 fn both_filters_converge_from_a_wrong_start_in_9_and_6_axes() {
     for truth in attitudes() {
         let (a, m) = measure(&truth);
-        let start = truth * Quaternion::from_axis_angle([0.6, -0.8, 0.0], 0.5);
+        let start = truth * UnitQuaternion::from_axis_angle([0.6, -0.8, 0.0], 0.5).into_inner();
         // No integral here: it would wind up during the transient and then decay with its own,
         // much slower time constant (ki/kp); this test is about the proportional correction.
         let mut f1 = Mahony::<f64>::new(MahonyConfig::classic(0.74, 0.0)).unwrap();
@@ -113,9 +120,12 @@ fn both_filters_converge_from_a_wrong_start_in_9_and_6_axes() {
         }
         // Heading is pulled in only through the horizontal field: about a 19 s time constant
         // at kp = 0.74 and this dip (measured), so 120 s leave ~1e-4 rad of a 0.5 rad start.
-        assert!(f1.quaternion().angle_to(&truth) < 1e-3, "mahony {truth:?}");
         assert!(
-            f2.quaternion().angle_to(&truth) < 1e-3,
+            f1.quaternion().into_inner().angle_to(&truth) < 1e-3,
+            "mahony {truth:?}"
+        );
+        assert!(
+            f2.quaternion().into_inner().angle_to(&truth) < 1e-3,
             "madgwick {truth:?}"
         );
         // 6-axis: the tilt converges, the heading is whatever the start had.
@@ -136,7 +146,9 @@ fn both_filters_converge_from_a_wrong_start_in_9_and_6_axes() {
 
 #[test]
 fn mahony_integral_learns_a_constant_gyro_bias() {
-    let truth = TextbookEuler::<f64>::from_degrees(40.0, 10.0, -20.0).to_quaternion();
+    let truth =
+        TextbookEuler::<f64>::from_degrees(HeadingDeg(40.0), PitchDeg(10.0), RollDeg(-20.0))
+            .to_quaternion();
     let (a, m) = measure(&truth);
     let bias = [0.01, -0.02, 0.015];
     // Heading is corrected only through the horizontal field (cos² of the dip ≈ 0.14 of the
@@ -150,7 +162,7 @@ fn mahony_integral_learns_a_constant_gyro_bias() {
     for k in 0..3 {
         assert!((i[k] + bias[k]).abs() < 1e-5, "{i:?} vs {bias:?}");
     }
-    assert!(f.quaternion().angle_to(&truth) < 1e-5);
+    assert!(f.quaternion().into_inner().angle_to(&truth) < 1e-5);
     // Clamp: with a limit below the bias, the integral stops at the limit.
     let mut cfg = MahonyConfig::classic(1.0, 0.05);
     cfg.integral_limit_rad_s = Some(0.005);
@@ -171,124 +183,6 @@ fn mahony_integral_learns_a_constant_gyro_bias() {
     assert_eq!(f.integral_rad_s(), [0.0; 3]);
 }
 
-/// xorshift64: plain numbers mixed with NaN, ±∞, huge, tiny and subnormal values.
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> u64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        self.0
-    }
-    fn pick(&mut self) -> f64 {
-        const SPECIALS: [f64; 8] = [
-            0.0,
-            -0.0,
-            f64::NAN,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            1e300,
-            -1e-300,
-            5e-324,
-        ];
-        let r = self.next();
-        if r % 4 == 0 {
-            SPECIALS[(r >> 8) as usize % SPECIALS.len()]
-        } else {
-            ((r >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 40.0
-        }
-    }
-}
-
-/// Runs `f` through one bad sample and checks the documented answer.
-fn check_bad_samples<F: AttitudeFilter<f64> + Clone>(make: impl Fn() -> F) {
-    let truth = TextbookEuler::<f64>::from_degrees(30.0, 20.0, -10.0).to_quaternion();
-    let (a, m) = measure(&truth);
-    let mut base = make();
-    base.initialize(a, Some(m)).unwrap();
-    let gyro = [0.1, -0.2, 0.3];
-    let nan = f64::NAN;
-    let inf = f64::INFINITY;
-
-    // Rejected, state unchanged.
-    for (g, dt) in [
-        ([nan, 0.0, 0.0], DT),
-        ([0.0, inf, 0.0], DT),
-        ([0.0, 0.0, -inf], DT),
-        (gyro, 0.0),
-        (gyro, -DT),
-        (gyro, nan),
-        (gyro, inf),
-        (gyro, 2.0),
-        ([250.0, 0.0, 0.0], DT), // faster than SampleGate::max_rate_rad_s (200 rad/s)
-    ] {
-        let mut f = base.clone();
-        assert_eq!(
-            f.update(g, a, Some(m), dt),
-            UpdateOutcome::Rejected,
-            "{g:?} {dt}"
-        );
-        assert_eq!(f.quaternion(), base.quaternion());
-    }
-    // GyroOnly: a useless accelerometer, the gyro step still taken (and the magnetometer not
-    // used either).
-    let gyro_only = integrate::first_order(&base.quaternion(), gyro, DT).unwrap();
-    for acc in [[0.0; 3], [nan, 0.0, 9.8], [0.0, inf, 9.8]] {
-        let mut f = base.clone();
-        assert_eq!(
-            f.update(gyro, acc, Some(m), DT),
-            UpdateOutcome::GyroOnly,
-            "{acc:?}"
-        );
-        assert!(f.quaternion().angle_to(&gyro_only) < 1e-12);
-    }
-    // A useless magnetometer: the 6-axis correction.
-    let mut six = base.clone();
-    six.update(gyro, a, None, DT);
-    for mag in [[0.0; 3], [nan, 1.0, 1.0], [inf, 0.0, 0.0]] {
-        let mut f = base.clone();
-        assert_eq!(f.update(gyro, a, Some(mag), DT), UpdateOutcome::Corrected);
-        assert_eq!(f.quaternion(), six.quaternion(), "{mag:?}");
-    }
-    // Initialization with bad samples fails and leaves the state alone.
-    let mut f = base.clone();
-    assert!(f.initialize([0.0; 3], Some(m)).is_err());
-    assert!(f.initialize([nan, 0.0, 1.0], None).is_err());
-    assert!(f.initialize(a, Some([0.0; 3])).is_err());
-    assert!(f.initialize(a, Some(a)).is_err()); // field parallel to gravity: no heading
-    assert_eq!(f.quaternion(), base.quaternion());
-
-    // A stream of garbage never produces NaN or a non-unit state.
-    let mut f = base.clone();
-    let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
-    for _ in 0..20_000 {
-        let g = [rng.pick() * 0.2, rng.pick() * 0.2, rng.pick() * 0.2];
-        let acc = [rng.pick(), rng.pick(), rng.pick()];
-        let mag = [rng.pick(), rng.pick(), rng.pick()];
-        let dt = match rng.next() % 5 {
-            0 => rng.pick(),
-            _ => DT,
-        };
-        f.update(g, acc, Some(mag), dt);
-        let q = f.quaternion();
-        assert!(q.to_array().iter().all(|c| c.is_finite()));
-        assert!((q.norm() - 1.0).abs() < 1e-12);
-    }
-}
-
-#[test]
-fn bad_samples_get_the_documented_answer_and_never_nan() {
-    check_bad_samples(mahony);
-    check_bad_samples(madgwick);
-    // Mahony's default config (integral limits, heading-only magnetometer) plus a band.
-    check_bad_samples(|| {
-        let mut c = MahonyConfig::default();
-        c.gate.accel_tolerance = Some(0.15);
-        Mahony::<f64>::new(c).unwrap()
-    });
-}
-
 #[test]
 fn accelerometer_outside_the_band_is_not_used() {
     let gate = SampleGate {
@@ -302,14 +196,22 @@ fn accelerometer_outside_the_band_is_not_used() {
     cfg.gate = gate;
     let mut m2 = Madgwick::<f32>::new(cfg).unwrap();
     for (acc, expected) in [
-        ([0.0, 0.0, 9.80665], UpdateOutcome::Corrected),
-        ([0.0, 0.0, 10.7], UpdateOutcome::Corrected),
-        ([0.0, 0.0, 10.9], UpdateOutcome::GyroOnly), // 1.11 g
-        ([0.0, 5.0, 6.0], UpdateOutcome::GyroOnly),  // 0.80 g
-        ([0.0, 0.0, 0.0], UpdateOutcome::GyroOnly),
+        ([0.0, 0.0, 9.80665], AccelStatus::Used),
+        ([0.0, 0.0, 10.7], AccelStatus::Used),
+        ([0.0, 0.0, 10.9], AccelStatus::OutsideBand), // 1.11 g
+        ([0.0, 5.0, 6.0], AccelStatus::OutsideBand),  // 0.80 g
+        ([0.0, 0.0, 0.0], AccelStatus::Zero),
     ] {
-        assert_eq!(m1.update([0.0; 3], acc, None, 0.01), expected, "{acc:?}");
-        assert_eq!(m2.update([0.0; 3], acc, None, 0.01), expected, "{acc:?}");
+        assert_eq!(
+            m1.update([0.0; 3], acc, None, 0.01).accel,
+            expected,
+            "{acc:?}"
+        );
+        assert_eq!(
+            m2.update([0.0; 3], acc, None, 0.01).accel,
+            expected,
+            "{acc:?}"
+        );
     }
 }
 
@@ -357,9 +259,11 @@ fn madgwick_reference_field_factor_two_changes_the_estimate() {
     // Tilt and heading off at once, still sensor: with the report's 2·b the magnetometer's
     // gradient has the accelerometer's weight; halved (x-io C, BROAD copy) it weighs less, so
     // the two variants take different paths to the same optimum.
-    let truth = TextbookEuler::<f64>::from_degrees(20.0, 5.0, 0.0).to_quaternion();
+    let truth = TextbookEuler::<f64>::from_degrees(HeadingDeg(20.0), PitchDeg(5.0), RollDeg(0.0))
+        .to_quaternion();
     let (a, m) = measure(&truth);
-    let start = truth * Quaternion::from_axis_angle([0.3, 0.2, 0.9], 0.4);
+    let start =
+        truth.into_inner() * UnitQuaternion::from_axis_angle([0.3, 0.2, 0.9], 0.4).into_inner();
     let mut paper = madgwick();
     let mut cfg = MadgwickConfig::new(0.12);
     cfg.halve_mag_reference = true;
@@ -370,11 +274,16 @@ fn madgwick_reference_field_factor_two_changes_the_estimate() {
     for _ in 0..(30.0 / DT) as usize {
         paper.update_marg([0.0; 3], a, m, DT);
         halved.update_marg([0.0; 3], a, m, DT);
-        max_gap = max_gap.max(paper.quaternion().angle_to(&halved.quaternion()));
+        max_gap = max_gap.max(
+            paper
+                .quaternion()
+                .into_inner()
+                .angle_to(&halved.quaternion()),
+        );
     }
     assert!(max_gap > 0.01, "paths should differ: {max_gap}");
-    assert!(paper.quaternion().angle_to(&truth) < 1e-3);
-    assert!(halved.quaternion().angle_to(&truth) < 1e-3);
+    assert!(paper.quaternion().into_inner().angle_to(&truth) < 1e-3);
+    assert!(halved.quaternion().into_inner().angle_to(&truth) < 1e-3);
 }
 
 #[test]
@@ -401,7 +310,9 @@ fn nav_frame_relabels_keep_the_sensor_frame() {
 
 #[test]
 fn f32_filters_run_and_match_f64_closely() {
-    let truth = TextbookEuler::<f64>::from_degrees(-70.0, 15.0, 25.0).to_quaternion();
+    let truth =
+        TextbookEuler::<f64>::from_degrees(HeadingDeg(-70.0), PitchDeg(15.0), RollDeg(25.0))
+            .to_quaternion();
     let (a, m) = measure(&truth);
     let to32 = |v: [f64; 3]| v.map(|x| x as f32);
     let mut f64f = mahony();
@@ -446,7 +357,14 @@ impl MahonyNwu {
         let w = self
             .q
             .rotate_nav_to_body([(h[0] * h[0] + h[1] * h[1]).sqrt(), 0.0, h[2]]);
-        let (e1, e2) = (cross(a, v), cross(m, w));
+        // The crate's gate: a field within 0.57° of the estimated vertical gives no heading.
+        let mv = cross(m, v);
+        let e2 = if (mv[0] * mv[0] + mv[1] * mv[1] + mv[2] * mv[2]).sqrt() < 0.01 {
+            [0.0; 3]
+        } else {
+            cross(m, w)
+        };
+        let e1 = cross(a, v);
         let mut omega = gyro;
         for k in 0..3 {
             let e = e1[k] + e2[k];
@@ -462,7 +380,8 @@ impl MahonyNwu {
             self.q.q3 + dq.q3 * s,
         )
         .try_normalize()
-        .unwrap();
+        .unwrap()
+        .into_inner();
     }
 }
 
@@ -471,7 +390,9 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
     // BROAD runs the x-io (NWU) filters and reports Rz(+90°) ⊗ q; this filter works in ENU
     // directly. Mahony's correction uses only sensor-frame vectors, so the two agree exactly.
     let mut enu = Mahony::<f64>::new(MahonyConfig::classic(0.74, 0.0012)).unwrap();
-    let truth0 = TextbookEuler::<f64>::from_degrees(25.0, -10.0, 15.0).to_quaternion();
+    let truth0 =
+        TextbookEuler::<f64>::from_degrees(HeadingDeg(25.0), PitchDeg(-10.0), RollDeg(15.0))
+            .to_quaternion();
     let (a0, m0) = measure(&truth0);
     enu.initialize(a0, Some(m0)).unwrap();
     let mut nwu = MahonyNwu {
@@ -483,14 +404,19 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
     let mut worst = 0.0f64;
     for k in 0..20_000 {
         let t = k as f64 * DT;
-        let truth = truth0 * Quaternion::from_axis_angle([0.3, 1.0, -0.4], 0.8 * (0.7 * t).sin());
+        let truth = truth0.into_inner()
+            * UnitQuaternion::from_axis_angle([0.3, 1.0, -0.4], 0.8 * (0.7 * t).sin()).into_inner();
         let (a, m) = measure(&truth);
         // A biased, wobbling gyro and a disturbed accelerometer so the correction works hard.
         let gyro = [0.02 + 0.5 * (1.1 * t).cos(), -0.01, 0.3 * (0.4 * t).sin()];
         let a = [a[0] + 2.0 * (3.0 * t).sin(), a[1], a[2] - 1.0];
         enu.update(gyro, a, Some(m), DT);
         nwu.update(gyro, a, m, DT);
-        worst = worst.max(enu.quaternion().angle_to(&nav_frame::nwu_to_enu(&nwu.q)));
+        worst = worst.max(
+            enu.quaternion()
+                .into_inner()
+                .angle_to(&nav_frame::nwu_to_enu(&nwu.q)),
+        );
     }
     assert!(worst < 1e-9, "{worst}");
 }
@@ -499,9 +425,11 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
 fn mahony_heading_only_magnetometer_never_tilts_the_estimate() {
     // Flat truth, the estimate 40° off in heading: the full cross product (classic) tips the
     // estimate while it turns it back; the heading-only projection turns it about the vertical.
-    let truth = TextbookEuler::<f64>::from_degrees(10.0, 0.0, 0.0).to_quaternion();
+    let truth = TextbookEuler::<f64>::from_degrees(HeadingDeg(10.0), PitchDeg(0.0), RollDeg(0.0))
+        .to_quaternion();
     let (a, m) = measure(&truth);
-    let start = Quaternion::from_axis_angle([0.0, 0.0, 1.0], 40f64.to_radians()) * truth;
+    let start = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 40f64.to_radians()).into_inner()
+        * truth.into_inner();
     let mut worst_tilt = [0.0f64; 2];
     for (k, heading_only) in [false, true].into_iter().enumerate() {
         let mut cfg = MahonyConfig::classic(0.74, 0.0);
@@ -513,7 +441,10 @@ fn mahony_heading_only_magnetometer_never_tilts_the_estimate() {
             let up = f.quaternion().rotate_body_to_nav(a.map(|x| x / G));
             worst_tilt[k] = worst_tilt[k].max(up[2].min(1.0).acos());
         }
-        assert!(f.quaternion().angle_to(&truth) < 0.05, "{heading_only}");
+        assert!(
+            f.quaternion().into_inner().angle_to(&truth) < 0.05,
+            "{heading_only}"
+        );
     }
     println!(
         "largest tilt error while converging: classic {:.3}°, heading only {:.2e}°",

@@ -76,7 +76,7 @@ fn build_decoupled<F: Real, M: Math<F> + 'static>(
             "mag_fallback_gain" => p.mag_fallback_gain = v,
             "mag_new_gyro_deg_s" => p.mag_new_gyro_rad_s = deg,
             "tau_mag_ref_s" => p.tau_mag_ref_s = v,
-            "max_dt_s" => p.max_dt_s = v,
+            "max_dt_s" => p.gate.max_dt_s = v,
             _ => return Err(unknown_param("decoupled", key)),
         }
     }

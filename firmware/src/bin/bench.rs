@@ -10,9 +10,10 @@
 #![no_main]
 
 use attitude::ahrs::{
-    DecoupledFilter, DecoupledParams, Madgwick, MadgwickConfig, Mahony, MahonyConfig, UpdateOutcome,
+    AccelStatus, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError, Madgwick,
+    MadgwickConfig, MagStatus, Mahony, MahonyConfig, UpdateReport,
 };
-use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, ZyxEuler};
+use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
 use core::hint::black_box;
 use cortex_m::peripheral::syst::SystClkSource;
@@ -44,7 +45,22 @@ impl Blank for Dcm<f32> {
         Dcm::IDENTITY
     }
 }
+impl Blank for UnitQuaternion<f32> {
+    fn blank() -> Self {
+        UnitQuaternion::IDENTITY
+    }
+}
 impl Blank for Result<Quaternion<f32>, AttitudeError> {
+    fn blank() -> Self {
+        Err(AttitudeError::Zero)
+    }
+}
+impl Blank for Result<UnitQuaternion<f32>, InitError> {
+    fn blank() -> Self {
+        Err(InitError::ZeroAccel)
+    }
+}
+impl Blank for Result<UnitQuaternion<f32>, AttitudeError> {
     fn blank() -> Self {
         Err(AttitudeError::Zero)
     }
@@ -54,9 +70,16 @@ impl Blank for Result<(), AttitudeError> {
         Err(AttitudeError::Zero)
     }
 }
-impl Blank for UpdateOutcome {
+impl Blank for UpdateReport {
     fn blank() -> Self {
-        UpdateOutcome::Rejected
+        UpdateReport {
+            dt: DtStatus::NonFinite,
+            gyro: GyroStatus::Skipped,
+            accel: AccelStatus::Skipped,
+            mag: MagStatus::Skipped,
+            initialising: false,
+            recovering: false,
+        }
     }
 }
 
@@ -238,9 +261,9 @@ fn main() -> ! {
             );
             bench.report($name, "to_zyx", &quats, hot::to_zyx::<f32, $backend>);
             bench.report($name, "to_ano", &quats, hot::to_ano::<f32, $backend>);
-            let tb = quats.map(|q| q.to_textbook_euler_with::<$backend>());
-            let zyx = quats.map(|q| q.to_zyx_euler_with::<$backend>());
-            let ano = quats.map(|q| q.to_ano_euler_with::<$backend>());
+            let tb = quats.map(|q| q.with_math::<$backend>().to_textbook_euler());
+            let zyx = quats.map(|q| q.with_math::<$backend>().to_zyx_euler());
+            let ano = quats.map(|q| q.with_math::<$backend>().to_ano_euler());
             bench.report(
                 $name,
                 "from_textbook",

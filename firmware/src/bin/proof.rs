@@ -12,6 +12,8 @@ use attitude::ahrs::{
     self, integrate, nav_frame, AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick,
     MadgwickConfig, Mahony, MahonyConfig, SampleGate,
 };
+use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
+use attitude::UnitQuaternion;
 use attitude::{AnoEuler, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot};
 use core::hint::black_box;
@@ -70,18 +72,18 @@ fn exercise<F: Real, M: Math<F>>() {
     // The rest of the public surface firmware is likely to call.
     keep(q.check());
     keep(q.try_normalize());
-    keep(q.normalize_or(other));
+    keep(q.normalize_or(UnitQuaternion::new_unchecked(other)));
     keep(q.norm_squared());
-    keep(q.norm_with::<M>());
+    keep(q.with_math::<M>().norm());
     keep(q.dot(&other));
     keep(q.conjugate());
     keep(q.canonical());
     keep(q * other);
     keep(-q);
-    keep(q.angle_to_with::<M>(&other));
+    keep(q.with_math::<M>().angle_to(&other));
     keep(q.rotate_body_to_nav([input(1.0), input(2.0), input(3.0)]));
     keep(q.rotate_nav_to_body([input(1.0), input(2.0), input(3.0)]));
-    keep(Quaternion::from_axis_angle_with::<M>(
+    keep(attitude::WithMath::<UnitQuaternion<F>, M>::from_axis_angle(
         [input(0.0), input(0.6), input(0.8)],
         input(1.2),
     ));
@@ -102,8 +104,8 @@ fn exercise<F: Real, M: Math<F>>() {
         black_box(u.to_ano_euler());
     }
 
-    keep(dcm.t(black_box(3), black_box(2)));
-    keep(dcm.t(black_box(0), black_box(99)));
+    keep((dcm.t11(), dcm.t12(), dcm.t13(), dcm.t21(), dcm.t22()));
+    keep((dcm.t23(), dcm.t31(), dcm.t32(), dcm.t33(), dcm.rows()));
     keep(dcm.transpose());
     keep(dcm.mul_vec([input(1.0), input(0.0), input(0.0)]));
     keep(dcm.mul_dcm(&dcm));
@@ -111,9 +113,13 @@ fn exercise<F: Real, M: Math<F>>() {
     keep(dcm.orthonormality_error());
     keep(dcm.to_quaternion());
     keep(dcm.try_to_quaternion());
-    keep(Dcm::from_rows(black_box(dcm.rows)).try_to_quaternion_with::<M>());
+    keep(
+        Dcm::from_rows(black_box(dcm.rows))
+            .with_math::<M>()
+            .try_to_quaternion(),
+    );
 
-    keep(tb.try_to_quaternion_with::<M>());
+    keep(tb.with_math::<M>().try_to_quaternion());
     keep(tb.to_quaternion());
     keep((
         tb.heading_deg(),
@@ -122,28 +128,28 @@ fn exercise<F: Real, M: Math<F>>() {
         tb.roll_deg(),
     ));
     keep(TextbookEuler::from_degrees(
-        input::<F>(10.0),
-        input(20.0),
-        input(30.0),
+        HeadingDeg(input::<F>(10.0)),
+        PitchDeg(input(20.0)),
+        RollDeg(input(30.0)),
     ));
-    keep(zyx.try_to_quaternion_with::<M>());
+    keep(zyx.with_math::<M>().try_to_quaternion());
     keep(zyx.to_quaternion());
     keep((zyx.roll_deg(), zyx.pitch_deg(), zyx.yaw_deg()));
     keep(ZyxEuler::from_degrees(
-        input::<F>(10.0),
-        input(20.0),
-        input(30.0),
+        RollDeg(input::<F>(10.0)),
+        PitchDeg(input(20.0)),
+        YawDeg(input(30.0)),
     ));
-    keep(ano.try_to_quaternion_with::<M>());
+    keep(ano.with_math::<M>().try_to_quaternion());
     keep(ano.to_quaternion());
     keep((ano.roll_deg(), ano.pitch_deg(), ano.yaw_deg()));
     keep(AnoEuler::from_degrees(
-        input::<F>(10.0),
-        input(20.0),
-        input(30.0),
+        RollDeg(input::<F>(10.0)),
+        PitchDeg(input(20.0)),
+        YawDeg(input(30.0)),
     ));
 
-    keep(attitude::safe_asin_with::<F, M>(input(1.5)));
+    keep(attitude::WithMath::<F, M>::new(input(1.5)).safe_asin());
     keep(attitude::safe_asin(input::<F>(-0.3)));
 
     exercise_ahrs::<F, M>(q);
@@ -174,7 +180,11 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
         keep(f.update_imu(gyro, accel, dt));
         keep(f.update_marg(gyro, accel, mag, dt));
         keep(f.set_quaternion(q));
+        keep(f.set_heading(dt));
         keep((f.quaternion(), f.integral_rad_s(), f.config().validate()));
+        keep((f.gyro_bias_rad_s(), f.linear_accel_sensor_m_s2(accel)));
+        keep(f.linear_accel_enu_m_s2(accel));
+        f.reset();
     }
     keep(MahonyConfig::classic(input::<F>(1.0), input(0.1)).validate());
     if let Ok(mut f) = Madgwick::<F, M>::new(black_box(MadgwickConfig::default())) {
@@ -184,7 +194,9 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
         keep(f.update_imu(gyro, accel, dt));
         keep(f.update_marg(gyro, accel, mag, dt));
         keep(f.set_quaternion(q));
-        keep((f.quaternion(), f.config().validate()));
+        keep(f.set_heading(dt));
+        keep((f.quaternion(), f.config().validate(), f.gyro_bias_rad_s()));
+        f.reset();
     }
     keep(MadgwickConfig::new(input::<F>(0.05)).validate());
     if let Ok(mut f) = DecoupledFilter::<F, M>::new(black_box(DecoupledParams::default())) {
@@ -192,6 +204,10 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
         keep(hot::decoupled_update(&mut f, &marg));
         keep(hot::decoupled_update(&mut f, &imu));
         keep((f.quaternion(), f.gyro_bias_rad_s(), f.at_rest()));
+        keep((f.mag_disturbed(), f.mag_disturbed_s()));
+        keep(f.set_quaternion(q));
+        keep(f.set_heading(dt));
+        f.reset();
         keep(f.params().validate());
     }
 
@@ -201,11 +217,11 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(hot::initial_attitude::<F, M>(&marg));
     keep(hot::initial_attitude::<F, M>(&imu));
     keep(integrate::first_order(&q, gyro, dt));
-    keep(integrate::rk2_with::<F, M>(&q, gyro, gyro, dt));
+    keep(q.with_math::<M>().rk2(gyro, gyro, dt));
     keep(integrate::rk4(&q, gyro, gyro, gyro, dt));
-    keep(integrate::exponential_with::<F, M>(&q, gyro, dt));
-    keep(integrate::rotation_vector_to_quaternion_with::<F, M>(gyro));
-    keep(integrate::delta_angle_with::<F, M>(&q, gyro));
+    keep(q.with_math::<M>().exponential(gyro, dt));
+    keep(attitude::WithMath::<attitude::UnitQuaternion<F>, M>::rotation_vector_to_quaternion(gyro));
+    keep(q.with_math::<M>().delta_angle(gyro));
     keep(integrate::two_sample_rotation_vector(gyro, mag));
     keep(ahrs::initial_attitude(accel, Some(mag)));
 
@@ -216,10 +232,11 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
 
     let gate = black_box(SampleGate::<F>::default());
     keep(gate.validate());
-    keep(gate.dt_ok(dt));
-    keep(gate.gyro_ok(gyro));
-    keep(gate.accel_direction::<M>(accel));
-    keep(gate.mag_direction::<M>(Some(mag)));
+    keep(gate.judge_dt(dt));
+    keep(gate.judge_gyro(gyro));
+    keep(gate.judge_accel(accel));
+    keep(gate.judge_mag(Some(mag), || accel));
+    keep(gate.judge_start::<M>(accel, Some(mag)));
 }
 
 #[panic_handler]

@@ -50,16 +50,6 @@ pub(crate) enum MagUse {
     NoHorizontal,
 }
 
-impl MagUse {
-    /// `true` when the sample corrected the heading.
-    pub(crate) fn is_used(self) -> bool {
-        matches!(
-            self,
-            MagUse::Used | MagUse::Unconfirmed | MagUse::Fallback | MagUse::Offset
-        )
-    }
-}
-
 #[derive(Clone, Copy, Debug)]
 struct NormDip<F: Real> {
     norm: F,

@@ -10,7 +10,8 @@
 //! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
 
 use super::params::DecoupledParams;
-use super::vec3::{at_least, at_most, is_finite3, lowpass, lowpass_gain, sub, V3};
+use super::vec3::{at_least, at_most, lowpass, lowpass_gain, sub, V3};
+use crate::ahrs::vec3::is_finite;
 use crate::real::Real;
 
 #[derive(Clone, Copy, Debug)]
@@ -36,7 +37,7 @@ impl<F: Real> MagOffset<F> {
     /// `predicted` is the reference field at the estimated attitude, sensor frame.
     pub(super) fn learn(&mut self, mag: V3<F>, predicted: V3<F>, dt_s: F, p: &DecoupledParams<F>) {
         let d = sub(mag, predicted);
-        if !is_finite3(d) {
+        if !is_finite(d) {
             return;
         }
         // Running mean first, so that a fresh disturbance is estimated within a few turns.

@@ -7,7 +7,8 @@
 //! is not rest).
 
 use super::params::DecoupledParams;
-use super::vec3::{at_least, at_most, dot, is_finite3, lowpass, lowpass_gain, sub, V3};
+use super::vec3::{at_least, at_most, dot, lowpass, lowpass_gain, sub, V3};
+use crate::ahrs::vec3::is_finite;
 use crate::real::Real;
 
 /// 1/τ of the low-pass values the deviations are measured from (τ = 0.5 s).
@@ -98,7 +99,7 @@ impl<F: Real> RestBias<F> {
     /// rate that in steady state equals minus the bias error, clipped to `bias_max_rad_s`.
     pub(super) fn learn_in_motion(&mut self, step_rad_s: V3<F>, p: &DecoupledParams<F>) {
         // The clamps below are comparisons, which would pass a NaN on: refuse it here.
-        if self.at_rest(p) || !is_finite3(step_rad_s) {
+        if self.at_rest(p) || !is_finite(step_rad_s) {
             return;
         }
         let max = p.bias_max_rad_s;

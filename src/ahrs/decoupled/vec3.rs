@@ -46,16 +46,6 @@ pub(super) fn at_least<F: Real>(x: F, limit: F) -> F {
     }
 }
 
-#[inline]
-pub(super) fn is_finite3<F: Real>(v: V3<F>) -> bool {
-    v[0].is_finite() && v[1].is_finite() && v[2].is_finite()
-}
-
-#[inline]
-pub(super) fn norm<F: Real, M: Math<F>>(v: V3<F>) -> F {
-    M::sqrt(dot(v, v))
-}
-
 /// Gain of a first-order low-pass with time constant `tau_s` sampled every `dt_s`:
 /// dt/(τ + dt), the backward-Euler discretisation. It needs no `exp`, lies in (0, 1) for any
 /// positive dt (so a long gap cannot make the filter overshoot), and approaches dt/τ for dt ≪ τ.
