@@ -88,8 +88,8 @@ use mag_gate::{MagGate, MagUse};
 use mag_offset::MagOffset;
 use rest::RestBias;
 use vec3::{
-    at_most, dot, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_sin_cos, tilt_to_up,
-    V3,
+    at_most, dot, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_atan2,
+    small_sin_cos, tilt_to_up, V3,
 };
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
@@ -262,7 +262,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let (cos_d, sin_d) = (c * c - s * s, F::TWO * c * s);
         let east = cos_d * field_nav[0] - sin_d * field_nav[1];
         let north = sin_d * field_nav[0] + cos_d * field_nav[1];
-        let error_rad = M::atan2(east, north);
+        let error_rad = small_atan2::<F, M>(east, north);
         // Only the small residual of steady tracking says something about the bias; a large
         // error is the transient of a start or a new reference, and integrating it would
         // wind the bias up (to its clip) for minutes.

@@ -85,6 +85,19 @@ pub(super) fn renormalize<F: Real, M: Math<F>>(
     Quaternion::new(q.q0 * r, q.q1 * r, q.q2 * r, q.q3 * r)
 }
 
+/// atan2(y, x) for the small angles of steady tracking (x > 0, |y| < x/10) as the series
+/// t − t³/3 + t⁵/5 − t⁷/7 in t = y/x (error below t⁹/9 < 1.2e-10), the backend's atan2 otherwise.
+pub(super) fn small_atan2<F: Real, M: Math<F>>(y: F, x: F) -> F {
+    if x > F::ZERO && y.abs() * F::from_u32(10) < x {
+        let t = y / x;
+        let t2 = t * t;
+        let (c3, c5, c7) = (F::from_u32(3), F::from_u32(5), F::from_u32(7));
+        t * (F::ONE - t2 * (F::ONE / c3 - t2 * (F::ONE / c5 - t2 / c7)))
+    } else {
+        M::atan2(y, x)
+    }
+}
+
 /// (sin x, cos x): a short series for |x| < 0.1 (the heading corrections of steady state,
 /// where the error of x⁷/5040 < 2e-11 only changes a feedback gain by that fraction), the
 /// backend's sin_cos above (the first samples, when the heading jumps to its start value).
@@ -113,4 +126,30 @@ pub(super) fn tilt_to_up<F: Real, M: Math<F>>(v: V3<F>) -> Quaternion<F> {
     let w = M::sqrt(one_plus_z * F::HALF);
     let k = F::HALF / w;
     Quaternion::new(w, v[1] * k, -v[0] * k, F::ZERO)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Libm;
+
+    #[test]
+    fn small_atan2_matches_atan2_on_both_branches() {
+        for i in -200..=200 {
+            for x in [1e-3, 0.5, 1.0, 40.0, -1.0] {
+                let y = f64::from(i) * 0.002 * f64::abs(x) + 0.3 * f64::from(i % 7);
+                let got = small_atan2::<f64, Libm>(y, x);
+                assert!((got - y.atan2(x)).abs() < 1e-9, "{y} {x}: {got}");
+            }
+        }
+    }
+
+    #[test]
+    fn inv_norm_near_one_is_close_on_both_branches() {
+        for n2 in [0.999, 0.9995, 1.0, 1.0004, 1.002, 4.0, 1e-3] {
+            let got = inv_norm_near_one::<f64, Libm>(n2);
+            let want = 1.0 / f64::sqrt(n2);
+            assert!((got - want).abs() <= 4e-7 * want, "{n2}: {got} vs {want}");
+        }
+    }
 }
