@@ -1,9 +1,9 @@
 //! Cold starts on the six shipped BROAD trials (`../shared/data/broad/`): the decoupled filter
 //! (f32, defaults) started a third and half of the way into each trial, from the sample found
 //! there (moving, tilted, possibly inside a magnetic disturbance), scored with BROAD's metric
-//! on the rest. The filter that took its first sample's field as Earth's scored 22.7° and
-//! 10.6° on average there, with single trials 84° and 39° off; the bounds below leave margin
-//! above what a filter that waits for a confirmed field reaches, and far below that.
+//! on the rest. The bounds are far below what a filter that takes its first sample's field as
+//! Earth's reaches there, with margin above what one that waits for a confirmed field reaches
+//! (both figures: `changes/filter.md`).
 //!
 //! Without the data this test fails: it must not pass having checked nothing.
 
