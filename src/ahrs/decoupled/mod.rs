@@ -88,7 +88,7 @@ use mag_gate::{MagGate, MagUse};
 use mag_offset::MagOffset;
 use rest::RestBias;
 use vec3::{
-    at_most, dot, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_atan2,
+    at_least, at_most, dot, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_atan2,
     small_sin_cos, tilt_to_up, V3,
 };
 
@@ -112,6 +112,9 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     acc_lp1_m_s2: V3<F>,
     acc_lp2_m_s2: V3<F>,
     acc_samples: u32,
+    /// Whether the accelerometer low-pass is still a running mean (the inclination may be
+    /// far off).
+    acc_starting: bool,
     q_inc: Quaternion<F>,
     /// Rz(δ) as (cos δ/2, sin δ/2): kept as a unit pair rather than an angle, so that neither
     /// applying nor correcting it needs a sin/cos call in steady state.
@@ -146,6 +149,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_lp1_m_s2: [F::ZERO; 3],
             acc_lp2_m_s2: [F::ZERO; 3],
             acc_samples: 0,
+            acc_starting: true,
             mag_mean_gyr: [F::ZERO; 3],
             heading_steady: false,
             q_inc: Quaternion::IDENTITY,
@@ -191,7 +195,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let k_lp = lowpass_gain(self.params.tau_acc_s * F::HALF, dt_s);
         let count = F::from_u32(self.acc_samples) + F::ONE;
         // 1/count > k_lp without the division, which the start alone needs.
-        if k_lp * count < F::ONE {
+        self.acc_starting = k_lp * count < F::ONE;
+        if self.acc_starting {
             let k_mean = F::ONE / count;
             // Start: one running mean, the best estimate of gravity from what was seen (a
             // second running-mean stage would weight the first, least averaged samples most).
@@ -252,7 +257,20 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let (field_nav, k) = if k_lp * count < F::ONE {
             let mag_gyr = self.q_gyr.rotate_body_to_nav(mag);
             lowpass(&mut self.mag_mean_gyr, mag_gyr, F::ONE / count);
-            (self.q_inc.rotate_body_to_nav(self.mag_mean_gyr), F::ONE)
+            let mean_nav = self.q_inc.rotate_body_to_nav(self.mag_mean_gyr);
+            // A direction error φ of the field (noise, or the inclination still wrong)
+            // turns its bearing by up to φ/cos(dip): near a vertical field the bearing is
+            // arbitrary. The step is weighted by cos²(dip) of the projected mean, so the
+            // heading holds while the start's inclination makes the field look vertical.
+            let h2 = mean_nav[0] * mean_nav[0] + mean_nav[1] * mean_nav[1];
+            let n2 = h2 + mean_nav[2] * mean_nav[2];
+            let w = if n2 > F::ZERO { h2 / n2 } else { F::ZERO };
+            let k = if self.mag_samples == 1 || !self.acc_starting {
+                F::ONE
+            } else {
+                at_least(w, k_lp)
+            };
+            (mean_nav, k)
         } else {
             (mag_nav, k_lp)
         };
