@@ -40,9 +40,9 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.feed_accelerometer(up_b.map(|x| x * g), F::ONE);
         if let Some(m) = mag {
             // The raw field: its norm becomes the disturbance gate's first reference.
-            self.feed_magnetometer(m, F::ONE);
+            self.feed_magnetometer(m, &self.q_6d(), F::ONE);
         }
-        self.refresh_estimate();
+        self.refresh_estimate(&self.q_6d());
         self.phase.start();
         Ok(())
     }
@@ -81,8 +81,9 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         if let Some(a) = acc {
             self.feed_accelerometer(a, dt_s);
         }
+        let q_6d = self.q_6d();
         if let (MagStatus::Used, Some(m)) = (report.mag, mag) {
-            match self.feed_magnetometer(m, dt_s) {
+            match self.feed_magnetometer(m, &q_6d, dt_s) {
                 MagUse::Disturbed => {
                     report.mag = MagStatus::Disturbed;
                     self.mag_disturbed_s += dt_s;
@@ -92,7 +93,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
                 _ => self.mag_disturbed_s = F::ZERO,
             }
         }
-        self.refresh_estimate();
+        self.refresh_estimate(&q_6d);
         report
     }
 
@@ -137,7 +138,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         let turned = renormalize::<F, M>(turned, Quaternion::new(c, F::ZERO, F::ZERO, s));
         self.heading_half = [turned.q0, turned.q3];
         self.trust_heading();
-        self.refresh_estimate();
+        self.refresh_estimate(&self.q_6d());
         Ok(())
     }
 

@@ -220,8 +220,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// The heading the magnetometer asks for: the angle by which the horizontal field, seen
     /// in the inclination-corrected frame, must turn about the vertical to point north (+y),
     /// applied with the gain the disturbance gate allows.
-    fn feed_magnetometer(&mut self, mag: V3<F>, dt_s: F) -> MagUse {
-        let q_6d = self.q_inc * self.q_gyr;
+    /// `q_6d` is `q_inc ⊗ q_gyr`, shared with [`Self::refresh_estimate`].
+    fn feed_magnetometer(&mut self, mag: V3<F>, q_6d: &Quaternion<F>, dt_s: F) -> MagUse {
+        let q_6d = *q_6d;
         let mut mag = mag;
         let mut mag_nav = q_6d.rotate_body_to_nav(mag);
         let rate = self.rest.gyro_lp_rad_s();
@@ -333,9 +334,15 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             .learn_in_motion([up[0] * z, up[1] * z, up[2] * z], &self.params);
     }
 
-    fn refresh_estimate(&mut self) {
+    /// The inclination-corrected gyro frame, `q_inc ⊗ q_gyr`.
+    fn q_6d(&self) -> Quaternion<F> {
+        self.q_inc * self.q_gyr
+    }
+
+    /// The estimate from `q_6d` (= [`Self::q_6d`], computed once per sample by the caller).
+    fn refresh_estimate(&mut self, q_6d: &Quaternion<F>) {
         let [c, s] = self.heading_half;
-        let p = self.q_inc * self.q_gyr;
+        let p = *q_6d;
         // (c, 0, 0, s) ⊗ p, written out: half the products of a full Hamilton product.
         let q = Quaternion::new(
             c * p.q0 - s * p.q3,

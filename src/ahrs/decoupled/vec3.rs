@@ -123,8 +123,10 @@ pub(super) fn tilt_to_up<F: Real, M: Math<F>>(v: V3<F>) -> Quaternion<F> {
     }
     // q = (cos(α/2), sin(α/2)·axis) with cos α = v_z: cos(α/2) = sqrt((1+v_z)/2) and
     // sin(α/2)·(v_y, −v_x, 0)/|v_h| = (v_y, −v_x, 0)/(2·cos(α/2)).
-    let w = M::sqrt(one_plus_z * F::HALF);
-    let k = F::HALF / w;
+    // One inverse root gives both: w = x/√x and 1/(2w) = (1/√x)/2, x = (1 + v_z)/2.
+    let x = one_plus_z * F::HALF;
+    let r = M::inv_sqrt(x);
+    let (w, k) = (x * r, r * F::HALF);
     Quaternion::new(w, v[1] * k, -v[0] * k, F::ZERO)
 }
 
