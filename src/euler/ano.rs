@@ -121,32 +121,72 @@ impl<F: Real> Quaternion<F> {
     }
 
     /// [`Quaternion::to_ano_euler`] with the math backend `M`.
-    #[inline]
+    #[inline(always)]
     pub fn to_ano_euler_with<M: Math<F>>(&self) -> AnoEuler<F> {
-        if self.check().is_err() {
-            return AnoEuler::default();
-        }
         let Quaternion { q0, q1, q2, q3 } = *self;
-        let (one, two) = (F::ONE, F::TWO);
-        // safe_asin, split so that the backend's asin shares one call with the two atan2.
-        let domain = safe_asin_domain(two * (q0 * q2 - q1 * q3));
-        let [roll, yaw, asin] = M::atan2_2_asin(
-            [two * (q0 * q1 + q2 * q3), two * (q1 * q2 - q0 * q3)],
-            [
-                one - two * (q1 * q1 + q2 * q2),
-                two * (q0 * q0 + q1 * q1) - one,
-            ],
-            domain.unwrap_or(F::ZERO),
-        );
-        let pitch = match domain {
-            Ok(_) => asin,
-            Err(constant) => constant,
-        };
-        AnoEuler {
-            roll_rad: zero_if_nan(roll),
-            pitch_rad: pitch,
-            yaw_rad: zero_if_nan(yaw),
+        let sin_pitch = F::TWO * (q0 * q2 - q1 * q3);
+        // The hot path: |q|²/4 ∈ (0, 1), tested as one distance from ½ (which rounding turns
+        // into |q|² ∈ (2^-23, 4) in f32), where no product overflows and every atan2 input is
+        // finite; and safe_asin's argument inside (−1, 1). NaN fails both tests.
+        let quarter_norm_sq = self.norm_squared() * (F::HALF * F::HALF);
+        if !((quarter_norm_sq - F::HALF).abs() < F::HALF && sin_pitch.abs() < F::ONE) {
+            return ano_cold::<F, M>(self);
         }
+        let [roll, yaw, pitch] = M::atan2_2_asin(ano_y(self), ano_x(self), sin_pitch);
+        // A backend may answer NaN for a (0, 0) pair: one test for both angles.
+        if (roll + yaw).is_nan() {
+            return AnoEuler {
+                roll_rad: zero_if_nan(roll),
+                pitch_rad: pitch,
+                yaw_rad: zero_if_nan(yaw),
+            };
+        }
+        AnoEuler {
+            roll_rad: roll,
+            pitch_rad: pitch,
+            yaw_rad: yaw,
+        }
+    }
+}
+
+/// The numerators of ANO's roll and yaw.
+#[inline(always)]
+fn ano_y<F: Real>(q: &Quaternion<F>) -> [F; 2] {
+    let Quaternion { q0, q1, q2, q3 } = *q;
+    [F::TWO * (q0 * q1 + q2 * q3), F::TWO * (q1 * q2 - q0 * q3)]
+}
+
+/// The denominators of ANO's roll and yaw.
+#[inline(always)]
+fn ano_x<F: Real>(q: &Quaternion<F>) -> [F; 2] {
+    let Quaternion { q0, q1, q2, .. } = *q;
+    [
+        F::ONE - F::TWO * (q1 * q1 + q2 * q2),
+        F::TWO * (q0 * q0 + q1 * q1) - F::ONE,
+    ]
+}
+
+/// Everything outside the hot path: a zero or non-finite q (all angles 0), a tiny or huge one
+/// (ANO's formulas on it as it is, NaN from an overflow read as 0), or pitch at safe_asin's
+/// clamp.
+#[cold]
+#[inline(never)]
+fn ano_cold<F: Real, M: Math<F>>(q: &Quaternion<F>) -> AnoEuler<F> {
+    if q.check().is_err() {
+        return AnoEuler::default();
+    }
+    let Quaternion { q0, q1, q2, q3 } = *q;
+    // safe_asin, split so that the backend's asin shares one call with the two atan2.
+    let domain = safe_asin_domain(F::TWO * (q0 * q2 - q1 * q3));
+    let [roll, yaw, asin] = M::atan2_2_asin(ano_y(q), ano_x(q), domain.unwrap_or(F::ZERO));
+    let pitch = match domain {
+        Ok(_) => asin,
+        Err(constant) => constant,
+    };
+    AnoEuler {
+        roll_rad: zero_if_nan(roll),
+        pitch_rad: pitch,
+        yaw_rad: zero_if_nan(yaw),
     }
 }
 

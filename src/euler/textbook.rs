@@ -118,16 +118,15 @@ impl<F: Real> Quaternion<F> {
     /// [`Quaternion::to_textbook_euler`] with the math backend `M`.
     #[inline]
     pub fn to_textbook_euler_with<M: Math<F>>(&self) -> TextbookEuler<F> {
-        let Ok((q, _)) = self.scaled_into_safe_range() else {
-            return TextbookEuler::default();
-        };
         // Extrinsic Y-X-Z in Bernardes & Viollet's notation (i = y, j = x, k = z, sign −1).
-        let (heading_rad, pitch_rad, roll_rad) =
-            tait_bryan::<F, M>(q.q0 - q.q1, q.q2 - q.q3, q.q1 + q.q0, -q.q3 - q.q2);
-        TextbookEuler {
-            heading_rad,
-            pitch_rad,
-            roll_rad,
-        }
+        tait_bryan::<F, M, _, _, _>(
+            self,
+            |q| [q.q0 - q.q1, q.q2 - q.q3, q.q1 + q.q0, -q.q3 - q.q2],
+            |heading_rad, pitch_rad, roll_rad| TextbookEuler {
+                heading_rad,
+                pitch_rad,
+                roll_rad,
+            },
+        )
     }
 }

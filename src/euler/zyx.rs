@@ -97,16 +97,15 @@ impl<F: Real> Quaternion<F> {
     /// [`Quaternion::to_zyx_euler`] with the math backend `M`.
     #[inline]
     pub fn to_zyx_euler_with<M: Math<F>>(&self) -> ZyxEuler<F> {
-        let Ok((q, _)) = self.scaled_into_safe_range() else {
-            return ZyxEuler::default();
-        };
         // Extrinsic X-Y-Z in Bernardes & Viollet's notation (i = x, j = y, k = z, sign +1).
-        let (yaw_rad, pitch_rad, roll_rad) =
-            tait_bryan::<F, M>(q.q0 - q.q2, q.q1 + q.q3, q.q2 + q.q0, q.q3 - q.q1);
-        ZyxEuler {
-            roll_rad,
-            pitch_rad,
-            yaw_rad,
-        }
+        tait_bryan::<F, M, _, _, _>(
+            self,
+            |q| [q.q0 - q.q2, q.q1 + q.q3, q.q2 + q.q0, q.q3 - q.q1],
+            |yaw_rad, pitch_rad, roll_rad| ZyxEuler {
+                roll_rad,
+                pitch_rad,
+                yaw_rad,
+            },
+        )
     }
 }

@@ -53,13 +53,25 @@ impl Math<f32> for Fast {
     }
     #[inline(always)]
     fn atan2_3(y: [f32; 3], x: [f32; 3]) -> [f32; 3] {
-        fast_atan2::atan2_3(y, x)
+        // The hook's contract (lane 0 a half-angle tangent, lanes 1 and 2 validated) is exactly
+        // what the shortcut kernel needs.
+        let (t, [a1, a2]) = fast_atan2::atan_and_atan2_2(
+            y[0],
+            x[0],
+            [y[1], y[2]],
+            [x[1], x[2]],
+            fast_atan2::finish_half_open,
+        );
+        [t, a1, a2]
     }
     #[inline(always)]
     fn atan2_2_asin(y: [f32; 2], x: [f32; 2], s: f32) -> [f32; 3] {
-        // asin as in `asin` above, so the three share one atan2_3.
-        let c = fast_sqrt::sqrt((1.0 - s) * (1.0 + s));
-        fast_atan2::atan2_3([y[0], y[1], s], [x[0], x[1], c])
+        // asin(s) = 2·atan(s / (1 + √(1 − s²))), a half-angle tangent in [−1, 1]; 1 − s is exact
+        // near ±1, so this is as well conditioned as asin itself.
+        // s ∈ (−1, 1) by the hook's contract, so (1 − s)(1 + s) ≥ 2^-24 is a positive normal.
+        let c = fast_sqrt::sqrt_of_positive_normal((1.0 - s) * (1.0 + s));
+        let (half, [a0, a1]) = fast_atan2::atan_and_atan2_2(s, 1.0 + c, y, x, fast_atan2::finish);
+        [a0, a1, 2.0 * half]
     }
     #[inline]
     fn inv_sqrt(x: f32) -> f32 {

@@ -4,17 +4,19 @@
 //! The first-quadrant angle of (|y|, |x|) is φ = π/4 + atan(u) with u = (|y| − |x|)/(|y| + |x|),
 //! which always lies in [−1, 1], so no comparison or swap is needed before the one division.
 //! atan(u) ≈ u·(a0 + a1·u² + a2·u⁴)/(1 + b1·u² + b2·u⁴), coefficients from
-//! `tools/fit_fast_poly.py` (linear-programming minimax, 1.8e-7 rad before rounding to f32,
-//! 3.4e-7 rad as evaluated in f32; atan(±1) is pinned to exactly ±π/4 in f32 so that atan2(0, x)
-//! is exactly 0). The quadrant is then π − φ for x < 0 and the sign of y. The error is
-//! absolute (a few 1e-7 rad also for tiny angles, which lose their relative accuracy); its
-//! maximum against the f64 atan2 of the same inputs, 5.5e-7 rad over every f32 ratio, is
-//! measured in `tests/backend_fast.rs`.
+//! `tools/fit_fast_poly.py` (linear-programming minimax, 1.8e-7 rad before rounding to f32),
+//! stored divided by b2 so that the denominator is monic (one multiply fewer per arctangent)
+//! and then moved by at most 2 ulps each, so that atan(±1) is exactly ±π/4 in f32 (atan2(0, x)
+//! is then exactly 0) and π/4 + atan(u) is never negative as evaluated (the test below); 3.9e-7
+//! rad as evaluated in f32. The quadrant is then π − φ for x < 0 and the sign of y. The error
+//! is absolute (a few 1e-7 rad also for tiny angles, which lose their relative accuracy); its
+//! maximum against the f64 atan2 of the same inputs over every f32 ratio is measured in
+//! `tests/backend_fast.rs`.
 
-/// Numerator coefficients a0, a1, a2.
-const ATAN_P: [f32; 3] = [0.999_996_7, 0.652_736_3, 0.039_997_2];
-/// Denominator coefficients b1, b2 (b0 = 1).
-const ATAN_Q: [f32; 2] = [0.985_989_03, 0.169_261_9];
+/// Numerator coefficients a0/b2, a1/b2, a2/b2.
+const ATAN_P: [f32; 3] = [5.907_983_3, 3.856_368_3, 0.236_303_6];
+/// Denominator coefficients b1/b2, 1/b2 (the u⁴ coefficient is 1).
+const ATAN_Q: [f32; 2] = [5.825_226_3, 5.908_003_3];
 const FRAC_PI_4: f32 = core::f32::consts::FRAC_PI_4;
 const PI: f32 = core::f32::consts::PI;
 
@@ -23,9 +25,9 @@ const PI: f32 = core::f32::consts::PI;
 pub(crate) fn atan_unit(u: f32) -> f32 {
     let s = u * u;
     let [a0, a1, a2] = ATAN_P;
-    let [b1, b2] = ATAN_Q;
+    let [b1, b0] = ATAN_Q;
     let p = (a2 * s + a1) * s + a0;
-    let q = (b2 * s + b1) * s + 1.0;
+    let q = (s + b1) * s + b0;
     u * p / q
 }
 
@@ -44,16 +46,35 @@ fn reduce(y: f32, x: f32) -> (f32, f32) {
 
 /// From atan(u) back to atan2(y, x).
 #[inline(always)]
-fn finish(y: f32, x: f32, atan_u: f32) -> f32 {
-    // φ ≥ 0 exactly; |·| removes a rounding excursion below 0 near u = −1, which would
-    // otherwise take π − φ above π.
-    let phi = abs(FRAC_PI_4 + atan_u);
+pub(crate) fn finish(y: f32, x: f32, atan_u: f32) -> f32 {
+    // φ ≥ 0 as evaluated too (u ≥ −1 since rounding keeps |y| − |x| ≤ |y| + |x|, and the test
+    // below checks every f32 near −1), so π − φ never exceeds π.
+    let phi = FRAC_PI_4 + atan_u;
     let phi = if x.to_bits() >> 31 != 0 {
         PI - phi
     } else {
         phi
     };
     f32::from_bits(phi.to_bits() | (y.to_bits() & 0x8000_0000))
+}
+
+/// [`finish`] with −π mapped to π, for the Euler lanes that must lie in (−π, π]: −π needs
+/// x < 0 and π − φ rounding to π, so the sign of y is dropped exactly then (an integer compare
+/// instead of a float compare and its flag transfer).
+#[inline(always)]
+pub(crate) fn finish_half_open(y: f32, x: f32, atan_u: f32) -> f32 {
+    let phi = FRAC_PI_4 + atan_u;
+    let phi = if x.to_bits() >> 31 != 0 {
+        PI - phi
+    } else {
+        phi
+    };
+    let sign = if phi.to_bits() == PI.to_bits() {
+        0
+    } else {
+        y.to_bits() & 0x8000_0000
+    };
+    f32::from_bits(phi.to_bits() | sign)
 }
 
 /// `true` unless den is 0 (both inputs zero), ∞ (an infinite input or an overflowing sum) or
@@ -73,25 +94,28 @@ pub(crate) fn atan2(y: f32, x: f32) -> f32 {
     finish(y, x, atan_unit(u))
 }
 
-/// Three atan2 at once, as the Euler extractions need them: the same arithmetic as [`atan2`]
-/// lane by lane (bit-identical results), with one test for all special cases.
+/// `(atan(t_y/t_x), [atan2(y[0], x[0]), atan2(y[1], x[1])])` for the Euler extractions once
+/// they have validated their input: |t_y| ≤ t_x (a half-angle tangent, so no reduction and no
+/// quadrant), and each (y, x) pair finite and not both zero (so no special-value test). The
+/// pairs are [`atan2`]'s arithmetic, bit for bit, when `finish_pair` is [`finish`]; a (0, 0)
+/// pair gives NaN instead of ±0.
 #[inline(always)]
-pub(crate) fn atan2_3(y: [f32; 3], x: [f32; 3]) -> [f32; 3] {
-    let (u0, d0) = reduce(y[0], x[0]);
-    let (u1, d1) = reduce(y[1], x[1]);
-    let (u2, d2) = reduce(y[2], x[2]);
-    // v·0 is NaN exactly when v is NaN or infinite: one test for 0/0 (NaN u), ∞ and NaN.
-    // A false alarm (the three finite sums overflowing together) only takes the exact path.
-    let probe = (u0 + u1 + u2 + (d0 + d1 + d2)) * 0.0;
-    #[allow(clippy::eq_op)]
-    if probe != probe {
-        return [atan2(y[0], x[0]), atan2(y[1], x[1]), atan2(y[2], x[2])];
-    }
-    [
-        finish(y[0], x[0], atan_unit(u0)),
-        finish(y[1], x[1], atan_unit(u1)),
-        finish(y[2], x[2], atan_unit(u2)),
-    ]
+pub(crate) fn atan_and_atan2_2(
+    t_y: f32,
+    t_x: f32,
+    y: [f32; 2],
+    x: [f32; 2],
+    finish_pair: fn(f32, f32, f32) -> f32,
+) -> (f32, [f32; 2]) {
+    let (u0, _) = reduce(y[0], x[0]);
+    let (u1, _) = reduce(y[1], x[1]);
+    (
+        atan_unit(t_y / t_x),
+        [
+            finish_pair(y[0], x[0], atan_unit(u0)),
+            finish_pair(y[1], x[1], atan_unit(u1)),
+        ],
+    )
 }
 
 /// The cold cases: NaN, both zero, an infinite input, or |y| + |x| overflowing.
@@ -116,4 +140,22 @@ fn atan2_special(y: f32, x: f32) -> f32 {
         return finish(y, x, atan_unit(u));
     };
     finish(y, x, phi - FRAC_PI_4)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{atan_unit, FRAC_PI_4};
+
+    #[test]
+    fn first_quadrant_angle_is_never_negative() {
+        // Near u = −1, π/4 + atan(u) is a difference of nearly equal values; from −0.99 on it
+        // exceeds 5e-3, far above any rounding.
+        let mut u = -1.0f32;
+        while u < -0.99 {
+            let phi = FRAC_PI_4 + atan_unit(u);
+            assert!(phi >= 0.0, "π/4 + atan({u:e}) = {phi:e}");
+            u = f32::from_bits(u.to_bits() - 1);
+        }
+        assert_eq!(FRAC_PI_4 + atan_unit(-1.0), 0.0);
+    }
 }

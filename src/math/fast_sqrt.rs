@@ -33,29 +33,43 @@ fn inv_sqrt_rough(x: f32) -> f32 {
     y * (1.5 - h * y * y)
 }
 
+/// Where `libm::sqrtf` is one hardware instruction.
+macro_rules! if_hardware_sqrtf {
+    ($hardware:expr, $otherwise:expr) => {{
+        #[cfg(any(
+            all(
+                any(target_arch = "x86", target_arch = "x86_64"),
+                target_feature = "sse2"
+            ),
+            all(target_arch = "aarch64", target_feature = "neon")
+        ))]
+        {
+            $hardware
+        }
+        #[cfg(not(any(
+            all(
+                any(target_arch = "x86", target_arch = "x86_64"),
+                target_feature = "sse2"
+            ),
+            all(target_arch = "aarch64", target_feature = "neon")
+        )))]
+        {
+            $otherwise
+        }
+    }};
+}
+
 /// √x: `libm::sqrtf` where that is a hardware instruction, else [`newton_sqrt`].
 #[inline]
 pub(crate) fn sqrt(x: f32) -> f32 {
-    #[cfg(any(
-        all(
-            any(target_arch = "x86", target_arch = "x86_64"),
-            target_feature = "sse2"
-        ),
-        all(target_arch = "aarch64", target_feature = "neon")
-    ))]
-    {
-        libm::sqrtf(x)
-    }
-    #[cfg(not(any(
-        all(
-            any(target_arch = "x86", target_arch = "x86_64"),
-            target_feature = "sse2"
-        ),
-        all(target_arch = "aarch64", target_feature = "neon")
-    )))]
-    {
-        newton_sqrt(x)
-    }
+    if_hardware_sqrtf!(libm::sqrtf(x), newton_sqrt(x))
+}
+
+/// [`sqrt`] for a caller that guarantees a positive normal x: the same result, without the
+/// special-value test.
+#[inline(always)]
+pub(crate) fn sqrt_of_positive_normal(x: f32) -> f32 {
+    if_hardware_sqrtf!(libm::sqrtf(x), newton_sqrt_normal(x))
 }
 
 /// √x within 1 ulp of the correctly rounded root for every normal and subnormal x; NaN for
@@ -65,6 +79,12 @@ pub(crate) fn newton_sqrt(x: f32) -> f32 {
     if !is_positive_normal(x) {
         return sqrt_special(x);
     }
+    newton_sqrt_normal(x)
+}
+
+/// [`newton_sqrt`] for a positive normal x.
+#[inline(always)]
+fn newton_sqrt_normal(x: f32) -> f32 {
     let y = inv_sqrt_rough(x);
     let s = x * y;
     // One Newton step on s² = x, written as a correction: the residual x − s² is small, so

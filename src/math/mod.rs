@@ -77,22 +77,26 @@ pub trait Math<F> {
     /// `(sin x, cos x)`.
     fn sin_cos(x: F) -> (F, F);
     /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), atan2(y[2], x[2])]`, the three arctangents of
-    /// an Euler extraction. The default calls [`Math::atan2`] three times; a backend may
-    /// override it to share work across the three (it must return the same values).
+    /// an Euler extraction, which guarantees |y[0]| ≤ x[0] (lane 0 is atan of a half-angle
+    /// tangent) and finite lanes 1 and 2, not both zero; lanes 1 and 2 come back in (−π, π]
+    /// (−π, from a −0 or tiny negative y, as π). The default calls [`Math::atan2`] three times;
+    /// a backend may override it to share work across the three and to skip the reduction and
+    /// special cases that the guarantees make dead (within its atan2 error).
     #[inline]
     fn atan2_3(y: [F; 3], x: [F; 3]) -> [F; 3]
     where
-        F: Copy,
+        F: crate::real::Real,
     {
         [
             Self::atan2(y[0], x[0]),
-            Self::atan2(y[1], x[1]),
-            Self::atan2(y[2], x[2]),
+            half_open(Self::atan2(y[1], x[1])),
+            half_open(Self::atan2(y[2], x[2])),
         ]
     }
-    /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for s ∈ [−1, 1]: the three
+    /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for s ∈ (−1, 1): the three
     /// transcendentals of ANO's `to_euler`. The default calls the three functions; a backend
-    /// may override it to share work between them (it must return the same values).
+    /// may override it to share work between them (within its atan2 error), and may return NaN
+    /// for a lane whose y and x are both zero, which the caller maps to 0.
     #[inline]
     fn atan2_2_asin(y: [F; 2], x: [F; 2], s: F) -> [F; 3]
     where
@@ -112,5 +116,16 @@ pub trait Math<F> {
         F: crate::real::Real,
     {
         F::ONE / Self::sqrt(x)
+    }
+}
+
+/// Maps −π (what atan2 returns for a −0 or tiny negative numerator and a negative
+/// denominator) to π, so that angles lie in (−π, π].
+#[inline(always)]
+pub(crate) fn half_open<F: crate::real::Real>(angle: F) -> F {
+    if angle <= -F::PI {
+        F::PI
+    } else {
+        angle
     }
 }
