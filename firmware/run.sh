@@ -11,7 +11,8 @@
 #      normalization and the DCM on the M4F, nor from from_euler with the f32-only backends
 #      (and the checker must find the one in a naive `libm::asinf` port, so it cannot pass
 #      vacuously);
-#   5. bench.sh: the instruction-count and size table.
+#   5. the `hw-sqrt` feature: VSQRT.F32 gives libm::sqrtf's bits on the M4F (src/bin/hw_sqrt.rs);
+#   6. bench.sh: the instruction-count and size table.
 set -euo pipefail
 source "$(dirname "$0")/tools/env.sh"
 cd "$FIRMWARE_DIR"
@@ -114,6 +115,17 @@ done <"$graph"
 python3 tools/callgraph.py "$LLVM/llvm-objdump" "$LLVM/llvm-nm" "$(elf "$M4F" bench)" |
     awk -F'\t' '$1 == "naive_ano_asinf" && $5 ~ /__aeabi_d/ { found = 1 } END { exit !found }'
 echo "negative control: the checker finds soft-double in the naive libm::asinf port"
+
+step "hw-sqrt: VSQRT.F32 against libm::sqrtf, bit for bit (Cortex-M4F)"
+cargo build --quiet --release --bin hw_sqrt --features hw-sqrt --target "$M4F"
+# Not vacuous: the build must contain the instruction it claims to check.
+"$LLVM/llvm-objdump" -d "$(elf "$M4F" hw_sqrt)" | grep -q 'vsqrt.f32' ||
+    { echo "hw_sqrt build contains no vsqrt.f32" >&2; exit 1; }
+hw_log="$TARGET_DIR/hw-sqrt-$M4F.log"
+timeout "$QEMU_TIMEOUT_S" cargo run --quiet --release --bin hw_sqrt --features hw-sqrt --target "$M4F" >"$hw_log" ||
+    { cat "$hw_log"; echo "hw-sqrt check failed" >&2; exit 1; }
+cat "$hw_log"
+grep -Eq '^hw-sqrt: [0-9]+ inputs, 0 differ' "$hw_log"
 
 step "instruction counts and sizes (bench.sh)"
 ./bench.sh

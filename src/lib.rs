@@ -24,7 +24,9 @@
 //!
 //! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`] and the README.
 #![no_std]
-#![forbid(unsafe_code)]
+// The one exception, opt-in: `math::hw_sqrt` (feature `hw-sqrt`) allows it for one instruction.
+#![cfg_attr(not(feature = "hw-sqrt"), forbid(unsafe_code))]
+#![cfg_attr(feature = "hw-sqrt", deny(unsafe_code))]
 #![deny(missing_docs)]
 
 pub mod ahrs;

@@ -1,6 +1,6 @@
 //! The reference backend: the `libm` crate (a port of musl), correctly rounded or within 1 ulp.
 
-use super::Math;
+use super::{ieee_sqrtf, Math};
 
 /// The `libm` crate: reference accuracy.
 ///
@@ -14,7 +14,7 @@ pub struct Libm;
 impl Math<f32> for Libm {
     #[inline]
     fn sqrt(x: f32) -> f32 {
-        libm::sqrtf(x)
+        ieee_sqrtf(x)
     }
     #[inline]
     fn atan2(y: f32, x: f32) -> f32 {
@@ -22,7 +22,7 @@ impl Math<f32> for Libm {
     }
     #[inline]
     fn asin(x: f32) -> f32 {
-        libm::atan2f(x, libm::sqrtf((1.0 - x) * (1.0 + x)))
+        libm::atan2f(x, ieee_sqrtf((1.0 - x) * (1.0 + x)))
     }
     #[inline]
     fn sin_cos(x: f32) -> (f32, f32) {

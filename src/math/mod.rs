@@ -34,6 +34,8 @@ mod fast;
 mod fast_atan2;
 mod fast_sincos;
 mod fast_sqrt;
+#[cfg(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf"))]
+mod hw_sqrt;
 mod libm_backend;
 mod micromath_backend;
 
@@ -127,5 +129,19 @@ pub(crate) fn half_open<F: crate::real::Real>(angle: F) -> F {
         F::PI
     } else {
         angle
+    }
+}
+
+/// The correctly rounded f32 square root: `VSQRT.F32` with the feature `hw-sqrt` on a
+/// hard-float ARM target (the same bits, see `hw_sqrt`), else `libm::sqrtf`.
+#[inline(always)]
+pub(crate) fn ieee_sqrtf(x: f32) -> f32 {
+    #[cfg(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf"))]
+    {
+        hw_sqrt::sqrt(x)
+    }
+    #[cfg(not(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf")))]
+    {
+        libm::sqrtf(x)
     }
 }

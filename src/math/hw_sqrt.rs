@@ -1,0 +1,41 @@
+//! The hardware square root of a single-precision VFP: `VSQRT.F32`, one correctly rounded
+//! instruction, where `libm::sqrtf` runs about 50 integer instructions (stable Rust has no
+//! `sqrt` in `core`, so it cannot reach the instruction otherwise).
+//!
+//! Compiled only with the opt-in cargo feature `hw-sqrt` on a hard-float ARM target
+//! (`target_abi = "eabihf"`: every such target has a VFP, and VSQRT.F32 is in every VFP
+//! version, VFPv2 to FPv5). IEEE 754 defines the square root as correctly rounded, so it
+//! returns the same bits as `libm::sqrtf` for every non-NaN input (±0, subnormals, +∞; NaN for
+//! negative input), which `firmware/run.sh` checks bit for bit on the emulated Cortex-M4F.
+//! That is why enabling the feature changes no result, only speed.
+//!
+//! This module is the crate's only `unsafe` code.
+
+/// √x by `VSQRT.F32`, correctly rounded (IEEE 754).
+#[inline(always)]
+#[allow(unsafe_code)]
+pub(crate) fn sqrt(x: f32) -> f32 {
+    let root_bits: u32;
+    // Stable rustc (up to at least 1.95) does not let asm! name an S register on
+    // thumbv7em-none-eabihf (its `sreg` class asks for a `vfp2` feature that target does not
+    // list), so the operands travel in core registers and s0 is borrowed and restored.
+    //
+    // SAFETY: the block reads and writes only the named core registers and s0, which it puts
+    // back before it ends; it touches no memory, no stack and no condition flags. VSQRT.F32,
+    // like every float operation, only sets FPSCR's cumulative exception bits (VFP exception
+    // traps are off by default, and not implemented on Cortex-M).
+    unsafe {
+        core::arch::asm!(
+            "vmov {saved}, s0",
+            "vmov s0, {x}",
+            "vsqrt.f32 s0, s0",
+            "vmov {root}, s0",
+            "vmov s0, {saved}",
+            x = in(reg) x.to_bits(),
+            saved = out(reg) _,
+            root = lateout(reg) root_bits,
+            options(pure, nomem, nostack, preserves_flags),
+        );
+    }
+    f32::from_bits(root_bits)
+}
