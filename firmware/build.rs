@@ -5,7 +5,15 @@
 use std::env;
 use std::fmt::Write as _;
 use std::fs;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
+
+#[path = "../examples/broad/trial.rs"]
+#[allow(dead_code)]
+mod trial;
+
+#[path = "src/broad_slice.rs"]
+#[allow(dead_code)]
+mod broad_slice;
 
 /// Bytes per row: kind index, 4 × f32 quaternion, 9 × i32 angles.
 const ROW_BYTES: usize = 1 + 4 * 4 + 9 * 4;
@@ -70,4 +78,31 @@ fn main() {
     writeln!(src, "/// Bytes per row in `reference.bin`.").unwrap();
     writeln!(src, "pub const ROW_BYTES: usize = {ROW_BYTES};").unwrap();
     fs::write(out.join("reference_layout.rs"), src).expect("write reference_layout.rs");
+
+    write_broad_slice(&out);
+}
+
+/// Packs the BROAD slice (src/broad_slice.rs) into `broad_slice.bin`: the sample period's f32
+/// bits, then the samples.
+fn write_broad_slice(out: &Path) {
+    let path = Path::new("..").join(broad_slice::TRIAL_FILE);
+    println!("cargo:rerun-if-changed={}", path.display());
+    let trial = trial::load(&path).unwrap_or_else(|e| panic!("BROAD slice: {e}"));
+    let end = broad_slice::FIRST_SAMPLE + broad_slice::SAMPLES;
+    let samples = trial
+        .samples
+        .get(broad_slice::FIRST_SAMPLE..end)
+        .expect("trial too short");
+    let mut bin = broad_slice::dt_s(trial.rate_hz).to_le_bytes().to_vec();
+    for s in samples {
+        let packed = broad_slice::SliceSample::from_f64(
+            s.gyro_rad_s,
+            s.acc_m_s2,
+            s.mag_ut,
+            s.opt,
+            s.movement,
+        );
+        bin.extend_from_slice(&packed.to_bytes());
+    }
+    fs::write(out.join("broad_slice.bin"), bin).expect("write broad_slice.bin");
 }

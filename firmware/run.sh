@@ -12,7 +12,10 @@
 #      (and the checker must find the one in a naive `libm::asinf` port, so it cannot pass
 #      vacuously);
 #   5. the `hw-sqrt` feature: VSQRT.F32 gives libm::sqrtf's bits on the M4F (src/bin/hw_sqrt.rs);
-#   6. bench.sh: the instruction-count and size table.
+#   6. the recommended filter (DecoupledFilter, f32, default backend) over 7 s of a BROAD trial
+#      on the M4F (src/bin/broad.rs): its RMSE must equal the host's within 0.01°
+#      (tests/broad_firmware_slice.rs);
+#   7. bench.sh: the instruction-count and size table.
 set -euo pipefail
 source "$(dirname "$0")/tools/env.sh"
 cd "$FIRMWARE_DIR"
@@ -126,6 +129,18 @@ timeout "$QEMU_TIMEOUT_S" cargo run --quiet --release --bin hw_sqrt --features h
     { cat "$hw_log"; echo "hw-sqrt check failed" >&2; exit 1; }
 cat "$hw_log"
 grep -Eq '^hw-sqrt: [0-9]+ inputs, 0 differ' "$hw_log"
+
+step "the recommended filter on a BROAD slice (Cortex-M4F) against the host"
+broad_log="$TARGET_DIR/broad-$M4F.log"
+cargo build --quiet --release --bin broad --target "$M4F"
+timeout "$QEMU_TIMEOUT_S" cargo run --quiet --release --bin broad --target "$M4F" >"$broad_log" ||
+    { cat "$broad_log"; echo "filter run on the target failed" >&2; exit 1; }
+cat "$broad_log"
+broad_host_log="$TARGET_DIR/broad-host.log"
+(cd .. && ATTITUDE_BROAD_TARGET_LOG="$broad_log" \
+    cargo test --quiet --test broad_firmware_slice -- --nocapture) >"$broad_host_log" 2>&1 ||
+    { cat "$broad_host_log"; echo "target and host filter RMSE differ" >&2; exit 1; }
+grep -E '^host f32|difference|agree' "$broad_host_log"
 
 step "instruction counts and sizes (bench.sh)"
 ./bench.sh

@@ -3,6 +3,9 @@
 //! 2·acos|e_w|, the heading error the part about the vertical, 2·atan|e_z/e_w|, and the
 //! inclination error the rest, 2·acos√(e_w² + e_z²). Each is an RMSE in degrees over the
 //! samples of the movement phase that have a reference.
+//!
+//! `no_std` (libm, not std's float methods), so that the firmware's filter run on the emulated
+//! Cortex-M4F scores with this same code (`firmware/src/broad_run.rs`).
 
 /// RMSE of the three errors, degrees.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -20,7 +23,7 @@ pub struct Rmse {
 /// not finite.
 pub fn errors_rad(est: [f64; 4], reference: [f64; 4]) -> Option<[f64; 3]> {
     let unit = |q: [f64; 4]| {
-        let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let n = libm::sqrt(q.iter().map(|x| x * x).sum::<f64>());
         (n > 0.0 && n.is_finite()).then(|| q.map(|x| x / n))
     };
     let a = unit(est)?;
@@ -34,13 +37,13 @@ pub fn errors_rad(est: [f64; 4], reference: [f64; 4]) -> Option<[f64; 3]> {
         w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
         w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
     ])?;
-    let total = 2.0 * e[0].abs().min(1.0).acos();
+    let total = 2.0 * libm::acos(libm::fabs(e[0]).min(1.0));
     let heading = if e[0] == 0.0 {
-        std::f64::consts::PI
+        core::f64::consts::PI
     } else {
-        2.0 * (e[3] / e[0]).abs().atan()
+        2.0 * libm::atan(libm::fabs(e[3] / e[0]))
     };
-    let inclination = 2.0 * (e[0] * e[0] + e[3] * e[3]).sqrt().min(1.0).acos();
+    let inclination = 2.0 * libm::acos(libm::sqrt(e[0] * e[0] + e[3] * e[3]).min(1.0));
     Some([total, heading, inclination])
 }
 
@@ -59,7 +62,7 @@ pub fn rmse(pairs: impl IntoIterator<Item = ([f64; 4], [f64; 4])>) -> Option<Rms
     if n == 0 {
         return None;
     }
-    let deg = |s: f64| (s / n as f64).sqrt().to_degrees();
+    let deg = |s: f64| libm::sqrt(s / n as f64).to_degrees();
     Some(Rmse {
         total_deg: deg(sum[0]),
         heading_deg: deg(sum[1]),

@@ -4,6 +4,8 @@
 #![no_std]
 #![deny(missing_docs)]
 
+pub mod broad_run;
+pub mod broad_slice;
 pub mod hot;
 pub mod naive;
 pub mod reference;
