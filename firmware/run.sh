@@ -122,8 +122,10 @@ echo "negative control: the checker finds soft-double in the naive libm::asinf p
 step "hw-sqrt: VSQRT.F32 against libm::sqrtf, bit for bit (Cortex-M4F)"
 cargo build --quiet --release --bin hw_sqrt --features hw-sqrt --target "$M4F"
 # Not vacuous: the build must contain the instruction it claims to check.
-"$LLVM/llvm-objdump" -d "$(elf "$M4F" hw_sqrt)" | grep -q 'vsqrt.f32' ||
-    { echo "hw_sqrt build contains no vsqrt.f32" >&2; exit 1; }
+# (grep -c reads to the end: grep -q would stop early and fail the pipe under pipefail.)
+vsqrt_count="$("$LLVM/llvm-objdump" -d "$(elf "$M4F" hw_sqrt)" | grep -c 'vsqrt.f32' || true)"
+[ "$vsqrt_count" -gt 0 ] || { echo "hw_sqrt build contains no vsqrt.f32" >&2; exit 1; }
+echo "the hw_sqrt build contains $vsqrt_count vsqrt.f32 instructions"
 hw_log="$TARGET_DIR/hw-sqrt-$M4F.log"
 timeout "$QEMU_TIMEOUT_S" cargo run --quiet --release --bin hw_sqrt --features hw-sqrt --target "$M4F" >"$hw_log" ||
     { cat "$hw_log"; echo "hw-sqrt check failed" >&2; exit 1; }

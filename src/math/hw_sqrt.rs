@@ -1,6 +1,7 @@
 //! The hardware square root of a single-precision VFP: `VSQRT.F32`, one correctly rounded
 //! instruction, where `libm::sqrtf` runs about 50 integer instructions (stable Rust has no
-//! `sqrt` in `core`, so it cannot reach the instruction otherwise).
+//! `sqrt` in `core`, so it cannot reach the instruction otherwise). With the register transfers
+//! that stable `asm!` needs on thumbv7em (see below) it is five instructions in all.
 //!
 //! Compiled only with the opt-in cargo feature `hw-sqrt` on a hard-float ARM target
 //! (`target_abi = "eabihf"`: every such target has a VFP, and VSQRT.F32 is in every VFP
