@@ -7,7 +7,8 @@
 
 use attitude::ahrs::integrate::{first_order_with, rk4_with};
 use attitude::ahrs::{
-    initial_attitude_with, AttitudeFilter, DecoupledFilter, InitError, Madgwick, Mahony, UpdateReport,
+    initial_attitude_with, AttitudeFilter, DecoupledFilter, InitError, Madgwick, Mahony,
+    UpdateReport,
 };
 use attitude::{AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
 
@@ -142,8 +143,6 @@ pub fn integrate_rk4<F: Real, M: Math<F>>(
 
 /// `ahrs::initial_attitude_with::<M>`: tilt from the accelerometer, heading from the magnetometer.
 #[inline(never)]
-pub fn initial_attitude<F: Real, M: Math<F>>(
-    s: &ImuSample<F>,
-) -> Result<Quaternion<F>, InitError> {
+pub fn initial_attitude<F: Real, M: Math<F>>(s: &ImuSample<F>) -> Result<Quaternion<F>, InitError> {
     initial_attitude_with::<F, M>(s.accel_m_s2, s.mag)
 }

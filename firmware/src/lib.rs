@@ -25,3 +25,20 @@ macro_rules! for_each_backend {
 
 /// The QEMU machine this build is for (`mps2-an386` or `microbit`), chosen by build.rs.
 pub const MACHINE: &str = env!("FIRMWARE_MACHINE");
+
+/// Ends the QEMU run through semihosting with a passing or failing status.
+pub fn exit(passed: bool) -> ! {
+    cortex_m_semihosting::debug::exit(if passed {
+        cortex_m_semihosting::debug::EXIT_SUCCESS
+    } else {
+        cortex_m_semihosting::debug::EXIT_FAILURE
+    });
+    #[allow(clippy::empty_loop)]
+    loop {}
+}
+
+/// The body of the reporting binaries' panic handler: prints the panic, fails the run.
+pub fn report_panic(info: &core::panic::PanicInfo) -> ! {
+    cortex_m_semihosting::hprintln!("PANIC: {}", info);
+    exit(false)
+}

@@ -44,31 +44,32 @@ fn reduce(y: f32, x: f32) -> (f32, f32) {
     ((ay - ax) / den, den)
 }
 
-/// From atan(u) back to atan2(y, x).
+/// The angle of (|y|, x) in [0, π] from atan(u).
 #[inline(always)]
-pub(crate) fn finish(y: f32, x: f32, atan_u: f32) -> f32 {
+fn upper_half_angle(x: f32, atan_u: f32) -> f32 {
     // φ ≥ 0 as evaluated too (u ≥ −1 since rounding keeps |y| − |x| ≤ |y| + |x|, and the test
     // below checks every f32 near −1), so π − φ never exceeds π.
     let phi = FRAC_PI_4 + atan_u;
-    let phi = if x.to_bits() >> 31 != 0 {
+    if x.to_bits() >> 31 != 0 {
         PI - phi
     } else {
         phi
-    };
+    }
+}
+
+/// From atan(u) back to atan2(y, x).
+#[inline(always)]
+pub(crate) fn finish(y: f32, x: f32, atan_u: f32) -> f32 {
+    let phi = upper_half_angle(x, atan_u);
     f32::from_bits(phi.to_bits() | (y.to_bits() & 0x8000_0000))
 }
 
 /// [`finish`] with −π mapped to π, for the Euler lanes that must lie in (−π, π]: −π needs
-/// x < 0 and π − φ rounding to π, so the sign of y is dropped exactly then (an integer compare
+/// the angle π before the sign of y, so that sign is dropped exactly then (an integer compare
 /// instead of a float compare and its flag transfer).
 #[inline(always)]
 pub(crate) fn finish_half_open(y: f32, x: f32, atan_u: f32) -> f32 {
-    let phi = FRAC_PI_4 + atan_u;
-    let phi = if x.to_bits() >> 31 != 0 {
-        PI - phi
-    } else {
-        phi
-    };
+    let phi = upper_half_angle(x, atan_u);
     let sign = if phi.to_bits() == PI.to_bits() {
         0
     } else {

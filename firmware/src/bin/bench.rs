@@ -10,8 +10,8 @@
 #![no_main]
 
 use attitude::ahrs::{
-    AccelStatus, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError, MagStatus,
-    Madgwick, MadgwickConfig, Mahony, MahonyConfig, UpdateReport,
+    AccelStatus, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError, Madgwick,
+    MadgwickConfig, MagStatus, Mahony, MahonyConfig, UpdateReport,
 };
 use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
@@ -19,7 +19,7 @@ use core::hint::black_box;
 use cortex_m::peripheral::syst::SystClkSource;
 use cortex_m::peripheral::SYST;
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hprintln};
+use cortex_m_semihosting::hprintln;
 
 /// Distinct inputs (unit quaternions from the reference file, kind `uniform`).
 const INPUTS: usize = 32;
@@ -188,9 +188,7 @@ fn calibrate() -> u64 {
 fn main() -> ! {
     let Some(mut peripherals) = cortex_m::Peripherals::take() else {
         hprintln!("bench: peripherals already taken");
-        debug::exit(debug::EXIT_FAILURE);
-        #[allow(clippy::empty_loop)]
-        loop {}
+        attitude_firmware::exit(false)
     };
     let syst = &mut peripherals.SYST;
     syst.set_clock_source(SystClkSource::Core);
@@ -345,9 +343,7 @@ fn main() -> ! {
     }
     for_each_backend!(bench_backend);
     hprintln!("bench done");
-    debug::exit(debug::EXIT_SUCCESS);
-    #[allow(clippy::empty_loop)]
-    loop {}
+    attitude_firmware::exit(true)
 }
 
 /// A slowly turning, nearly level sensor at 1 kHz: gyro, accelerometer (+g on z when flat) and
@@ -374,8 +370,5 @@ fn samples(with_mag: bool) -> [hot::ImuSample<f32>; INPUTS] {
 
 #[panic_handler]
 fn panic(info: &core::panic::PanicInfo) -> ! {
-    hprintln!("PANIC: {}", info);
-    debug::exit(debug::EXIT_FAILURE);
-    #[allow(clippy::empty_loop)]
-    loop {}
+    attitude_firmware::report_panic(info)
 }

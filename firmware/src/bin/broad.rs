@@ -8,7 +8,7 @@
 use attitude_firmware::broad_run;
 use attitude_firmware::broad_slice::{SliceSample, SAMPLES, SAMPLE_BYTES};
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hprintln};
+use cortex_m_semihosting::hprintln;
 
 static SLICE: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/broad_slice.bin"));
 
@@ -36,19 +36,10 @@ fn main() -> ! {
             false
         }
     };
-    debug::exit(if ok {
-        debug::EXIT_SUCCESS
-    } else {
-        debug::EXIT_FAILURE
-    });
-    #[allow(clippy::empty_loop)]
-    loop {}
+    attitude_firmware::exit(ok)
 }
 
 #[panic_handler]
 fn panic(info: &core::panic::PanicInfo) -> ! {
-    hprintln!("PANIC: {}", info);
-    debug::exit(debug::EXIT_FAILURE);
-    #[allow(clippy::empty_loop)]
-    loop {}
+    attitude_firmware::report_panic(info)
 }

@@ -9,7 +9,7 @@
 
 use attitude::{Libm, Math};
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hprintln};
+use cortex_m_semihosting::hprintln;
 
 #[derive(Default)]
 struct Tally {
@@ -93,19 +93,10 @@ fn main() -> ! {
         t.nan,
         t.nan_bits_equal
     );
-    debug::exit(if t.differ == 0 {
-        debug::EXIT_SUCCESS
-    } else {
-        debug::EXIT_FAILURE
-    });
-    #[allow(clippy::empty_loop)]
-    loop {}
+    attitude_firmware::exit(t.differ == 0)
 }
 
 #[panic_handler]
 fn panic(info: &core::panic::PanicInfo) -> ! {
-    hprintln!("PANIC: {}", info);
-    debug::exit(debug::EXIT_FAILURE);
-    #[allow(clippy::empty_loop)]
-    loop {}
+    attitude_firmware::report_panic(info)
 }

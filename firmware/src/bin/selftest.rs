@@ -8,7 +8,7 @@
 use attitude_firmware::reference::{check_row, Checksums, Tally};
 use attitude_firmware::{for_each_backend, table, MACHINE};
 use cortex_m_rt::entry;
-use cortex_m_semihosting::{debug, hprintln};
+use cortex_m_semihosting::hprintln;
 
 /// Failing rows printed per backend before going quiet.
 const SHOW_FAILURES: u32 = 8;
@@ -59,19 +59,10 @@ fn main() -> ! {
     }
     for_each_backend!(run_backend);
     hprintln!("{} passed, {} failed", total.passed, total.failed);
-    debug::exit(if total.failed == 0 {
-        debug::EXIT_SUCCESS
-    } else {
-        debug::EXIT_FAILURE
-    });
-    #[allow(clippy::empty_loop)]
-    loop {}
+    attitude_firmware::exit(total.failed == 0)
 }
 
 #[panic_handler]
 fn panic(info: &core::panic::PanicInfo) -> ! {
-    hprintln!("PANIC: {}", info);
-    debug::exit(debug::EXIT_FAILURE);
-    #[allow(clippy::empty_loop)]
-    loop {}
+    attitude_firmware::report_panic(info)
 }
