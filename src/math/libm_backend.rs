@@ -8,6 +8,10 @@ use super::{ieee_sqrtf, Math};
 /// core can only emulate in software, so `Math<f32>::asin` is computed as
 /// `atan2f(x, sqrtf((1 − x)(1 + x)))` instead. `1 − x` is exact near ±1 (Sterbenz), so this form
 /// is as accurate there as `asinf` itself (checked by a dense sweep in the tests).
+///
+/// With the cargo feature `hw-sqrt`, the f32 square root on hard-float ARM targets
+/// (thumbv7em-none-eabihf and the like) is the FPU's `VSQRT.F32` instead of `libm::sqrtf`'s
+/// integer code: the same correctly rounded bits, about 45 instructions fewer per call.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Libm;
 
