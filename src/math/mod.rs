@@ -34,7 +34,9 @@ mod fast;
 mod fast_atan2;
 mod fast_sincos;
 mod fast_sqrt;
-#[cfg(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf"))]
+// Behind the feature alone: `cfg(target_abi)` inside needs Rust 1.78, above the crate's MSRV,
+// so it must not be evaluated in a build without the feature.
+#[cfg(feature = "hw-sqrt")]
 mod hw_sqrt;
 mod libm_backend;
 mod micromath_backend;
@@ -79,7 +81,7 @@ pub trait Math<F> {
     /// `(sin x, cos x)`.
     fn sin_cos(x: F) -> (F, F);
     /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), atan2(y[2], x[2])]`, the three arctangents of
-    /// an Euler extraction, which guarantees |y[0]| ≤ x[0] (lane 0 is atan of a half-angle
+    /// an Euler extraction, which guarantees `|y[0]| ≤ x[0]` (lane 0 is atan of a half-angle
     /// tangent) and finite lanes 1 and 2, not both zero; lanes 1 and 2 come back in (−π, π]
     /// (−π, from a −0 or tiny negative y, as π). The default calls [`Math::atan2`] three times;
     /// a backend may override it to share work across the three and to skip the reduction and
@@ -136,11 +138,11 @@ pub(crate) fn half_open<F: crate::real::Real>(angle: F) -> F {
 /// hard-float ARM target (the same bits, see `hw_sqrt`), else `libm::sqrtf`.
 #[inline(always)]
 pub(crate) fn ieee_sqrtf(x: f32) -> f32 {
-    #[cfg(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf"))]
+    #[cfg(feature = "hw-sqrt")]
     {
-        hw_sqrt::sqrt(x)
+        hw_sqrt::sqrtf(x)
     }
-    #[cfg(not(all(feature = "hw-sqrt", target_arch = "arm", target_abi = "eabihf")))]
+    #[cfg(not(feature = "hw-sqrt"))]
     {
         libm::sqrtf(x)
     }
