@@ -316,3 +316,25 @@ fn normalize_with_fast_inv_sqrt_is_unit_within_a_few_ulp() {
     }
     assert!(worst < 4.0 * f32::EPSILON as f64, "|q| − 1 worst {worst:e}");
 }
+
+#[test]
+fn ano_on_overflowing_input_agrees_with_libm() {
+    // Past |q| ≈ 1e19 ANO's products overflow; the cold path takes each backend's own atan2,
+    // which handles infinite arguments, so Fast reads the same limits as Libm.
+    for s in [1e19f32, 1e25, 3e38] {
+        for q in [
+            Quaternion::new(s, -s, s * 0.5, s),
+            Quaternion::new(s, 0.0, 0.0, s),
+            Quaternion::new(0.5 * s, s, -s, 0.25 * s),
+        ] {
+            let (f, l) = (q.to_ano_euler_with::<Fast>(), q.to_ano_euler_with::<Libm>());
+            for (what, a, b) in [
+                ("roll", f.roll_rad, l.roll_rad),
+                ("pitch", f.pitch_rad, l.pitch_rad),
+                ("yaw", f.yaw_rad, l.yaw_rad),
+            ] {
+                assert!((a - b).abs() < 1e-6, "{what}: fast {a} libm {b} for {q:?}");
+            }
+        }
+    }
+}

@@ -1,6 +1,6 @@
 //! Order 2, the 匿名 (ANO) flight controller's `to_euler`, formula for formula.
 
-use super::safe_asin::safe_asin_domain;
+use super::safe_asin::safe_asin_with;
 use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
@@ -176,17 +176,13 @@ fn ano_cold<F: Real, M: Math<F>>(q: &Quaternion<F>) -> AnoEuler<F> {
         return AnoEuler::default();
     }
     let Quaternion { q0, q1, q2, q3 } = *q;
-    // safe_asin, split so that the backend's asin shares one call with the two atan2.
-    let domain = safe_asin_domain(F::TWO * (q0 * q2 - q1 * q3));
-    let [roll, yaw, asin] = M::atan2_2_asin(ano_y(q), ano_x(q), domain.unwrap_or(F::ZERO));
-    let pitch = match domain {
-        Ok(_) => asin,
-        Err(constant) => constant,
-    };
+    // The backend's own atan2 and asin, which handle the infinite values of an overflow (the
+    // batched hook of the hot path assumes finite input).
+    let ([y_roll, y_yaw], [x_roll, x_yaw]) = (ano_y(q), ano_x(q));
     AnoEuler {
-        roll_rad: zero_if_nan(roll),
-        pitch_rad: pitch,
-        yaw_rad: zero_if_nan(yaw),
+        roll_rad: zero_if_nan(M::atan2(y_roll, x_roll)),
+        pitch_rad: safe_asin_with::<F, M>(F::TWO * (q0 * q2 - q1 * q3)),
+        yaw_rad: zero_if_nan(M::atan2(y_yaw, x_yaw)),
     }
 }
 

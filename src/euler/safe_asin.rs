@@ -30,10 +30,9 @@ pub fn safe_asin_with<F: Real, M: Math<F>>(x: F) -> F {
 }
 
 /// The part of `safe_asin` that needs no arcsine: `Ok(x)` when x ∈ (−1, 1), where the result is
-/// asin(x), else `Err` with the result itself (NaN → 0, x ≥ 1 → π/2, x ≤ −1 → −π/2). Lets a
-/// caller batch the arcsine with other calls into the backend.
+/// asin(x), else `Err` with the result itself (NaN → 0, x ≥ 1 → π/2, x ≤ −1 → −π/2).
 #[inline]
-pub(crate) fn safe_asin_domain<F: Real>(x: F) -> Result<F, F> {
+fn safe_asin_domain<F: Real>(x: F) -> Result<F, F> {
     if x > -F::ONE && x < F::ONE {
         Ok(x)
     } else if x >= F::ONE {
