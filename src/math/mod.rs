@@ -97,10 +97,10 @@ pub trait Math<F> {
             half_open(Self::atan2(y[2], x[2])),
         ]
     }
-    /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for finite y, x and s ∈ (−1, 1): the three
-    /// transcendentals of ANO's `to_euler`. The default calls the three functions; a backend
-    /// may override it to share work between them (within its atan2 error), and may return NaN
-    /// for a lane whose y and x are both zero, which the caller maps to 0.
+    /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for finite y, x and s ∈ (−1, 1): the
+    /// three transcendentals of ANO's `to_euler`. The default calls the three functions; a
+    /// backend may override it to share work between them (within its atan2 error), and may
+    /// return NaN for a lane whose y and x are both zero, which the caller maps to 0.
     #[inline]
     fn atan2_2_asin(y: [F; 2], x: [F; 2], s: F) -> [F; 3]
     where
