@@ -28,8 +28,8 @@ fn in_half_open(angle: f32) -> bool {
 fn check<M: Math<f32>>(name: &str) {
     let mut half_turn_reads = 0;
     for q in half_turns() {
-        let z = q.to_zyx_euler_with::<M>();
-        let t = q.to_textbook_euler_with::<M>();
+        let z = q.with_math::<M>().to_zyx_euler();
+        let t = q.with_math::<M>().to_textbook_euler();
         for (what, a) in [
             ("zyx roll", z.roll_rad),
             ("zyx yaw", z.yaw_rad),

@@ -52,6 +52,7 @@ use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
 /// Gain and options of a [`Madgwick`] filter.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -102,11 +103,11 @@ const RECOVERY_BETA: f64 = 2.5;
 /// use attitude::ahrs::{AttitudeFilter, Madgwick, MadgwickConfig};
 /// let mut f = Madgwick::<f64>::new(MadgwickConfig::new(0.12)).unwrap();
 /// // Start 90° off in heading and let the magnetometer pull it to north.
-/// f.set_quaternion(attitude::Quaternion::from_axis_angle([0.0, 0.0, 1.0], 1.5)).unwrap();
+/// f.set_quaternion(attitude::UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 1.5).into_inner()).unwrap();
 /// for _ in 0..20_000 {
 ///     f.update([0.0; 3], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.0035);
 /// }
-/// assert!(f.quaternion().angle_to(&attitude::Quaternion::IDENTITY) < 1e-3);
+/// assert!(f.quaternion().angle_to(&attitude::UnitQuaternion::IDENTITY) < 1e-3);
 /// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Madgwick<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
@@ -199,7 +200,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
             (g, b) => g.or(b),
         };
         // A zero gradient means the estimate already fits the measurement: no step.
-        if let Some(Ok(step)) = grad.map(|g| g.try_normalize_with::<M>()) {
+        if let Some(Ok(step)) = grad.map(|g| g.with_math::<M>().try_normalize()) {
             q_dot = Quaternion::new(
                 q_dot.q0 - beta * step.q0,
                 q_dot.q1 - beta * step.q1,
@@ -213,9 +214,9 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
             q.q2 + q_dot.q2 * dt_s,
             q.q3 + q_dot.q3 * dt_s,
         );
-        match next.try_normalize_with::<M>() {
+        match next.with_math::<M>().try_normalize() {
             Ok(n) => {
-                self.q_nwu = n;
+                self.q_nwu = n.into_inner();
                 self.phase = phase;
                 report
             }
@@ -294,8 +295,9 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
         self.step(gyro_rad_s, accel_m_s2, mag, dt_s)
     }
 
-    fn quaternion(&self) -> Quaternion<F> {
-        nav_frame::nwu_to_enu(&self.q_nwu)
+    fn quaternion(&self) -> UnitQuaternion<F> {
+        // Every assignment to q_nwu is a normalization or its exact relabel.
+        UnitQuaternion::new_unchecked(nav_frame::nwu_to_enu(&self.q_nwu))
     }
 
     fn reset(&mut self) {
@@ -304,7 +306,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
     }
 
     fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q_nwu = nav_frame::enu_to_nwu(&q.try_normalize_with::<M>()?);
+        self.q_nwu = nav_frame::enu_to_nwu(&q.with_math::<M>().try_normalize()?.into_inner());
         self.phase.start();
         Ok(())
     }
@@ -312,7 +314,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
     fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError> {
         let q = self.quaternion();
         let turn = turn_to_heading::<F, M>(&q, heading_rad)?;
-        let turned = (turn * q).try_normalize_with::<M>().unwrap_or(q);
+        let turned = (turn * *q).with_math::<M>().normalize_or(q);
         self.q_nwu = nav_frame::enu_to_nwu(&turned);
         Ok(())
     }

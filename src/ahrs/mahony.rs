@@ -34,7 +34,6 @@ use crate::ahrs::config_error::{check_gain, check_positive, ConfigError};
 use crate::ahrs::heading::turn_to_heading;
 use crate::ahrs::init::attitude_from_directions;
 use crate::ahrs::init_error::InitError;
-use crate::ahrs::integrate::first_order_with;
 use crate::ahrs::phase::Phase;
 use crate::ahrs::report::{GyroStatus, UpdateReport};
 use crate::ahrs::sample_gate::SampleGate;
@@ -44,6 +43,7 @@ use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
 /// Gains and limits of a [`Mahony`] filter.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -137,14 +137,14 @@ const RECOVERY_KP: f64 = 10.0;
 /// f.initialize([0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0])).unwrap();
 /// let r = f.update([0.0, 0.0, 0.01], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.0035);
 /// assert_eq!((r.accel, r.mag), (AccelStatus::Used, MagStatus::Used));
-/// assert!(f.quaternion().angle_to(&attitude::Quaternion::IDENTITY) < 1e-3);
+/// assert!(f.quaternion().angle_to(&attitude::UnitQuaternion::IDENTITY) < 1e-3);
 /// // Negative gains are refused when configuring.
 /// assert!(Mahony::<f32>::new(MahonyConfig::classic(-1.0, 0.0)).is_err());
 /// ```
 #[derive(Clone, Copy, Debug)]
 pub struct Mahony<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     config: MahonyConfig<F>,
-    q: Quaternion<F>,
+    q: UnitQuaternion<F>,
     integral_rad_s: [F; 3],
     phase: Phase<F>,
     /// `max(kp, RECOVERY_KP)`, converted once.
@@ -159,7 +159,7 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         config.validate()?;
         Ok(Self {
             config,
-            q: Quaternion::IDENTITY,
+            q: UnitQuaternion::IDENTITY,
             integral_rad_s: [F::ZERO; 3],
             phase: Phase::new(),
             recovery_kp: config.kp.max(F::from_f64(RECOVERY_KP)),
@@ -244,7 +244,7 @@ impl<F: Real, M: Math<F>> Mahony<F, M> {
         // The integral (the bias estimate) keeps compensating the gyro while the accelerometer
         // is rejected; the classic code drops it then, which lets the bias back in.
         let omega = vec3::add(vec3::add(gyro_rad_s, integral), proportional);
-        match first_order_with::<F, M>(&q, omega, dt_s) {
+        match q.into_inner().with_math::<M>().first_order(omega, dt_s) {
             Ok(next) if vec3::is_finite(integral) => {
                 self.q = next;
                 self.integral_rad_s = integral;
@@ -307,26 +307,26 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Mahony<F, M> {
         self.step(gyro_rad_s, accel_m_s2, mag, dt_s)
     }
 
-    fn quaternion(&self) -> Quaternion<F> {
+    fn quaternion(&self) -> UnitQuaternion<F> {
         self.q
     }
 
     fn reset(&mut self) {
-        self.q = Quaternion::IDENTITY;
+        self.q = UnitQuaternion::IDENTITY;
         self.integral_rad_s = [F::ZERO; 3];
         self.phase = Phase::new();
     }
 
     /// Keeps the integral (the bias estimate).
     fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q = q.try_normalize_with::<M>()?;
+        self.q = q.with_math::<M>().try_normalize()?;
         self.phase.start();
         Ok(())
     }
 
     fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError> {
         let turn = turn_to_heading::<F, M>(&self.q, heading_rad)?;
-        self.q = (turn * self.q).try_normalize_with::<M>().unwrap_or(self.q);
+        self.q = (turn * *self.q).with_math::<M>().normalize_or(self.q);
         Ok(())
     }
 

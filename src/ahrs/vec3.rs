@@ -42,7 +42,8 @@ pub(crate) fn is_finite<F: Real>(a: [F; 3]) -> bool {
 #[inline]
 pub(crate) fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Option<[F; 3]> {
     let u = Quaternion::new(F::ZERO, v[0], v[1], v[2])
-        .try_normalize_with::<M>()
+        .with_math::<M>()
+        .try_normalize()
         .ok()?;
     Some([u.q1, u.q2, u.q3])
 }
