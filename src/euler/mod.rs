@@ -137,17 +137,11 @@ use crate::error::AttitudeError;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 
-/// The input check of the scale-free extractions: q rescaled by a power of two into the range
-/// where their kernel neither overflows nor underflows.
+/// The input check of the extractions whose kernels validate themselves (one range test in
+/// their hot path, rescaling or rejection in their cold path): none here.
 #[inline(always)]
-fn safe_range<F: Real>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeError> {
-    q.scaled_into_safe_range().map(|(scaled, _)| scaled)
-}
-
-/// The input check of ANO's formulas, which take q as it is: finite and nonzero.
-#[inline(always)]
-fn finite_nonzero<F: Real>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeError> {
-    q.check()
+fn as_is<F: Real>(q: &Quaternion<F>) -> Result<Quaternion<F>, AttitudeError> {
+    Ok(*q)
 }
 
 /// Whether three angles are all finite, in one floating-point test: x·0 is ±0 for a finite x

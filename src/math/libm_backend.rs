@@ -1,7 +1,7 @@
 //! The reference backend: the `libm` crate (a port of musl), correctly rounded or within 1 ulp.
 
 use super::hooks::Hooks;
-use super::Math;
+use super::{ieee_sqrtf, Math};
 
 /// The `libm` crate: reference accuracy.
 ///
@@ -9,13 +9,17 @@ use super::Math;
 /// core can only emulate in software, so `Math<f32>::asin` is computed as
 /// `atan2f(x, sqrtf((1 − x)(1 + x)))` instead. `1 − x` is exact near ±1 (Sterbenz), so this form
 /// is as accurate there as `asinf` itself (checked by a dense sweep in the tests).
+///
+/// With the cargo feature `hw-sqrt`, the f32 square root on hard-float ARM targets
+/// (thumbv7em-none-eabihf and the like) is the FPU's `VSQRT.F32` instead of `libm::sqrtf`'s
+/// integer code: the same correctly rounded bits, about 45 instructions fewer per call.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Libm;
 
 impl Math<f32> for Libm {
     #[inline]
     fn sqrt(x: f32) -> f32 {
-        libm::sqrtf(x)
+        ieee_sqrtf(x)
     }
     #[inline]
     fn atan2(y: f32, x: f32) -> f32 {
@@ -23,7 +27,7 @@ impl Math<f32> for Libm {
     }
     #[inline]
     fn asin(x: f32) -> f32 {
-        libm::atan2f(x, libm::sqrtf((1.0 - x) * (1.0 + x)))
+        libm::atan2f(x, ieee_sqrtf((1.0 - x) * (1.0 + x)))
     }
     #[inline]
     fn sin_cos(x: f32) -> (f32, f32) {
