@@ -127,18 +127,20 @@ euler_extraction! {
     /// assert!((e.pitch_deg() - 90.0).abs() < 1e-5);
     /// assert_eq!((e.heading_rad, e.roll_rad), (0.0, 0.0));
     /// ```
-    to_textbook_euler -> TextbookEuler, super::safe_range, textbook_from_safe_range
+    to_textbook_euler -> TextbookEuler, super::as_is, textbook_angles
 }
 
-/// The textbook angles of a finite q with |q|² in the kernel's safe range (a unit q is).
-#[inline]
-fn textbook_from_safe_range<F: Real, M: Math<F>>(q: &Quaternion<F>) -> TextbookEuler<F> {
+/// The textbook angles of any q: the kernel validates, and rescales or rejects, itself.
+#[inline(always)]
+fn textbook_angles<F: Real, M: Math<F>>(q: &Quaternion<F>) -> TextbookEuler<F> {
     // Extrinsic Y-X-Z in Bernardes & Viollet's notation (i = y, j = x, k = z, sign −1).
-    let (heading_rad, pitch_rad, roll_rad) =
-        tait_bryan::<F, M>(q.q0 - q.q1, q.q2 - q.q3, q.q1 + q.q0, -q.q3 - q.q2);
-    TextbookEuler {
-        heading_rad,
-        pitch_rad,
-        roll_rad,
-    }
+    tait_bryan::<F, M, _, _, _>(
+        q,
+        |q| [q.q0 - q.q1, q.q2 - q.q3, q.q1 + q.q0, -q.q3 - q.q2],
+        |heading_rad, pitch_rad, roll_rad| TextbookEuler {
+            heading_rad,
+            pitch_rad,
+            roll_rad,
+        },
+    )
 }

@@ -107,18 +107,20 @@ euler_extraction! {
     /// assert!((e.pitch_deg() + 90.0).abs() < 1e-3);
     /// assert!(e.roll_rad.is_finite() && e.yaw_rad.is_finite());
     /// ```
-    to_zyx_euler -> ZyxEuler, super::safe_range, zyx_from_safe_range
+    to_zyx_euler -> ZyxEuler, super::as_is, zyx_angles
 }
 
-/// The Z-Y-X angles of a finite q with |q|² in the kernel's safe range (a unit q is).
-#[inline]
-fn zyx_from_safe_range<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ZyxEuler<F> {
+/// The Z-Y-X angles of any q: the kernel validates, and rescales or rejects, itself.
+#[inline(always)]
+fn zyx_angles<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ZyxEuler<F> {
     // Extrinsic X-Y-Z in Bernardes & Viollet's notation (i = x, j = y, k = z, sign +1).
-    let (yaw_rad, pitch_rad, roll_rad) =
-        tait_bryan::<F, M>(q.q0 - q.q2, q.q1 + q.q3, q.q2 + q.q0, q.q3 - q.q1);
-    ZyxEuler {
-        roll_rad,
-        pitch_rad,
-        yaw_rad,
-    }
+    tait_bryan::<F, M, _, _, _>(
+        q,
+        |q| [q.q0 - q.q2, q.q1 + q.q3, q.q2 + q.q0, q.q3 - q.q1],
+        |yaw_rad, pitch_rad, roll_rad| ZyxEuler {
+            roll_rad,
+            pitch_rad,
+            yaw_rad,
+        },
+    )
 }

@@ -38,6 +38,10 @@ mod fast;
 mod fast_atan2;
 mod fast_sincos;
 mod fast_sqrt;
+// Behind the feature alone: `cfg(target_abi)` inside needs Rust 1.78, above the crate's MSRV,
+// so it must not be evaluated in a build without the feature.
+#[cfg(feature = "hw-sqrt")]
+mod hw_sqrt;
 mod libm_backend;
 mod micromath_backend;
 mod with_math;
@@ -58,21 +62,27 @@ pub(crate) mod hooks {
         /// quaternion built from its values is unit without normalizing.
         const SIN_COS_ON_UNIT_CIRCLE: bool = true;
         /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), atan2(y[2], x[2])]`, the three arctangents
-        /// of an Euler extraction; a backend may share work across the three (same values).
+        /// of an Euler extraction, which guarantees `|y[0]| ≤ x[0]` (lane 0 is atan of a
+        /// half-angle tangent) and finite lanes 1 and 2, not both zero; lanes 1 and 2 come back
+        /// in (−π, π] (−π, from a −0 or tiny negative y, as π). A backend may share work across
+        /// the three and skip the reduction and special cases that the guarantees make dead
+        /// (within its atan2 error).
         #[inline]
         fn atan2_3(y: [F; 3], x: [F; 3]) -> [F; 3]
         where
             Self: super::Math<F>,
-            F: Copy,
+            F: Real,
         {
             [
                 Self::atan2(y[0], x[0]),
-                Self::atan2(y[1], x[1]),
-                Self::atan2(y[2], x[2]),
+                super::half_open(Self::atan2(y[1], x[1])),
+                super::half_open(Self::atan2(y[2], x[2])),
             ]
         }
-        /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for s ∈ [−1, 1]: the three
-        /// transcendentals of ANO's `to_euler`.
+        /// `[atan2(y[0], x[0]), atan2(y[1], x[1]), asin(s)]` for finite y, x and s ∈ (−1, 1):
+        /// the three transcendentals of ANO's `to_euler`. A backend may share work between them
+        /// (within its atan2 error), and may return NaN for a lane whose y and x are both zero,
+        /// which the caller maps to 0.
         #[inline]
         fn atan2_2_asin(y: [F; 2], x: [F; 2], s: F) -> [F; 3]
         where
@@ -118,4 +128,29 @@ pub trait Math<F>: hooks::Hooks<F> {
     fn asin(x: F) -> F;
     /// `(sin x, cos x)`.
     fn sin_cos(x: F) -> (F, F);
+}
+
+/// Maps −π (what atan2 returns for a −0 or tiny negative numerator and a negative
+/// denominator) to π, so that angles lie in (−π, π].
+#[inline(always)]
+pub(crate) fn half_open<F: crate::real::Real>(angle: F) -> F {
+    if angle <= -F::PI {
+        F::PI
+    } else {
+        angle
+    }
+}
+
+/// The correctly rounded f32 square root: `VSQRT.F32` with the feature `hw-sqrt` on a
+/// hard-float ARM target (the same bits, see `hw_sqrt`), else `libm::sqrtf`.
+#[inline(always)]
+pub(crate) fn ieee_sqrtf(x: f32) -> f32 {
+    #[cfg(feature = "hw-sqrt")]
+    {
+        hw_sqrt::sqrtf(x)
+    }
+    #[cfg(not(feature = "hw-sqrt"))]
+    {
+        libm::sqrtf(x)
+    }
 }
