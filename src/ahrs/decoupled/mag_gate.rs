@@ -196,7 +196,13 @@ impl<F: Real> MagGate<F> {
             self.disturbed = true;
         }
 
-        self.watch_candidate(current, rate2_rad2_s2, dt_s, k_ref, p);
+        // While the reference matches, a candidate would only follow the same field. It is
+        // needed again once the field differs, and then starts from the field seen.
+        if self.disturbed {
+            self.watch_candidate(current, rate2_rad2_s2, dt_s, k_ref, p);
+        } else {
+            self.candidate = None;
+        }
 
         // A field that has not even stayed the same for `mag_min_undisturbed_s` is certainly
         // not Earth's (that one changes only with the place): never used. A steady one is, at

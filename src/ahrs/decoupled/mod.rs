@@ -78,8 +78,12 @@ mod vec3;
 
 pub use params::DecoupledParams;
 
+/// 1/INC_STALE_RAD²: `q_inc` is rebuilt once the low-passed gravity has turned by
+/// INC_STALE_RAD = 2⁻¹³ rad (0.007°) since it was last built.
+const INC_STALE_INV2: u32 = 1 << 26;
+
 use super::phase::Phase;
-use super::vec3::up_in_sensor;
+use super::vec3::{cross, up_in_sensor};
 use super::ConfigError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
@@ -211,7 +215,15 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
 
         let v = self.acc_lp2_m_s2;
         let n2 = dot(v, v);
-        if n2 > F::EPSILON && n2.is_finite() {
+        // The low-pass moves by ~k·|deviation| per sample (10⁻⁵ of g at 1 kHz in steady
+        // state): q_inc is rebuilt (two roots) only once gravity's direction has turned by
+        // INC_STALE_RAD from the one it was built from (|v × up|² = |v|²·sin²), far below
+        // the filter's accuracy.
+        let built_up = up_in_sensor(&self.q_inc);
+        let turned = cross(v, built_up);
+        let stale2 = F::ONE / F::from_u32(INC_STALE_INV2);
+        let stale = dot(turned, turned) >= stale2 * n2 || dot(v, built_up) <= F::ZERO;
+        if stale && n2 > F::EPSILON && n2.is_finite() {
             let r = M::inv_sqrt(n2);
             self.q_inc = tilt_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
         }
