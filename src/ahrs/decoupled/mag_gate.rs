@@ -53,9 +53,8 @@ pub(crate) enum MagUse {
 #[derive(Clone, Copy, Debug)]
 struct NormDip<F: Real> {
     norm: F,
-    dip_rad: F,
-    /// The horizontal and vertical components, kept beside norm and dip so that the field
-    /// vector of a reference needs no sin/cos.
+    /// The horizontal (≥ 0) and vertical components: they give the dip angle without an
+    /// atan2 (see [`NormDip::close_to`]) and the field vector of a reference without sin/cos.
     horizontal: F,
     vertical: F,
 }
@@ -65,7 +64,6 @@ impl<F: Real> NormDip<F> {
         let horizontal = M::sqrt(horizontal2);
         Self {
             norm: M::sqrt(horizontal2 + mag_nav[2] * mag_nav[2]),
-            dip_rad: M::atan2(mag_nav[2], horizontal),
             horizontal,
             vertical: mag_nav[2],
         }
@@ -73,14 +71,18 @@ impl<F: Real> NormDip<F> {
 
     fn follow(&mut self, x: NormDip<F>, k: F) {
         self.norm += k * (x.norm - self.norm);
-        self.dip_rad += k * (x.dip_rad - self.dip_rad);
         self.horizontal += k * (x.horizontal - self.horizontal);
         self.vertical += k * (x.vertical - self.vertical);
     }
 
-    fn close_to(&self, r: &NormDip<F>, p: &DecoupledParams<F>) -> bool {
+    /// Norm within `mag_norm_rel` and dip within `mag_dip_rad` of `r`. Both dips lie in
+    /// [−90°, 90°] (horizontal ≥ 0), so their difference is at most 180°, where the cosine
+    /// falls monotonically: |Δdip| ≤ `mag_dip_rad` ⇔ cos Δdip = (h·h_r + v·v_r)/(|m|·|m_r|)
+    /// ≥ `cos_dip_max`, with no atan2 per sample.
+    fn close_to(&self, r: &NormDip<F>, p: &DecoupledParams<F>, cos_dip_max: F) -> bool {
         (self.norm - r.norm).abs() <= p.mag_norm_rel * r.norm
-            && (self.dip_rad - r.dip_rad).abs() <= p.mag_dip_rad
+            && self.horizontal * r.horizontal + self.vertical * r.vertical
+                >= cos_dip_max * self.norm * r.norm
     }
 }
 
@@ -101,10 +103,17 @@ pub(super) struct MagGate<F: Real> {
     rejected_s: F,
     /// Before a reference is confirmed: the last steady field the heading used.
     provisional: Option<NormDip<F>>,
+    /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
+    cos_dip_max: F,
 }
 
 impl<F: Real> MagGate<F> {
-    pub(super) fn new() -> Self {
+    pub(super) fn new<M: Math<F>>(p: &DecoupledParams<F>) -> Self {
+        let cos_dip_max = if p.mag_dip_rad < F::PI {
+            M::sin_cos(p.mag_dip_rad).1
+        } else {
+            -F::ONE
+        };
         Self {
             current: None,
             reference: None,
@@ -115,6 +124,7 @@ impl<F: Real> MagGate<F> {
             candidate_age_s: F::ZERO,
             rejected_s: F::ZERO,
             provisional: None,
+            cos_dip_max,
         }
     }
 
@@ -127,8 +137,10 @@ impl<F: Real> MagGate<F> {
         sample: NormDip<F>,
         p: &DecoupledParams<F>,
     ) -> bool {
-        self.provisional
-            .map_or(true, |r| current.close_to(&r, p) && sample.close_to(&r, p))
+        let cos = self.cos_dip_max;
+        self.provisional.map_or(true, |r| {
+            current.close_to(&r, p, cos) && sample.close_to(&r, p, cos)
+        })
     }
 
     /// The confirmed reference, else the provisional one.
@@ -148,7 +160,7 @@ impl<F: Real> MagGate<F> {
             return false;
         };
         let horizontal2 = mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1];
-        NormDip::of::<M>(mag_nav, horizontal2).close_to(&r, p)
+        NormDip::of::<M>(mag_nav, horizontal2).close_to(&r, p, self.cos_dip_max)
     }
 
     /// Judges one sample `mag_nav` (already rotated into the inclination-corrected frame,
@@ -178,10 +190,11 @@ impl<F: Real> MagGate<F> {
 
         // Both the smoothed value and the sample itself must agree with the reference: the
         // low-pass alone would let the first samples of a sudden disturbance through.
+        let cos = self.cos_dip_max;
         let matches = self
             .reference
             .as_ref()
-            .is_some_and(|r| current.close_to(r, p) && sample.close_to(r, p));
+            .is_some_and(|r| current.close_to(r, p, cos) && sample.close_to(r, p, cos));
         if matches {
             self.undisturbed_s = at_most(self.undisturbed_s + dt_s, p.mag_min_undisturbed_s);
             if self.undisturbed_s >= p.mag_min_undisturbed_s {
@@ -232,7 +245,12 @@ impl<F: Real> MagGate<F> {
         k_ref: F,
         p: &DecoupledParams<F>,
     ) {
-        let Some(c) = self.candidate.as_mut().filter(|c| current.close_to(c, p)) else {
+        let cos = self.cos_dip_max;
+        let Some(c) = self
+            .candidate
+            .as_mut()
+            .filter(|c| current.close_to(c, p, cos))
+        else {
             self.candidate = Some(current);
             self.candidate_s = F::ZERO;
             self.candidate_age_s = F::ZERO;

@@ -83,7 +83,7 @@ pub use params::DecoupledParams;
 const INC_STALE_INV2: u32 = 1 << 26;
 
 use super::phase::Phase;
-use super::vec3::{cross, up_in_sensor};
+use super::vec3::up_in_sensor;
 use super::ConfigError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
@@ -93,7 +93,7 @@ use mag_offset::MagOffset;
 use rest::RestBias;
 use vec3::{
     at_least, at_most, dot, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_atan2,
-    small_sin_cos, tilt_to_up, V3,
+    small_sin_cos, sub, tilt_to_up, V3,
 };
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
@@ -119,13 +119,16 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     /// Whether the accelerometer low-pass is still a running mean (the inclination may be
     /// far off).
     acc_starting: bool,
+    /// The low-pass value `q_inc` was built from.
+    acc_at_inc_m_s2: V3<F>,
     q_inc: Quaternion<F>,
     /// Rz(δ) as (cos δ/2, sin δ/2): kept as a unit pair rather than an angle, so that neither
     /// applying nor correcting it needs a sin/cos call in steady state.
     heading_half: [F; 2],
     mag_samples: u32,
-    /// The running mean of the magnetometer in the gyro frame during the heading start.
-    mag_mean_gyr: V3<F>,
+    /// The running mean of the magnetometer in the gyro frame during the heading start,
+    /// expressed in the inclination-corrected frame of the current `q_inc`.
+    mag_mean_nav: V3<F>,
     /// Whether a steady field (not only doubtful ones) has set the heading since the start.
     heading_steady: bool,
     rest: RestBias<F>,
@@ -154,13 +157,14 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_lp2_m_s2: [F::ZERO; 3],
             acc_samples: 0,
             acc_starting: true,
-            mag_mean_gyr: [F::ZERO; 3],
+            acc_at_inc_m_s2: [F::ZERO; 3],
+            mag_mean_nav: [F::ZERO; 3],
             heading_steady: false,
             q_inc: Quaternion::IDENTITY,
             heading_half: [F::ONE, F::ZERO],
             mag_samples: 0,
             rest: RestBias::new(),
-            mag_gate: MagGate::new(),
+            mag_gate: MagGate::new::<M>(&params),
             mag_offset: MagOffset::new(),
             estimate: Quaternion::IDENTITY,
             phase: Phase::new(),
@@ -216,16 +220,19 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let v = self.acc_lp2_m_s2;
         let n2 = dot(v, v);
         // The low-pass moves by ~k·|deviation| per sample (10⁻⁵ of g at 1 kHz in steady
-        // state): q_inc is rebuilt (two roots) only once gravity's direction has turned by
-        // INC_STALE_RAD from the one it was built from (|v × up|² = |v|²·sin²), far below
-        // the filter's accuracy.
-        let built_up = up_in_sensor(&self.q_inc);
-        let turned = cross(v, built_up);
+        // state): q_inc is rebuilt (two roots) only once the low-pass has moved by
+        // INC_STALE_RAD·|v| from the value it was built from, far below the filter's accuracy.
+        let moved = sub(v, self.acc_at_inc_m_s2);
         let stale2 = F::ONE / F::from_u32(INC_STALE_INV2);
-        let stale = dot(turned, turned) >= stale2 * n2 || dot(v, built_up) <= F::ZERO;
-        if stale && n2 > F::EPSILON && n2.is_finite() {
+        if dot(moved, moved) >= stale2 * n2 && n2 > F::EPSILON && n2.is_finite() {
             let r = M::inv_sqrt(n2);
-            self.q_inc = tilt_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
+            let q_inc = tilt_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
+            // The heading start's mean field is kept in the inclination-corrected frame, so
+            // that it follows the samples without a rotation each: it turns with q_inc.
+            let mean_gyr = self.q_inc.rotate_nav_to_body(self.mag_mean_nav);
+            self.mag_mean_nav = q_inc.rotate_body_to_nav(mean_gyr);
+            self.q_inc = q_inc;
+            self.acc_at_inc_m_s2 = v;
         }
     }
 
@@ -268,9 +275,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         // mean of heading *errors* would keep those measured while the inclination was still
         // wrong, and averages ±179° to 0; the mean vector has neither fault.
         let (field_nav, k) = if k_lp * count < F::ONE {
-            let mag_gyr = self.q_gyr.rotate_body_to_nav(mag);
-            lowpass(&mut self.mag_mean_gyr, mag_gyr, F::ONE / count);
-            let mean_nav = self.q_inc.rotate_body_to_nav(self.mag_mean_gyr);
+            // The mean of the field in the gyro frame, seen with today's q_inc: linear in the
+            // samples, so it follows mag_nav directly (feed_accelerometer turns it with q_inc).
+            lowpass(&mut self.mag_mean_nav, mag_nav, F::ONE / count);
+            let mean_nav = self.mag_mean_nav;
             // A direction error φ of the field (noise, or the inclination still wrong)
             // turns its bearing by up to φ/cos(dip): near a vertical field the bearing is
             // arbitrary. The step is weighted by cos²(dip) of the projected mean, so the
