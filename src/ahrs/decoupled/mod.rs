@@ -354,9 +354,16 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             .learn_in_motion([up[0] * z, up[1] * z, up[2] * z], &self.params);
     }
 
-    /// The inclination-corrected gyro frame, `q_inc ⊗ q_gyr`.
+    /// The inclination-corrected gyro frame, `q_inc ⊗ q_gyr`. A tilt has no vertical
+    /// component (every writer of `q_inc` keeps q3 = 0), so the product drops its terms.
     fn q_6d(&self) -> Quaternion<F> {
-        self.q_inc * self.q_gyr
+        let (a, b) = (self.q_inc, self.q_gyr);
+        Quaternion::new(
+            a.q0 * b.q0 - a.q1 * b.q1 - a.q2 * b.q2,
+            a.q0 * b.q1 + a.q1 * b.q0 + a.q2 * b.q3,
+            a.q0 * b.q2 - a.q1 * b.q3 + a.q2 * b.q0,
+            a.q0 * b.q3 + a.q1 * b.q2 - a.q2 * b.q1,
+        )
     }
 
     /// The estimate from `q_6d` (= [`Self::q_6d`], computed once per sample by the caller).

@@ -54,20 +54,22 @@ pub(super) fn lowpass_gain<F: Real>(tau_s: F, dt_s: F) -> F {
     dt_s / (tau_s + dt_s)
 }
 
-/// 1/|v| for a squared norm `n2` known to be close to 1: one Newton step from 1 when
-/// |n2 − 1| < 2⁻¹⁰ (error below 3(n2 − 1)²/8 < 4e-7, and the next call corrects it again),
-/// else the backend's root. Per-sample renormalisations almost always take the first branch,
-/// which costs three flops instead of a square root and a division.
+/// 1/√n2 by one Newton step from 1 when |n2 − 1| < 2⁻¹⁰ (error below 3(n2 − 1)²/8 < 4e-7,
+/// and the next call corrects it again), else `None` (also for NaN, which fails the
+/// comparison). Three flops instead of a square root and a division.
 #[inline]
-pub(super) fn inv_norm_near_one<F: Real, M: Math<F>>(n2: F) -> F {
+fn newton_near_one<F: Real>(n2: F) -> Option<F> {
     let d = n2 - F::ONE;
     // 2⁻¹⁰, built exactly without an f64 constant (no conversion at run time in debug).
     let near = F::ONE / F::from_u32(1024);
-    if d.abs() < near {
-        F::ONE - F::HALF * d
-    } else {
-        M::inv_sqrt(n2)
-    }
+    (d.abs() < near).then(|| F::ONE - F::HALF * d)
+}
+
+/// 1/|v| for a squared norm `n2` known to be close to 1: [`newton_near_one`], else the
+/// backend's root. Per-sample renormalisations almost always take the first branch.
+#[inline]
+pub(super) fn inv_norm_near_one<F: Real, M: Math<F>>(n2: F) -> F {
+    newton_near_one(n2).unwrap_or_else(|| M::inv_sqrt(n2))
 }
 
 /// Normalises a quaternion that is known to be close to unit length; a degenerate result
@@ -78,10 +80,13 @@ pub(super) fn renormalize<F: Real, M: Math<F>>(
     fallback: Quaternion<F>,
 ) -> Quaternion<F> {
     let n2 = q.norm_squared();
-    if !n2.is_finite() || n2 <= F::EPSILON {
-        return fallback;
-    }
-    let r = inv_norm_near_one::<F, M>(n2);
+    // Near unit norm (every per-sample call) the Newton step alone needs no other test: a
+    // NaN or a degenerate norm falls through to the checks.
+    let r = match newton_near_one(n2) {
+        Some(r) => r,
+        None if !n2.is_finite() || n2 <= F::EPSILON => return fallback,
+        None => M::inv_sqrt(n2),
+    };
     Quaternion::new(q.q0 * r, q.q1 * r, q.q2 * r, q.q3 * r)
 }
 
@@ -115,7 +120,7 @@ pub(super) fn small_sin_cos<F: Real, M: Math<F>>(x: F) -> (F, F) {
 
 /// The smallest rotation that turns the unit vector `v` (navigation frame) into straight up
 /// (0, 0, 1): axis v × z, angle acos(v_z). Exactly opposite (v_z = −1) has no unique axis;
-/// the half turn about x is taken.
+/// the half turn about x is taken. The result never has a vertical part (q3 = 0).
 pub(super) fn tilt_to_up<F: Real, M: Math<F>>(v: V3<F>) -> Quaternion<F> {
     let one_plus_z = F::ONE + v[2];
     if !one_plus_z.is_finite() || one_plus_z <= F::EPSILON {
