@@ -111,7 +111,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
     fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
         let q = q.with_math::<M>().try_normalize()?.into_inner();
         self.q_gyr = q;
-        self.q_inc = Quaternion::IDENTITY;
+        self.q_inc = [F::ONE, F::ZERO, F::ZERO];
         self.heading_half = [F::ONE, F::ZERO];
         let up = [F::ZERO, F::ZERO, F::from_f64(STANDARD_GRAVITY_M_S2)];
         self.acc_lp1_m_s2 = up;

@@ -103,6 +103,9 @@ pub(super) struct MagGate<F: Real> {
     rejected_s: F,
     /// Before a reference is confirmed: the last steady field the heading used.
     provisional: Option<NormDip<F>>,
+    /// The rotation time during which the provisional field stayed consistent: a new steady
+    /// field replaces it once it has stayed consistent during more rotation.
+    provisional_s: F,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     cos_dip_max: F,
 }
@@ -124,13 +127,16 @@ impl<F: Real> MagGate<F> {
             candidate_age_s: F::ZERO,
             rejected_s: F::ZERO,
             provisional: None,
+            provisional_s: F::ZERO,
             cos_dip_max,
         }
     }
 
     /// Before any confirmation, the first steady field stays the provisional reference: a
     /// different steady field, at rest, is just as unproven, and a sudden change is more
-    /// likely a magnet coming close than Earth's field coming back. Rotation decides.
+    /// likely a magnet coming close than Earth's field coming back. Rotation decides: a
+    /// field that stays consistent during more rotation than the provisional one (and at
+    /// least `mag_min_undisturbed_s` of it) replaces it (see `judge`).
     fn like_provisional(
         &self,
         current: NormDip<F>,
@@ -224,8 +230,13 @@ impl<F: Real> MagGate<F> {
         if !self.disturbed {
             self.rejected_s = at_least(self.rejected_s - F::TWO * dt_s, F::ZERO);
             MagUse::Used
-        } else if steady && self.reference.is_none() && self.like_provisional(current, sample, p) {
+        } else if steady
+            && self.reference.is_none()
+            && (self.like_provisional(current, sample, p)
+                || self.candidate_s > at_least(self.provisional_s, p.mag_min_undisturbed_s))
+        {
             self.provisional = self.candidate;
+            self.provisional_s = self.candidate_s;
             MagUse::Unconfirmed
         } else if self.rejected_s < p.mag_max_rejection_s {
             self.rejected_s = at_most(self.rejected_s + dt_s, p.mag_max_rejection_s);

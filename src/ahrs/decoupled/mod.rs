@@ -121,7 +121,8 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     acc_starting: bool,
     /// The low-pass value `q_inc` was built from.
     acc_at_inc_m_s2: V3<F>,
-    q_inc: Quaternion<F>,
+    /// q0, q1, q2 of `q_inc`: a tilt has no vertical part (q3 = 0, see `tilt_to_up`).
+    q_inc: [F; 3],
     /// Rz(δ) as (cos δ/2, sin δ/2): kept as a unit pair rather than an angle, so that neither
     /// applying nor correcting it needs a sin/cos call in steady state.
     heading_half: [F; 2],
@@ -160,7 +161,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_at_inc_m_s2: [F::ZERO; 3],
             mag_mean_nav: [F::ZERO; 3],
             heading_steady: false,
-            q_inc: Quaternion::IDENTITY,
+            q_inc: [F::ONE, F::ZERO, F::ZERO],
             heading_half: [F::ONE, F::ZERO],
             mag_samples: 0,
             rest: RestBias::new(),
@@ -229,9 +230,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             let q_inc = tilt_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
             // The heading start's mean field is kept in the inclination-corrected frame, so
             // that it follows the samples without a rotation each: it turns with q_inc.
-            let mean_gyr = self.q_inc.rotate_nav_to_body(self.mag_mean_nav);
+            let mean_gyr = self
+                .q_inc_quaternion()
+                .rotate_nav_to_body(self.mag_mean_nav);
             self.mag_mean_nav = q_inc.rotate_body_to_nav(mean_gyr);
-            self.q_inc = q_inc;
+            self.q_inc = [q_inc.q0, q_inc.q1, q_inc.q2];
             self.acc_at_inc_m_s2 = v;
         }
     }
@@ -354,15 +357,21 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             .learn_in_motion([up[0] * z, up[1] * z, up[2] * z], &self.params);
     }
 
-    /// The inclination-corrected gyro frame, `q_inc ⊗ q_gyr`. A tilt has no vertical
-    /// component (every writer of `q_inc` keeps q3 = 0), so the product drops its terms.
+    /// `q_inc` as a quaternion.
+    fn q_inc_quaternion(&self) -> Quaternion<F> {
+        let [w, x, y] = self.q_inc;
+        Quaternion::new(w, x, y, F::ZERO)
+    }
+
+    /// The inclination-corrected gyro frame, `q_inc ⊗ q_gyr`; the tilt's zero q3 drops
+    /// a quarter of the product's terms.
     fn q_6d(&self) -> Quaternion<F> {
-        let (a, b) = (self.q_inc, self.q_gyr);
+        let ([a0, a1, a2], b) = (self.q_inc, self.q_gyr);
         Quaternion::new(
-            a.q0 * b.q0 - a.q1 * b.q1 - a.q2 * b.q2,
-            a.q0 * b.q1 + a.q1 * b.q0 + a.q2 * b.q3,
-            a.q0 * b.q2 - a.q1 * b.q3 + a.q2 * b.q0,
-            a.q0 * b.q3 + a.q1 * b.q2 - a.q2 * b.q1,
+            a0 * b.q0 - a1 * b.q1 - a2 * b.q2,
+            a0 * b.q1 + a1 * b.q0 + a2 * b.q3,
+            a0 * b.q2 - a1 * b.q3 + a2 * b.q0,
+            a0 * b.q3 + a1 * b.q2 - a2 * b.q1,
         )
     }
 
