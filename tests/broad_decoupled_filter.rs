@@ -377,3 +377,37 @@ fn a_start_inside_a_disturbance_is_not_kept_as_earths_field() {
     assert!(heading < 3.0, "heading {heading:.2}° off");
     assert!(incl < 0.5, "inclination {incl:.2}°");
 }
+
+#[test]
+fn a_field_consistent_during_more_rotation_replaces_a_chance_steady_one() {
+    // Turning at 60 °/s from the start: for 1 s in a field 1.5× Earth's and turned 120° about
+    // the vertical (steady long enough to become the provisional reference), then in Earth's
+    // field. Earth's field stays consistent during more rotation than the first one did, so
+    // it replaces it at the reduced gain before its own confirmation (5 s of turning); kept
+    // out until then, the heading stayed 120° off for those 5 s.
+    let disturbed_enu = q([0.0, 0.0, 1.0], 120.0)
+        .rotate_body_to_nav(MAG_ENU)
+        .map(|x| 1.5 * x);
+    let rate_rad_s = 60f64.to_radians();
+    let turn = q([0.0, 0.0, 1.0], (rate_rad_s * DT).to_degrees());
+    let mut f = filter::<f64>();
+    let mut truth = Quaternion::IDENTITY;
+    let mut heading_at = |f: &mut DecoupledFilter<f64>, seconds: f64, field: [f64; 3]| {
+        for _ in 0..(seconds / DT) as usize {
+            truth = truth * turn;
+            let (acc, mag) = sense(truth, [0.0; 3], field);
+            f.update([0.0, 0.0, rate_rad_s], acc, Some(mag), DT);
+        }
+        split_error(f.quaternion().into_inner(), truth).0
+    };
+    let first = heading_at(&mut f, 1.0, disturbed_enu);
+    assert!(
+        first > 90.0,
+        "the first field sets the heading: {first:.1}° off"
+    );
+    let before_confirmation = heading_at(&mut f, 4.5, MAG_ENU);
+    assert!(
+        before_confirmation < 45.0,
+        "heading {before_confirmation:.1}° off after 4.5 s in Earth's field"
+    );
+}
