@@ -53,8 +53,11 @@
 //!   moving or tilted. The heading starts from the running mean of the field in the gyro
 //!   frame, projected with the current inclination: a mean of heading *errors* would keep
 //!   the ones measured while the inclination was still wrong, and average ±179° to 0.
-//!   Until a steady field is seen, even doubtful samples feed that mean (an arbitrary heading
-//!   is worse). Calling [`update`](crate::ahrs::AttitudeFilter::update) without
+//!   While the accelerometer is still a running mean, each heading step is weighted by
+//!   cos²(dip) of the projected field: a direction error φ turns the bearing by up to
+//!   φ/cos(dip), so a field that the start's wrong inclination shows almost vertical has no
+//!   bearing worth taking. Until a steady field is seen, even doubtful samples feed that
+//!   mean (an arbitrary heading is worse). Calling [`update`](crate::ahrs::AttitudeFilter::update) without
 //!   [`initialize`](crate::ahrs::AttitudeFilter::initialize) starts from the first sample.
 //!
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
