@@ -348,6 +348,13 @@ fn state_is_small_enough_for_a_flight_controller() {
     assert!(bytes <= 384, "{bytes} bytes");
 }
 
+/// A magnet's field beside the sensor: 1.5× Earth's and turned 120° about the vertical.
+fn magnet_field_enu() -> [f64; 3] {
+    q([0.0, 0.0, 1.0], 120.0)
+        .rotate_body_to_nav(MAG_ENU)
+        .map(|x| 1.5 * x)
+}
+
 #[test]
 fn a_start_inside_a_disturbance_is_not_kept_as_earths_field() {
     // At rest for 3 s beside a magnet (the field 1.5× stronger and turned 120° about the
@@ -355,9 +362,7 @@ fn a_start_inside_a_disturbance_is_not_kept_as_earths_field() {
     // first sample as the reference, the filter refused Earth's field until 20 s of rotation
     // had confirmed it; confirming a field only after 5 s of consistent turning (and never
     // trusting the resting one), it ends within 3°.
-    let disturbed_enu = q([0.0, 0.0, 1.0], 120.0)
-        .rotate_body_to_nav(MAG_ENU)
-        .map(|x| 1.5 * x);
+    let disturbed_enu = magnet_field_enu();
     let rate_rad_s = 60f64.to_radians();
     const TURN_S: f64 = 42.0;
     let mut f = filter::<f64>();
@@ -385,9 +390,7 @@ fn a_field_consistent_during_more_rotation_replaces_a_chance_steady_one() {
     // field. Earth's field stays consistent during more rotation than the first one did, so
     // it replaces it at the reduced gain before its own confirmation (5 s of turning); kept
     // out until then, the heading stayed 120° off for those 5 s.
-    let disturbed_enu = q([0.0, 0.0, 1.0], 120.0)
-        .rotate_body_to_nav(MAG_ENU)
-        .map(|x| 1.5 * x);
+    let disturbed_enu = magnet_field_enu();
     let rate_rad_s = 60f64.to_radians();
     let turn = q([0.0, 0.0, 1.0], (rate_rad_s * DT).to_degrees());
     let mut f = filter::<f64>();
