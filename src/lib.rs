@@ -24,17 +24,26 @@
 //!
 //! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`] and the README.
 #![no_std]
-#![forbid(unsafe_code)]
+// The `bytemuck` feature's Pod impls (src/interop/bytemuck.rs) are the one place allowed unsafe.
+#![cfg_attr(not(feature = "bytemuck"), forbid(unsafe_code))]
+#![cfg_attr(feature = "bytemuck", deny(unsafe_code))]
 #![deny(missing_docs)]
 
 pub mod ahrs;
+mod axis_angle;
 mod dcm;
+mod dcm_ops;
 mod error;
 pub mod euler;
 mod frames;
+mod interop;
+mod interpolate;
 mod math;
+mod ops;
 mod quaternion;
 mod real;
+mod rotation_arc;
+mod rotation_vector;
 
 pub use dcm::Dcm;
 pub use error::AttitudeError;

@@ -1,0 +1,89 @@
+//! `serde` impls: each type as a struct with the Rust type's name and field names, so that a
+//! self-describing format (JSON, YAML) reads `{"q0": 1.0, "q1": 0.0, ...}`.
+//!
+//! The impls go through private mirror structs, so the public types carry no serde attributes.
+
+use serde::{Deserialize, Deserializer, Serialize, Serializer};
+
+use crate::dcm::Dcm;
+use crate::euler::{AnoEuler, TextbookEuler, ZyxEuler};
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+
+/// Serialize and Deserialize for a type whose public fields are all scalars, through a mirror
+/// struct with the same fields.
+macro_rules! through_fields {
+    ($ty:ident, $name:literal, $mirror:ident { $($field:ident),+ }) => {
+        #[derive(Serialize, Deserialize)]
+        #[serde(rename = $name)]
+        struct $mirror<F> {
+            $($field: F),+
+        }
+
+        impl<F: Real + Serialize> Serialize for $ty<F> {
+            fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+                $mirror { $($field: self.$field),+ }.serialize(serializer)
+            }
+        }
+
+        impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for $ty<F> {
+            fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                let m = $mirror::<F>::deserialize(deserializer)?;
+                Ok($ty { $($field: m.$field),+ })
+            }
+        }
+    };
+}
+
+through_fields!(
+    Quaternion,
+    "Quaternion",
+    QuaternionFields { q0, q1, q2, q3 }
+);
+through_fields!(
+    TextbookEuler,
+    "TextbookEuler",
+    TextbookEulerFields {
+        heading_rad,
+        pitch_rad,
+        roll_rad
+    }
+);
+through_fields!(
+    ZyxEuler,
+    "ZyxEuler",
+    ZyxEulerFields {
+        roll_rad,
+        pitch_rad,
+        yaw_rad
+    }
+);
+through_fields!(
+    AnoEuler,
+    "AnoEuler",
+    AnoEulerFields {
+        roll_rad,
+        pitch_rad,
+        yaw_rad
+    }
+);
+
+#[derive(Serialize, Deserialize)]
+#[serde(rename = "Dcm")]
+struct DcmFields<F> {
+    rows: [[F; 3]; 3],
+}
+
+impl<F: Real + Serialize> Serialize for Dcm<F> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        DcmFields { rows: self.rows }.serialize(serializer)
+    }
+}
+
+impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for Dcm<F> {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        Ok(Dcm::from_rows(
+            DcmFields::<F>::deserialize(deserializer)?.rows,
+        ))
+    }
+}
