@@ -1,19 +1,54 @@
-//! A unit quaternion as a rotation axis and angle (the inverse of `from_axis_angle`).
+//! A unit quaternion as a rotation axis and angle: the inverse of
+//! [`UnitQuaternion::from_axis_angle`].
 
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
-/// (unit axis, angle in [0, π] rad) of the unit quaternion `q`, the shorter way round, so
-/// `q` and `-q` give the same pair; the x axis and 0 for the identity.
+impl<F: Real> UnitQuaternion<F> {
+    /// The unit rotation axis and the angle in [0, π] radians, the shorter way round, so `q`
+    /// and `-q` give the same pair and `from_axis_angle(axis, angle)` rebuilds `q` (or `-q`).
+    /// The axis has the same coordinates in both frames (the rotation leaves it fixed).
+    ///
+    /// The identity, where every axis is right, gives `([1, 0, 0], 0)`. A half turn (q0 = 0)
+    /// gives the axis along +(q1, q2, q3). The axis stays exact for angles so small that the
+    /// vector part's square underflows (it is normalized with an exact rescaling first).
+    /// With another backend: [`WithMath::to_axis_angle`].
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
+    /// let q = UnitQuaternion::<f64>::from_axis_angle([0.0, 0.0, -2.0], 0.5);
+    /// let (axis, angle_rad) = q.to_axis_angle();
+    /// assert!((axis[2] + 1.0).abs() < 1e-15 && (angle_rad - 0.5).abs() < 1e-15);
+    /// assert_eq!(UnitQuaternion::<f64>::IDENTITY.to_axis_angle(), ([1.0, 0.0, 0.0], 0.0));
+    /// ```
+    #[must_use]
+    #[inline(always)]
+    pub fn to_axis_angle(&self) -> ([F; 3], F) {
+        self.with_math::<F::DefaultMath>().to_axis_angle()
+    }
+}
+
+impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
+    /// As [`UnitQuaternion::to_axis_angle`], with the backend `M`.
+    #[must_use]
+    #[inline]
+    pub fn to_axis_angle(self) -> ([F; 3], F) {
+        axis_angle::<F, M>(self.get())
+    }
+}
+
+/// (unit axis, angle in [0, π]) of a unit quaternion, or of any finite nonzero one (the angle
+/// is an atan2, so it is scale-free), the shorter way round; `([1, 0, 0], 0)` when the vector
+/// part is zero.
 #[inline]
-pub(crate) fn to_axis_angle<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ([F; 3], F) {
+pub(crate) fn axis_angle<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ([F; 3], F) {
     let sign = if q.q0 < F::ZERO { -F::ONE } else { F::ONE };
     let v = Quaternion::new(F::ZERO, q.q1 * sign, q.q2 * sign, q.q3 * sign);
-    // The rescaling normalization keeps the axis exact even when |v|² underflows.
-    match v.try_normalize_with::<M>() {
+    match v.with_math::<M>().try_normalize() {
         Ok(u) => {
-            let angle_rad = F::TWO * M::atan2(v.norm_with::<M>(), q.q0 * sign);
+            let angle_rad = F::TWO * M::atan2(v.with_math::<M>().norm(), q.q0 * sign);
             ([u.q1, u.q2, u.q3], angle_rad)
         }
         Err(_) => ([F::ONE, F::ZERO, F::ZERO], F::ZERO),

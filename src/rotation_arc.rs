@@ -1,31 +1,66 @@
 //! The shortest-arc rotation that turns one direction into another.
 
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{Math, WithMath};
 use crate::quaternion::{cross, Quaternion};
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
+
+impl<F: Real> UnitQuaternion<F> {
+    /// The smallest rotation that turns the direction `from` into the direction `to` (any
+    /// nonzero lengths): q with `q * unit(from) = unit(to)`. Read with this crate's
+    /// convention, q is the body-to-navigation attitude that makes the body vector `from` point
+    /// along the navigation vector `to`.
+    ///
+    /// - Parallel directions give the identity (to rounding).
+    /// - Opposite directions (`to` = −k·`from`): every axis perpendicular to `from` gives a
+    ///   shortest arc; the one taken is a half turn about unit(from × e), e the coordinate axis
+    ///   along `from`'s smallest component (the first of equals). Nearly opposite directions
+    ///   are handled without that choice and stay accurate.
+    /// - Errors: [`AttitudeError::Zero`] when either vector is zero, [`AttitudeError::NonFinite`]
+    ///   when a component is NaN or infinite.
+    ///
+    /// With another backend: [`WithMath::<UnitQuaternion<F>, M>::from_rotation_arc`](WithMath::from_rotation_arc).
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
+    /// // The accelerometer's "up" in the body frame, turned onto the navigation frame's up.
+    /// let q = UnitQuaternion::<f64>::from_rotation_arc([0.0, 3.0, 4.0], [0.0, 0.0, 1.0]).unwrap();
+    /// let up = q * [0.0, 0.6, 0.8];
+    /// assert!(up[0].abs() < 1e-15 && up[1].abs() < 1e-15 && (up[2] - 1.0).abs() < 1e-15);
+    /// ```
+    #[inline(always)]
+    pub fn from_rotation_arc(from: [F; 3], to: [F; 3]) -> Result<Self, AttitudeError> {
+        WithMath::<Self, F::DefaultMath>::from_rotation_arc(from, to)
+    }
+}
+
+impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
+    /// As [`UnitQuaternion::from_rotation_arc`], with the backend `M`.
+    #[inline]
+    pub fn from_rotation_arc(from: [F; 3], to: [F; 3]) -> Result<UnitQuaternion<F>, AttitudeError> {
+        rotation_arc::<F, M>(from, to)
+    }
+}
 
 /// The unit vector along `v`: the quaternion normalization, which rescales exactly first so
 /// that tiny and huge vectors lose nothing.
 #[inline]
 fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Result<[F; 3], AttitudeError> {
-    let u = Quaternion::new(F::ZERO, v[0], v[1], v[2]).try_normalize_with::<M>()?;
+    let u = Quaternion::new(F::ZERO, v[0], v[1], v[2])
+        .with_math::<M>()
+        .try_normalize()?;
     Ok([u.q1, u.q2, u.q3])
 }
 
-/// The unit quaternion q of the smallest rotation with q ⊗ from ⊗ q* ∥ to (both directions,
-/// any nonzero length). `Err` when either vector is zero or not finite.
-///
 /// q = (a·h, a × h) with a, b the unit vectors and h the unit half-vector a + b: this stays
 /// accurate up to the antiparallel case (a + b is exact by Sterbenz's lemma as b → −a), where
-/// cos θ-based forms lose half the digits. For exactly opposite directions (a + b = 0) every
-/// axis perpendicular to a is a shortest arc: the rotation is π about unit(a × e), e the
-/// coordinate axis along a's smallest component.
+/// cos θ-based forms lose half the digits; only a + b = 0 exactly needs the half-turn choice.
 #[inline]
-pub(crate) fn rotation_arc<F: Real, M: Math<F>>(
+fn rotation_arc<F: Real, M: Math<F>>(
     from: [F; 3],
     to: [F; 3],
-) -> Result<Quaternion<F>, AttitudeError> {
+) -> Result<UnitQuaternion<F>, AttitudeError> {
     let a = unit::<F, M>(from)?;
     let b = unit::<F, M>(to)?;
     let sum = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
@@ -33,16 +68,15 @@ pub(crate) fn rotation_arc<F: Real, M: Math<F>>(
         return Ok(half_turn_perpendicular_to::<F, M>(a));
     };
     let v = cross(a, h);
-    Ok(Quaternion::new(
-        a[0] * h[0] + a[1] * h[1] + a[2] * h[2],
-        v[0],
-        v[1],
-        v[2],
-    ))
+    // Unit to rounding ((a·h)² + |a × h|² = |a|²·|h|²); normalizing once more keeps the type's
+    // tolerance with an approximate backend's unit vectors too.
+    Quaternion::new(a[0] * h[0] + a[1] * h[1] + a[2] * h[2], v[0], v[1], v[2])
+        .with_math::<M>()
+        .try_normalize()
 }
 
 /// The rotation by π about a unit axis perpendicular to the unit vector `a`.
-fn half_turn_perpendicular_to<F: Real, M: Math<F>>(a: [F; 3]) -> Quaternion<F> {
+fn half_turn_perpendicular_to<F: Real, M: Math<F>>(a: [F; 3]) -> UnitQuaternion<F> {
     let (x, y, z) = (a[0].abs(), a[1].abs(), a[2].abs());
     let e = if x <= y && x <= z {
         [F::ONE, F::ZERO, F::ZERO]
@@ -53,5 +87,5 @@ fn half_turn_perpendicular_to<F: Real, M: Math<F>>(a: [F; 3]) -> Quaternion<F> {
     };
     // |a × e| ≥ √(2/3) for the least-aligned axis, so this normalization cannot fail.
     let axis = unit::<F, M>(cross(a, e)).unwrap_or([e[1], e[2], e[0]]);
-    Quaternion::new(F::ZERO, axis[0], axis[1], axis[2])
+    UnitQuaternion::new_unchecked(Quaternion::new(F::ZERO, axis[0], axis[1], axis[2]))
 }

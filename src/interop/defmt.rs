@@ -4,8 +4,10 @@ use defmt::{Format, Formatter};
 
 use crate::dcm::Dcm;
 use crate::euler::{AnoEuler, TextbookEuler, ZyxEuler};
+use crate::error::AttitudeError;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
 impl<F: Real + Format> Format for Quaternion<F> {
     fn format(&self, f: Formatter<'_>) {
@@ -17,6 +19,19 @@ impl<F: Real + Format> Format for Quaternion<F> {
             self.q2,
             self.q3
         );
+    }
+}
+
+impl<F: Real + Format> Format for UnitQuaternion<F> {
+    fn format(&self, f: Formatter<'_>) {
+        defmt::write!(f, "UnitQuaternion({}, {}, {}, {})", self.q0, self.q1, self.q2, self.q3);
+    }
+}
+
+impl Format for AttitudeError {
+    fn format(&self, f: Formatter<'_>) {
+        // Through its `Display`, so the words are written once.
+        defmt::write!(f, "{}", defmt::Display2Format(self));
     }
 }
 

@@ -2,6 +2,10 @@
 //! self-describing format (JSON, YAML) reads `{"q0": 1.0, "q1": 0.0, ...}`.
 //!
 //! The impls go through private mirror structs, so the public types carry no serde attributes.
+//! A [`UnitQuaternion`] is written as its four components, like a [`Quaternion`], and read back
+//! through [`Quaternion::try_normalize`]: any finite nonzero quaternion is accepted and
+//! normalized (a text format's rounding leaves |q| a few ulp off 1), while the zero quaternion
+//! and NaN or infinite components are a deserialization error.
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -9,6 +13,7 @@ use crate::dcm::Dcm;
 use crate::euler::{AnoEuler, TextbookEuler, ZyxEuler};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
 
 /// Serialize and Deserialize for a type whose public fields are all scalars, through a mirror
 /// struct with the same fields.
@@ -85,5 +90,19 @@ impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for Dcm<F> {
         Ok(Dcm::from_rows(
             DcmFields::<F>::deserialize(deserializer)?.rows,
         ))
+    }
+}
+
+impl<F: Real + Serialize> Serialize for UnitQuaternion<F> {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        self.into_inner().serialize(serializer)
+    }
+}
+
+impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for UnitQuaternion<F> {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        Quaternion::<F>::deserialize(deserializer)?
+            .try_normalize()
+            .map_err(serde::de::Error::custom)
     }
 }

@@ -1,0 +1,42 @@
+//! `bytemuck` feature: Pod casts of the `#[repr(C)]` types, both ways, and a unit quaternion
+//! that casts to bytes only.
+
+use attitude::{Dcm, Quaternion, UnitQuaternion, ZyxEuler};
+
+#[test]
+fn quaternions_cast_to_and_from_their_components() {
+    let q = Quaternion::new(0.9f32, 0.1, 0.3, -0.2);
+    let c: [f32; 4] = bytemuck::cast(q);
+    assert_eq!(c, q.to_array());
+    assert_eq!(bytemuck::cast::<[f32; 4], Quaternion<f32>>(c), q);
+    let many = [q, -q, Quaternion::IDENTITY];
+    let flat: &[f64] = bytemuck::cast_slice(&[Quaternion::new(1.0f64, 2.0, 3.0, 4.0)]);
+    assert_eq!(flat, &[1.0, 2.0, 3.0, 4.0]);
+    let bytes: &[u8] = bytemuck::cast_slice(&many);
+    assert_eq!(bytes.len(), 3 * 16);
+    assert_eq!(&bytes[0..4], &0.9f32.to_ne_bytes());
+    let back: &[Quaternion<f32>] = bytemuck::cast_slice(bytes);
+    assert_eq!(back, &many);
+    assert_eq!(bytemuck::Zeroable::zeroed(), Quaternion::new(0.0f32, 0.0, 0.0, 0.0));
+}
+
+#[test]
+fn dcm_and_euler_cast_row_major() {
+    let c = Quaternion::new(0.9f64, 0.1, 0.3, -0.2).try_normalize().unwrap().to_dcm();
+    let flat: [f64; 9] = bytemuck::cast(c);
+    assert_eq!(flat[1], c.rows[0][1]);
+    assert_eq!(flat[3], c.rows[1][0]);
+    assert_eq!(bytemuck::cast::<[f64; 9], Dcm<f64>>(flat), c);
+    let e = ZyxEuler { roll_rad: 0.1f32, pitch_rad: 0.2, yaw_rad: 0.3 };
+    assert_eq!(bytemuck::cast::<ZyxEuler<f32>, [f32; 3]>(e), [0.1, 0.2, 0.3]);
+}
+
+#[test]
+fn a_unit_quaternion_casts_to_bytes() {
+    let u = Quaternion::new(0.9f32, 0.1, 0.3, -0.2).try_normalize().unwrap();
+    let bytes = bytemuck::bytes_of(&u);
+    assert_eq!(bytes, bytemuck::bytes_of(u.quaternion()));
+    // The way back: as a Quaternion, normalized (there is no Pod cast into UnitQuaternion).
+    let q: Quaternion<f32> = bytemuck::pod_read_unaligned(bytes);
+    assert_eq!(q.try_normalize().unwrap().angle_to(&u), 0.0);
+}

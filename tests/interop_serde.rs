@@ -1,0 +1,52 @@
+//! `serde` feature: JSON round trips of every type, the field names, and what a unit
+//! quaternion accepts.
+
+use attitude::{AnoEuler, Dcm, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler};
+
+fn round_trip<T: serde::Serialize + serde::de::DeserializeOwned>(x: &T) -> T {
+    serde_json::from_str(&serde_json::to_string(x).unwrap()).unwrap()
+}
+
+#[test]
+fn every_type_round_trips_bit_for_bit() {
+    let q = Quaternion::new(0.9f32, 0.1, 0.3, -0.2);
+    assert_eq!(round_trip(&q), q);
+    let q64 = Quaternion::new(0.9f64, 0.1, 0.3, -0.2);
+    assert_eq!(round_trip(&q64), q64);
+    let u = q.try_normalize().unwrap();
+    assert_eq!(round_trip(&u), u);
+    let c = u.to_dcm();
+    assert_eq!(round_trip(&c), c);
+    let t = u.to_textbook_euler();
+    assert_eq!(round_trip(&t), t);
+    let z = u.to_zyx_euler();
+    assert_eq!(round_trip(&z), z);
+    let a = u.to_ano_euler();
+    assert_eq!(round_trip(&a), a);
+}
+
+#[test]
+fn fields_are_named_as_in_rust() {
+    let json = serde_json::to_string(&Quaternion::new(1.0f32, 0.0, 0.5, 0.0)).unwrap();
+    assert_eq!(json, r#"{"q0":1.0,"q1":0.0,"q2":0.5,"q3":0.0}"#);
+    let z: ZyxEuler<f64> = serde_json::from_str(r#"{"roll_rad":0.1,"pitch_rad":0.2,"yaw_rad":0.3}"#).unwrap();
+    assert_eq!((z.roll_rad, z.pitch_rad, z.yaw_rad), (0.1, 0.2, 0.3));
+    let t: TextbookEuler<f64> = serde_json::from_str(r#"{"heading_rad":1,"pitch_rad":2,"roll_rad":3}"#).unwrap();
+    assert_eq!((t.heading_rad, t.pitch_rad, t.roll_rad), (1.0, 2.0, 3.0));
+    let a: AnoEuler<f32> = serde_json::from_str(r#"{"roll_rad":1,"pitch_rad":2,"yaw_rad":3}"#).unwrap();
+    assert_eq!((a.roll_rad, a.pitch_rad, a.yaw_rad), (1.0, 2.0, 3.0));
+    let json = serde_json::to_string(&Dcm::<f32>::IDENTITY).unwrap();
+    assert_eq!(json, r#"{"rows":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]}"#);
+}
+
+#[test]
+fn a_unit_quaternion_is_normalized_on_the_way_in_and_rejects_zero_and_nan() {
+    let u: UnitQuaternion<f64> = serde_json::from_str(r#"{"q0":2.0,"q1":0.0,"q2":0.0,"q3":0.0}"#).unwrap();
+    assert_eq!(u, UnitQuaternion::IDENTITY);
+    let err = serde_json::from_str::<UnitQuaternion<f64>>(r#"{"q0":0,"q1":0,"q2":0,"q3":0}"#).unwrap_err();
+    assert!(err.to_string().contains("zero"), "{err}");
+    // JSON has no NaN; a huge number overflows to infinity in f32.
+    let err = serde_json::from_str::<UnitQuaternion<f32>>(r#"{"q0":1e39,"q1":0,"q2":0,"q3":0}"#);
+    assert!(err.is_err());
+    assert!(serde_json::from_str::<Quaternion<f32>>(r#"{"q0":1,"q1":0}"#).is_err());
+}
