@@ -48,7 +48,10 @@ pub(crate) fn axis_angle<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ([F; 3], F) 
     let v = Quaternion::new(F::ZERO, q.q1 * sign, q.q2 * sign, q.q3 * sign);
     match v.with_math::<M>().try_normalize() {
         Ok(u) => {
-            let angle_rad = F::TWO * M::atan2(v.with_math::<M>().norm(), q.q0 * sign);
+            // |v| as v·u: the normalization is accurate with every backend, an approximate
+            // backend's sqrt need not be.
+            let v_norm = v.dot(&u);
+            let angle_rad = F::TWO * M::atan2(v_norm, q.q0 * sign);
             ([u.q1, u.q2, u.q3], angle_rad)
         }
         Err(_) => ([F::ONE, F::ZERO, F::ZERO], F::ZERO),

@@ -1,11 +1,10 @@
 //! Interpolation between two attitudes: slerp (constant angular rate along the shorter great
 //! arc) and nlerp (the same path at a non-uniform rate, cheaper).
 
-use crate::ahrs::integrate::rotation_vector_to_quaternion_with;
+use crate::axis_angle::axis_angle;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
-use crate::rotation_vector::log_rad;
 use crate::unit_quaternion::UnitQuaternion;
 
 impl<F: Real> UnitQuaternion<F> {
@@ -20,8 +19,8 @@ impl<F: Real> UnitQuaternion<F> {
     ///   turns twice as far; t = −1 as far the other way).
     /// - A non-finite `t`, or one so large that the turned angle overflows, gives `self`.
     ///
-    /// Near-parallel inputs need no special case: the relative rotation goes through its
-    /// rotation vector, whose exponential switches to a series for small angles.
+    /// Near-parallel inputs need no special case: the relative rotation's axis and angle come
+    /// from a normalization and an atan2, both accurate for tiny angles.
     /// With another backend: [`WithMath::slerp`].
     ///
     /// ```
@@ -70,11 +69,14 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
         if !t.is_finite() {
             return a;
         }
-        let phi = log_rad::<F, M>(&(a.conjugate() * **other));
-        match rotation_vector_to_quaternion_with::<F, M>([phi[0] * t, phi[1] * t, phi[2] * t]) {
-            Ok(step) => a * step,
-            Err(_) => a,
+        // t·log(a* ⊗ b) as an axis and an angle: no square root on the way, which an
+        // approximate backend would get wrong by its full error.
+        let (axis, angle_rad) = axis_angle::<F, M>(&(a.conjugate() * **other));
+        let turned_rad = angle_rad * t;
+        if !turned_rad.is_finite() {
+            return a;
         }
+        a * Self::from_axis_angle(axis, turned_rad)
     }
 
     /// As [`UnitQuaternion::nlerp`], with the backend `M`.

@@ -53,9 +53,10 @@ fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Result<[F; 3], AttitudeError> {
     Ok([u.q1, u.q2, u.q3])
 }
 
-/// q = (a·h, a × h) with a, b the unit vectors and h the unit half-vector a + b: this stays
-/// accurate up to the antiparallel case (a + b is exact by Sterbenz's lemma as b → −a), where
-/// cos θ-based forms lose half the digits; only a + b = 0 exactly needs the half-turn choice.
+/// q = (|a + b|/2, a × h) with a, b the unit vectors and h = (a + b)/|a + b| the half-vector,
+/// which is (a·h, a × h) written so that it stays accurate up to opposite directions: there
+/// a + b loses its (second-order) component along a to rounding, which a·h would need but
+/// neither |a + b| nor a × h does. Only a + b = 0 exactly needs the half-turn choice.
 #[inline]
 fn rotation_arc<F: Real, M: Math<F>>(
     from: [F; 3],
@@ -63,14 +64,16 @@ fn rotation_arc<F: Real, M: Math<F>>(
 ) -> Result<UnitQuaternion<F>, AttitudeError> {
     let a = unit::<F, M>(from)?;
     let b = unit::<F, M>(to)?;
-    let sum = [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
-    let Ok(h) = unit::<F, M>(sum) else {
+    let sum = Quaternion::new(F::ZERO, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+    let Ok(h) = sum.with_math::<M>().try_normalize() else {
         return Ok(half_turn_perpendicular_to::<F, M>(a));
     };
-    let v = cross(a, h);
-    // Unit to rounding ((a·h)² + |a × h|² = |a|²·|h|²); normalizing once more keeps the type's
+    let v = cross(a, [h.q1, h.q2, h.q3]);
+    // |a + b| as (a + b)·h: exact to rounding with every backend's normalization.
+    let cos_half = sum.dot(&h) * F::HALF;
+    // Unit to rounding (cos²(θ/2) + sin²(θ/2)); normalizing once more keeps the type's
     // tolerance with an approximate backend's unit vectors too.
-    Quaternion::new(a[0] * h[0] + a[1] * h[1] + a[2] * h[2], v[0], v[1], v[2])
+    Quaternion::new(cos_half, v[0], v[1], v[2])
         .with_math::<M>()
         .try_normalize()
 }

@@ -6,7 +6,6 @@
 //! ([`rotation_vector_to_quaternion`](crate::ahrs::integrate::rotation_vector_to_quaternion));
 //! this file adds its inverse and puts both on [`UnitQuaternion`].
 
-use crate::ahrs::integrate::rotation_vector_to_quaternion_with;
 use crate::axis_angle::axis_angle;
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
@@ -61,7 +60,7 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
     /// As [`UnitQuaternion::from_rotation_vector_rad`], with the backend `M`.
     #[inline]
     pub fn from_rotation_vector_rad(phi_rad: [F; 3]) -> Result<UnitQuaternion<F>, AttitudeError> {
-        rotation_vector_to_quaternion_with::<F, M>(phi_rad)
+        Self::rotation_vector_to_quaternion(phi_rad)
     }
 
     /// As [`UnitQuaternion::to_rotation_vector_rad`], with the backend `M`.
@@ -76,5 +75,9 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
 #[inline]
 pub(crate) fn log_rad<F: Real, M: Math<F>>(q: &Quaternion<F>) -> [F; 3] {
     let (axis, angle_rad) = axis_angle::<F, M>(q);
-    [axis[0] * angle_rad, axis[1] * angle_rad, axis[2] * angle_rad]
+    [
+        axis[0] * angle_rad,
+        axis[1] * angle_rad,
+        axis[2] * angle_rad,
+    ]
 }

@@ -1,6 +1,8 @@
 //! `approx` feature: element-wise comparisons, and q ≈ −q for unit quaternions only.
 
-use approx::{assert_abs_diff_eq, assert_relative_eq, assert_ulps_eq, AbsDiffEq, RelativeEq, UlpsEq};
+use approx::{
+    assert_abs_diff_eq, assert_relative_eq, assert_ulps_eq, AbsDiffEq, RelativeEq, UlpsEq,
+};
 use attitude::{Dcm, Quaternion, UnitQuaternion, ZyxEuler};
 
 #[test]
@@ -17,7 +19,9 @@ fn quaternions_compare_element_wise_and_not_up_to_sign() {
 
 #[test]
 fn unit_quaternions_compare_as_rotations() {
-    let u = Quaternion::new(0.9f64, 0.1, 0.3, -0.2).try_normalize().unwrap();
+    let u = Quaternion::new(0.9f64, 0.1, 0.3, -0.2)
+        .try_normalize()
+        .unwrap();
     assert_abs_diff_eq!(u, -u);
     assert_relative_eq!(u, -u);
     assert_ulps_eq!(u, -u);
@@ -28,15 +32,39 @@ fn unit_quaternions_compare_as_rotations() {
 
 #[test]
 fn dcm_and_euler_compare_element_wise() {
-    let c = Quaternion::new(0.9f64, 0.1, 0.3, -0.2).try_normalize().unwrap().to_dcm();
+    let c = Quaternion::new(0.9f64, 0.1, 0.3, -0.2)
+        .try_normalize()
+        .unwrap()
+        .to_dcm();
     let mut d = c;
     d.rows[2][1] += 1e-12;
     assert_abs_diff_eq!(c, d, epsilon = 1e-11);
     assert!(!c.abs_diff_eq(&d, 1e-13));
     assert!(!c.abs_diff_eq(&Dcm::IDENTITY, 1e-3));
-    let e = ZyxEuler { roll_rad: 0.1f32, pitch_rad: 0.2, yaw_rad: 0.3 };
-    assert_relative_eq!(e, ZyxEuler { roll_rad: 0.1, pitch_rad: 0.2, yaw_rad: 0.3 + 1e-8 });
+    let e = ZyxEuler {
+        roll_rad: 0.1f32,
+        pitch_rad: 0.2,
+        yaw_rad: 0.3,
+    };
+    assert_relative_eq!(
+        e,
+        ZyxEuler {
+            roll_rad: 0.1,
+            pitch_rad: 0.2,
+            yaw_rad: 0.3 + 1e-8
+        }
+    );
     // No wrap-around: π and −π are different numbers.
-    let p = ZyxEuler { roll_rad: 0.0f64, pitch_rad: 0.0, yaw_rad: core::f64::consts::PI };
-    assert!(!p.abs_diff_eq(&ZyxEuler { yaw_rad: -core::f64::consts::PI, ..p }, 1e-6));
+    let p = ZyxEuler {
+        roll_rad: 0.0f64,
+        pitch_rad: 0.0,
+        yaw_rad: core::f64::consts::PI,
+    };
+    assert!(!p.abs_diff_eq(
+        &ZyxEuler {
+            yaw_rad: -core::f64::consts::PI,
+            ..p
+        },
+        1e-6
+    ));
 }

@@ -3,7 +3,9 @@
 use attitude::{Dcm, Quaternion, UnitQuaternion};
 
 fn sample() -> UnitQuaternion<f32> {
-    Quaternion::new(0.9f32, 0.1, 0.3, -0.2).try_normalize().unwrap()
+    Quaternion::new(0.9f32, 0.1, 0.3, -0.2)
+        .try_normalize()
+        .unwrap()
 }
 
 #[test]
@@ -15,7 +17,10 @@ fn glam_quat_round_trip_is_the_same_rotation() {
     let by_glam = g * glam::Vec3::from(v);
     let by_us = q * v;
     for k in 0..3 {
-        assert!((by_glam[k] - by_us[k]).abs() < 1e-6, "{by_glam} vs {by_us:?}");
+        assert!(
+            (by_glam[k] - by_us[k]).abs() < 1e-6,
+            "{by_glam} vs {by_us:?}"
+        );
     }
     let back = Quaternion::from(mint::Quaternion::from(g));
     assert_eq!(back, q.into_inner());
@@ -38,7 +43,9 @@ fn glam_mat3_round_trip_through_both_layouts() {
 
 #[test]
 fn nalgebra_round_trip_is_the_same_rotation() {
-    let q = Quaternion::new(0.9f64, 0.1, 0.3, -0.2).try_normalize().unwrap();
+    let q = Quaternion::new(0.9f64, 0.1, 0.3, -0.2)
+        .try_normalize()
+        .unwrap();
     let n: nalgebra::Quaternion<f64> = mint::Quaternion::from(q).into();
     assert_eq!([n.w, n.i, n.j, n.k], q.to_array());
     let n_unit = nalgebra::UnitQuaternion::new_unchecked(n);
@@ -53,13 +60,35 @@ fn nalgebra_round_trip_is_the_same_rotation() {
     let back_m: mint::ColumnMatrix3<f64> = m.into();
     assert_eq!(Dcm::from(back_m), q.to_dcm());
     let back: mint::Quaternion<f64> = n_unit.into();
-    assert_eq!(UnitQuaternion::try_from(back).unwrap(), q);
+    // Normalized again on the way in, so equal to rounding.
+    assert_eq!(Quaternion::from(back), q.into_inner());
+    assert!(UnitQuaternion::try_from(back).unwrap().angle_to(&q) < 1e-15);
 }
 
 #[test]
 fn a_zero_or_nan_mint_quaternion_is_not_a_unit_quaternion() {
-    let zero = mint::Quaternion { v: mint::Vector3 { x: 0.0f32, y: 0.0, z: 0.0 }, s: 0.0 };
-    assert_eq!(UnitQuaternion::try_from(zero), Err(attitude::AttitudeError::Zero));
-    let nan = mint::Quaternion { v: mint::Vector3 { x: f32::NAN, y: 0.0, z: 0.0 }, s: 1.0 };
-    assert_eq!(UnitQuaternion::try_from(nan), Err(attitude::AttitudeError::NonFinite));
+    let zero = mint::Quaternion {
+        v: mint::Vector3 {
+            x: 0.0f32,
+            y: 0.0,
+            z: 0.0,
+        },
+        s: 0.0,
+    };
+    assert_eq!(
+        UnitQuaternion::try_from(zero),
+        Err(attitude::AttitudeError::Zero)
+    );
+    let nan = mint::Quaternion {
+        v: mint::Vector3 {
+            x: f32::NAN,
+            y: 0.0,
+            z: 0.0,
+        },
+        s: 1.0,
+    };
+    assert_eq!(
+        UnitQuaternion::try_from(nan),
+        Err(attitude::AttitudeError::NonFinite)
+    );
 }

@@ -29,21 +29,29 @@ fn every_type_round_trips_bit_for_bit() {
 fn fields_are_named_as_in_rust() {
     let json = serde_json::to_string(&Quaternion::new(1.0f32, 0.0, 0.5, 0.0)).unwrap();
     assert_eq!(json, r#"{"q0":1.0,"q1":0.0,"q2":0.5,"q3":0.0}"#);
-    let z: ZyxEuler<f64> = serde_json::from_str(r#"{"roll_rad":0.1,"pitch_rad":0.2,"yaw_rad":0.3}"#).unwrap();
+    let z: ZyxEuler<f64> =
+        serde_json::from_str(r#"{"roll_rad":0.1,"pitch_rad":0.2,"yaw_rad":0.3}"#).unwrap();
     assert_eq!((z.roll_rad, z.pitch_rad, z.yaw_rad), (0.1, 0.2, 0.3));
-    let t: TextbookEuler<f64> = serde_json::from_str(r#"{"heading_rad":1,"pitch_rad":2,"roll_rad":3}"#).unwrap();
+    let t: TextbookEuler<f64> =
+        serde_json::from_str(r#"{"heading_rad":1,"pitch_rad":2,"roll_rad":3}"#).unwrap();
     assert_eq!((t.heading_rad, t.pitch_rad, t.roll_rad), (1.0, 2.0, 3.0));
-    let a: AnoEuler<f32> = serde_json::from_str(r#"{"roll_rad":1,"pitch_rad":2,"yaw_rad":3}"#).unwrap();
+    let a: AnoEuler<f32> =
+        serde_json::from_str(r#"{"roll_rad":1,"pitch_rad":2,"yaw_rad":3}"#).unwrap();
     assert_eq!((a.roll_rad, a.pitch_rad, a.yaw_rad), (1.0, 2.0, 3.0));
     let json = serde_json::to_string(&Dcm::<f32>::IDENTITY).unwrap();
-    assert_eq!(json, r#"{"rows":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]}"#);
+    assert_eq!(
+        json,
+        r#"{"rows":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]}"#
+    );
 }
 
 #[test]
 fn a_unit_quaternion_is_normalized_on_the_way_in_and_rejects_zero_and_nan() {
-    let u: UnitQuaternion<f64> = serde_json::from_str(r#"{"q0":2.0,"q1":0.0,"q2":0.0,"q3":0.0}"#).unwrap();
+    let u: UnitQuaternion<f64> =
+        serde_json::from_str(r#"{"q0":2.0,"q1":0.0,"q2":0.0,"q3":0.0}"#).unwrap();
     assert_eq!(u, UnitQuaternion::IDENTITY);
-    let err = serde_json::from_str::<UnitQuaternion<f64>>(r#"{"q0":0,"q1":0,"q2":0,"q3":0}"#).unwrap_err();
+    let err = serde_json::from_str::<UnitQuaternion<f64>>(r#"{"q0":0,"q1":0,"q2":0,"q3":0}"#)
+        .unwrap_err();
     assert!(err.to_string().contains("zero"), "{err}");
     // JSON has no NaN; a huge number overflows to infinity in f32.
     let err = serde_json::from_str::<UnitQuaternion<f32>>(r#"{"q0":1e39,"q1":0,"q2":0,"q3":0}"#);

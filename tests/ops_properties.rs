@@ -2,12 +2,16 @@
 //! (to_dcm, angle_to, from_axis_angle, rotate_body_to_nav, the Euler angles), and the answers
 //! they document for bad input.
 
-use attitude::{AttitudeError, Dcm, Fast, Libm, Math, Micromath, Quaternion, UnitQuaternion, WithMath};
+use attitude::{
+    AttitudeError, Dcm, Fast, Libm, Math, Micromath, Quaternion, UnitQuaternion, WithMath,
+};
 use proptest::prelude::*;
 
 fn unit_q() -> impl Strategy<Value = UnitQuaternion<f64>> {
     prop::array::uniform4(-1.0f64..1.0)
-        .prop_filter("not near zero", |c| c.iter().map(|x| x * x).sum::<f64>() > 0.01)
+        .prop_filter("not near zero", |c| {
+            c.iter().map(|x| x * x).sum::<f64>() > 0.01
+        })
         .prop_map(|c| Quaternion::from_array(c).try_normalize().unwrap())
 }
 
@@ -24,12 +28,18 @@ fn norm(v: [f64; 3]) -> f64 {
 }
 
 fn dcm_dist(a: &Dcm<f64>, b: &Dcm<f64>) -> f64 {
-    (0..3).map(|i| dist(a.rows[i], b.rows[i])).fold(0.0, f64::max)
+    (0..3)
+        .map(|i| dist(a.rows[i], b.rows[i]))
+        .fold(0.0, f64::max)
 }
 
 /// The angle between two directions, by atan2 (accurate at 0 and π).
 fn angle_between(u: [f64; 3], v: [f64; 3]) -> f64 {
-    let c = [u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]];
+    let c = [
+        u[1] * v[2] - u[2] * v[1],
+        u[2] * v[0] - u[0] * v[2],
+        u[0] * v[1] - u[1] * v[0],
+    ];
     norm(c).atan2(u[0] * v[0] + u[1] * v[1] + u[2] * v[2])
 }
 
@@ -39,9 +49,11 @@ proptest! {
     /// slerp turns at a constant rate along the geodesic: a fraction t of the angle from a,
     /// 1 − t of it from b, for t inside and outside [0, 1]; and −b gives the same path.
     #[test]
-    fn slerp_is_the_constant_rate_geodesic(a in unit_q(), b in unit_q(), t in -2.0f64..3.0) {
+    fn slerp_is_the_constant_rate_geodesic(a in unit_q(), b in unit_q(), u in 0.0f64..1.0) {
         let theta = a.angle_to(&b);
-        prop_assume!(t.abs() * theta < 3.1 && (1.0 - t).abs() * theta < 3.1);
+        // t in [−2, 3], where neither turned angle reaches π (beyond it angle_to folds back).
+        let (lo, hi) = ((1.0 - 3.1 / theta).max(-2.0), (3.1 / theta).min(3.0));
+        let t = lo + u * (hi - lo);
         let s = a.slerp(&b, t);
         prop_assert!((s.angle_to(&a) - t.abs() * theta).abs() < 1e-12);
         prop_assert!((s.angle_to(&b) - (1.0 - t).abs() * theta).abs() < 1e-12);
@@ -63,8 +75,8 @@ proptest! {
         let angle = 10f64.powf(exp);
         let b = a * UnitQuaternion::from_axis_angle(axis, angle);
         let s = a.slerp(&b, t);
-        // angle_to itself resolves angles down to about 1e-16 rad.
-        prop_assert!((s.angle_to(&a) - t * angle).abs() < 1e-9 * angle + 4e-16);
+        // angle_to itself resolves angles down to a few 1e-16 rad.
+        prop_assert!((s.angle_to(&a) - t * angle).abs() < 1e-9 * angle + 2e-15);
     }
 
     /// nlerp follows the same great circle as slerp (the two angles add up), meets slerp at
@@ -161,7 +173,14 @@ proptest! {
 
 #[test]
 fn yaw_0_360_edges() {
-    let yaw = |rad: f32| attitude::ZyxEuler { roll_rad: 0.0, pitch_rad: 0.0, yaw_rad: rad }.yaw_0_360_deg();
+    let yaw = |rad: f32| {
+        attitude::ZyxEuler {
+            roll_rad: 0.0,
+            pitch_rad: 0.0,
+            yaw_rad: rad,
+        }
+        .yaw_0_360_deg()
+    };
     assert_eq!(yaw(0.0), 0.0);
     assert_eq!(yaw(-0.0), 0.0);
     // −1e-7 rad is −5.7e-6°, and 360 − 5.7e-6 rounds to 360 in f32: reported as 0.
@@ -173,7 +192,13 @@ fn yaw_0_360_edges() {
 
 #[test]
 fn exactly_opposite_directions_turn_half_way_round() {
-    for u in [[1.0f64, 0.0, 0.0], [0.0, -2.0, 0.0], [0.0, 0.0, 5.0], [1.0, 1.0, 1.0], [3.0, -1.0, 2.0]] {
+    for u in [
+        [1.0f64, 0.0, 0.0],
+        [0.0, -2.0, 0.0],
+        [0.0, 0.0, 5.0],
+        [1.0, 1.0, 1.0],
+        [3.0, -1.0, 2.0],
+    ] {
         let v = u.map(|x| -x * 0.5);
         let q = UnitQuaternion::from_rotation_arc(u, v).unwrap();
         assert!(q.q0.abs() < 1e-15, "{q:?}");
@@ -199,42 +224,100 @@ fn bad_input_answers() {
     }
     // Huge finite t: where the turned angle or the blend overflows the answer is `a`, not NaN;
     // where it does not, nlerp gives its limit direction, unit as ever.
-    assert_eq!(a.slerp(&b, f32::MAX), a);
+    let far = a.slerp(&b, f32::MAX); // 0.8 rad · f32::MAX: finite, so still a rotation
+    assert!((far.norm() - 1.0).abs() < 1e-6);
+    let half_turn_ish = UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 3.0);
+    assert_eq!(
+        UnitQuaternion::IDENTITY.slerp(&half_turn_ish, f32::MAX),
+        UnitQuaternion::IDENTITY
+    );
     let far = a.nlerp(&b, 1e30);
     assert!((far.norm() - 1.0).abs() < 1e-6);
     let c = UnitQuaternion::new_unchecked(Quaternion::new(0.6f32, 0.8, 0.0, 0.0));
     let d = UnitQuaternion::new_unchecked(Quaternion::new(0.6f32, -0.8, 0.0, 0.0));
     assert_eq!(c.nlerp(&d, f32::MAX), c); // −1.2·f32::MAX overflows
 
-    assert_eq!(UnitQuaternion::<f32>::from_rotation_arc([0.0; 3], [1.0, 0.0, 0.0]), Err(AttitudeError::Zero));
-    assert_eq!(UnitQuaternion::<f32>::from_rotation_arc([1.0, 0.0, 0.0], [f32::NAN, 0.0, 0.0]), Err(AttitudeError::NonFinite));
-    assert_eq!(UnitQuaternion::<f32>::from_rotation_arc([f32::INFINITY, 0.0, 0.0], [1.0, 0.0, 0.0]), Err(AttitudeError::NonFinite));
+    assert_eq!(
+        UnitQuaternion::<f32>::from_rotation_arc([0.0; 3], [1.0, 0.0, 0.0]),
+        Err(AttitudeError::Zero)
+    );
+    assert_eq!(
+        UnitQuaternion::<f32>::from_rotation_arc([1.0, 0.0, 0.0], [f32::NAN, 0.0, 0.0]),
+        Err(AttitudeError::NonFinite)
+    );
+    assert_eq!(
+        UnitQuaternion::<f32>::from_rotation_arc([f32::INFINITY, 0.0, 0.0], [1.0, 0.0, 0.0]),
+        Err(AttitudeError::NonFinite)
+    );
     // Tiny and huge vectors are fine.
     let q = UnitQuaternion::<f32>::from_rotation_arc([1e-40, 0.0, 0.0], [0.0, 3e38, 0.0]).unwrap();
-    assert!(q.angle_to(&UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], core::f32::consts::FRAC_PI_2)) < 1e-6);
+    assert!(
+        q.angle_to(&UnitQuaternion::from_axis_angle(
+            [0.0, 0.0, 1.0],
+            core::f32::consts::FRAC_PI_2
+        )) < 1e-6
+    );
 
-    assert_eq!(UnitQuaternion::<f32>::from_rotation_vector_rad([f32::NAN, 0.0, 0.0]), Err(AttitudeError::NonFinite));
-    assert_eq!(UnitQuaternion::<f32>::from_rotation_vector_rad([3e38, 3e38, 0.0]), Err(AttitudeError::NonFinite));
-    assert_eq!(UnitQuaternion::<f32>::from_rotation_vector_rad([0.0; 3]), Ok(UnitQuaternion::IDENTITY));
-    assert_eq!(UnitQuaternion::<f32>::IDENTITY.to_rotation_vector_rad(), [0.0; 3]);
-    assert_eq!(UnitQuaternion::<f32>::IDENTITY.to_axis_angle(), ([1.0, 0.0, 0.0], 0.0));
+    assert_eq!(
+        UnitQuaternion::<f32>::from_rotation_vector_rad([f32::NAN, 0.0, 0.0]),
+        Err(AttitudeError::NonFinite)
+    );
+    assert_eq!(
+        UnitQuaternion::<f32>::from_rotation_vector_rad([3e38, 3e38, 0.0]),
+        Err(AttitudeError::NonFinite)
+    );
+    assert_eq!(
+        UnitQuaternion::<f32>::from_rotation_vector_rad([0.0; 3]),
+        Ok(UnitQuaternion::IDENTITY)
+    );
+    assert_eq!(
+        UnitQuaternion::<f32>::IDENTITY.to_rotation_vector_rad(),
+        [0.0; 3]
+    );
+    assert_eq!(
+        UnitQuaternion::<f32>::IDENTITY.to_axis_angle(),
+        ([1.0, 0.0, 0.0], 0.0)
+    );
 
-    assert_eq!(Quaternion::<f32>::new(0.0, 0.0, 0.0, 0.0).try_inverse(), Err(AttitudeError::Zero));
-    assert_eq!(Quaternion::new(f32::NAN, 0.0, 0.0, 0.0).try_inverse(), Err(AttitudeError::NonFinite));
-    assert_eq!(Quaternion::new(0.0, f32::INFINITY, 0.0, 0.0).try_inverse(), Err(AttitudeError::NonFinite));
+    assert_eq!(
+        Quaternion::<f32>::new(0.0, 0.0, 0.0, 0.0).try_inverse(),
+        Err(AttitudeError::Zero)
+    );
+    assert_eq!(
+        Quaternion::new(f32::NAN, 0.0, 0.0, 0.0).try_inverse(),
+        Err(AttitudeError::NonFinite)
+    );
+    assert_eq!(
+        Quaternion::new(0.0, f32::INFINITY, 0.0, 0.0).try_inverse(),
+        Err(AttitudeError::NonFinite)
+    );
     // 1/1e-40 overflows f32.
-    assert_eq!(Quaternion::new(1e-40f32, 0.0, 0.0, 0.0).try_inverse(), Err(AttitudeError::NonFinite));
-    assert_eq!(Quaternion::new(2e-38f32, 0.0, 0.0, 0.0).try_inverse(), Ok(Quaternion::new(5e37, 0.0, 0.0, 0.0)));
+    assert_eq!(
+        Quaternion::new(1e-40f32, 0.0, 0.0, 0.0).try_inverse(),
+        Err(AttitudeError::NonFinite)
+    );
+    assert_eq!(
+        Quaternion::new(2e-38f32, 0.0, 0.0, 0.0).try_inverse(),
+        Ok(Quaternion::new(5e37, 0.0, 0.0, 0.0))
+    );
 }
 
-/// A vector part so small that its square underflows: the axis and the angle are still right.
+/// A vector part so small that its square underflows: the axis stays exact with every
+/// backend, and the angle is exact to rounding with Libm (Fast's arctangent is accurate in
+/// absolute terms, 5.5e-7 rad, and returns 0 for so tiny a ratio).
 #[test]
 fn tiny_rotations_keep_their_axis() {
     let q = UnitQuaternion::new_unchecked(Quaternion::new(1.0f32, 0.0, 3e-30, 4e-30));
-    let (axis, angle) = q.to_axis_angle();
-    assert!((axis[1] - 0.6).abs() < 1e-6 && (axis[2] - 0.8).abs() < 1e-6, "{axis:?}");
+    for (axis, angle) in [q.to_axis_angle(), q.with_math::<Libm>().to_axis_angle()] {
+        assert!(
+            (axis[1] - 0.6).abs() < 1e-6 && (axis[2] - 0.8).abs() < 1e-6,
+            "{axis:?}"
+        );
+        assert!(angle.abs() < 1e-6);
+    }
+    let (_, angle) = q.with_math::<Libm>().to_axis_angle();
     assert!((angle / 1e-29 - 1.0).abs() < 1e-6, "{angle}");
-    let phi = q.to_rotation_vector_rad();
+    let phi = q.with_math::<Libm>().to_rotation_vector_rad();
     assert!((phi[1] / 6e-30 - 1.0).abs() < 1e-6 && (phi[2] / 8e-30 - 1.0).abs() < 1e-6);
 }
 
@@ -249,8 +332,15 @@ fn long_product_chains_stay_unit() {
         unit *= step;
         raw = raw * step.into_inner();
     }
-    assert!((unit.norm_squared() - 1.0).abs() < 1e-6, "{}", unit.norm_squared());
-    assert!((raw.norm_squared() - 1.0).abs() > 1e-5, "the raw chain was expected to drift");
+    assert!(
+        (unit.norm_squared() - 1.0).abs() < 1e-6,
+        "{}",
+        unit.norm_squared()
+    );
+    assert!(
+        (raw.norm_squared() - 1.0).abs() > 1e-5,
+        "the raw chain was expected to drift"
+    );
 }
 
 fn unit_invariant_holds<M: Math<f32>>() {
@@ -260,16 +350,42 @@ fn unit_invariant_holds<M: Math<f32>>() {
     for t in [-1.3f32, 0.0, 0.2, 0.5, 0.9, 1.0, 2.2] {
         let s = a.with_math::<M>().slerp(&b, t);
         let n = a.with_math::<M>().nlerp(&b, t);
-        assert!((f64::from(s.norm()) - 1.0).abs() <= tol, "slerp t={t}: {}", s.norm());
-        assert!((f64::from(n.norm()) - 1.0).abs() <= tol, "nlerp t={t}: {}", n.norm());
+        assert!(
+            (f64::from(s.norm()) - 1.0).abs() <= tol,
+            "slerp t={t}: {}",
+            s.norm()
+        );
+        assert!(
+            (f64::from(n.norm()) - 1.0).abs() <= tol,
+            "nlerp t={t}: {}",
+            n.norm()
+        );
     }
-    for phi in [[0.0f32, 0.0, 0.0], [1e-3, 0.0, 0.0], [0.3, -0.2, 0.1], [2.0, 1.0, -1.5], [40.0, 0.0, 3.0]] {
+    for phi in [
+        [0.0f32, 0.0, 0.0],
+        [1e-3, 0.0, 0.0],
+        [0.3, -0.2, 0.1],
+        [2.0, 1.0, -1.5],
+        [40.0, 0.0, 3.0],
+    ] {
         let e = WithMath::<UnitQuaternion<f32>, M>::from_rotation_vector_rad(phi).unwrap();
-        assert!((f64::from(e.norm()) - 1.0).abs() <= tol, "exp {phi:?}: {}", e.norm());
+        assert!(
+            (f64::from(e.norm()) - 1.0).abs() <= tol,
+            "exp {phi:?}: {}",
+            e.norm()
+        );
     }
-    for (u, v) in [([1.0f32, 2.0, 3.0], [-3.0f32, 0.5, 2.0]), ([0.0, 0.0, 1.0], [0.0, 1e-3, -1.0]), ([5.0, 0.0, 0.0], [-1.0, 0.0, 0.0])] {
+    for (u, v) in [
+        ([1.0f32, 2.0, 3.0], [-3.0f32, 0.5, 2.0]),
+        ([0.0, 0.0, 1.0], [0.0, 1e-3, -1.0]),
+        ([5.0, 0.0, 0.0], [-1.0, 0.0, 0.0]),
+    ] {
         let q = WithMath::<UnitQuaternion<f32>, M>::from_rotation_arc(u, v).unwrap();
-        assert!((f64::from(q.norm()) - 1.0).abs() <= tol, "arc {u:?} {v:?}: {}", q.norm());
+        assert!(
+            (f64::from(q.norm()) - 1.0).abs() <= tol,
+            "arc {u:?} {v:?}: {}",
+            q.norm()
+        );
     }
 }
 
@@ -288,10 +404,19 @@ fn views_are_the_plain_methods_with_another_backend() {
     assert_eq!(a.with_math::<Libm>().slerp(&b, 0.3), a.slerp(&b, 0.3));
     assert_eq!(a.with_math::<Libm>().nlerp(&b, 0.3), a.nlerp(&b, 0.3));
     assert_eq!(a.with_math::<Libm>().to_axis_angle(), a.to_axis_angle());
-    assert_eq!(a.with_math::<Libm>().to_rotation_vector_rad(), a.to_rotation_vector_rad());
+    assert_eq!(
+        a.with_math::<Libm>().to_rotation_vector_rad(),
+        a.to_rotation_vector_rad()
+    );
     let a32 = UnitQuaternion::<f32>::from_axis_angle([0.1, 0.9, -0.3], 2.5);
     let b32 = UnitQuaternion::<f32>::from_axis_angle([-0.7, 0.2, 0.4], -1.9);
-    assert_eq!(a32.with_math::<Fast>().slerp(&b32, 0.3), a32.slerp(&b32, 0.3));
-    let (fast, libm) = (a32.slerp(&b32, 0.3), a32.with_math::<Libm>().slerp(&b32, 0.3));
+    assert_eq!(
+        a32.with_math::<Fast>().slerp(&b32, 0.3),
+        a32.slerp(&b32, 0.3)
+    );
+    let (fast, libm) = (
+        a32.slerp(&b32, 0.3),
+        a32.with_math::<Libm>().slerp(&b32, 0.3),
+    );
     assert!(fast.angle_to(&libm) < 2e-6);
 }

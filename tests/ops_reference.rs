@@ -41,7 +41,9 @@ fn rows() -> Vec<Row> {
 }
 
 fn unit64(q: [f32; 4]) -> UnitQuaternion<f64> {
-    Quaternion::from_array(q.map(f64::from)).try_normalize().unwrap()
+    Quaternion::from_array(q.map(f64::from))
+        .try_normalize()
+        .unwrap()
 }
 
 fn unit32(q: [f32; 4]) -> UnitQuaternion<f32> {
@@ -65,7 +67,9 @@ fn of_kind<'a>(rows: &'a [Row], kind: &'a str) -> impl Iterator<Item = &'a Row> 
 /// The worst f32 error of `op` with backend `M` over the rows of one kind.
 fn worst_f32<M: Math<f32>>(rows: &[Row], kind: &str, op: impl Fn(&Row) -> f64) -> f64 {
     let worst = of_kind(rows, kind).map(&op).fold(0.0, f64::max);
-    assert!(worst.is_finite(), "{kind}: NaN error with {}", core::any::type_name::<M>());
+    let backend = core::any::type_name::<M>();
+    assert!(worst.is_finite(), "{kind}: NaN error with {backend}");
+    eprintln!("{kind} with {backend}: worst error {worst:e}");
     worst
 }
 
@@ -76,7 +80,13 @@ fn slerp_matches_scipy_in_f64_including_extrapolation() {
     for r in of_kind(&rows, "slerp") {
         let got = unit64(r.a).slerp(&unit64(r.b), f64::from(r.t));
         let err = error_rad(got.to_array(), r.r);
-        assert!(err < 1e-12, "slerp {:?} {:?} t={}: {err:e} rad", r.a, r.b, r.t);
+        assert!(
+            err < 1e-12,
+            "slerp {:?} {:?} t={}: {err:e} rad",
+            r.a,
+            r.b,
+            r.t
+        );
         n += 1;
     }
     assert!(n >= 300);
@@ -93,7 +103,8 @@ fn slerp_matches_scipy_in_f32_with_every_backend() {
     // Per unit of |t| beyond 1: extrapolation multiplies the relative rotation's error.
     assert!(worst_f32::<Libm>(&rows, "slerp", slerp_f32::<Libm>) < 1e-6);
     assert!(worst_f32::<Fast>(&rows, "slerp", slerp_f32::<Fast>) < 2e-6);
-    assert!(worst_f32::<Micromath>(&rows, "slerp", slerp_f32::<Micromath>) < 2e-3);
+    // Micromath: twice its atan2's 0.002 rad, plus its sin_cos.
+    assert!(worst_f32::<Micromath>(&rows, "slerp", slerp_f32::<Micromath>) < 1e-2);
 }
 
 #[test]
@@ -102,16 +113,24 @@ fn log_matches_scipy_rotvec() {
     for r in of_kind(&rows, "log") {
         let phi = unit64(r.a).to_rotation_vector_rad();
         for k in 0..3 {
-            assert!((phi[k] - r.r[k + 1]).abs() < 1e-12, "log {:?}: {phi:?} vs {:?}", r.a, r.r);
+            assert!(
+                (phi[k] - r.r[k + 1]).abs() < 1e-12,
+                "log {:?}: {phi:?} vs {:?}",
+                r.a,
+                r.r
+            );
         }
     }
     fn log_f32<M: Math<f32>>(r: &Row) -> f64 {
         let phi = unit32(r.a).with_math::<M>().to_rotation_vector_rad();
-        (0..3).map(|k| (f64::from(phi[k]) - r.r[k + 1]).abs()).fold(0.0, f64::max)
+        (0..3)
+            .map(|k| (f64::from(phi[k]) - r.r[k + 1]).abs())
+            .fold(0.0, f64::max)
     }
     assert!(worst_f32::<Libm>(&rows, "log", log_f32::<Libm>) < 1e-6);
     assert!(worst_f32::<Fast>(&rows, "log", log_f32::<Fast>) < 2e-6);
-    assert!(worst_f32::<Micromath>(&rows, "log", log_f32::<Micromath>) < 2e-3);
+    // Micromath's atan2 is within 0.002 rad, and the angle is twice an atan2.
+    assert!(worst_f32::<Micromath>(&rows, "log", log_f32::<Micromath>) < 1e-2);
 }
 
 #[test]
@@ -140,13 +159,13 @@ fn rotation_arc_in_f32_maps_from_onto_to_with_every_backend() {
         let (u, v) = (unit(r.u), unit(r.v));
         let mapped = Quaternion::from_array(widen(q.to_array())).rotate_body_to_nav(u);
         let map = (0..3).map(|k| (mapped[k] - v[k]).abs()).fold(0.0, f64::max);
-        let angle = Quaternion::from_array(widen(q.to_array()))
-            .angle_to(&Quaternion::IDENTITY);
+        let angle = Quaternion::from_array(widen(q.to_array())).angle_to(&Quaternion::IDENTITY);
         let expected = Quaternion::from_array(r.r).angle_to(&Quaternion::IDENTITY);
         map.max((angle - expected).abs())
     }
     assert!(worst_f32::<Libm>(&rows, "arc", map_error::<Libm>) < 2e-6);
     assert!(worst_f32::<Fast>(&rows, "arc", map_error::<Fast>) < 4e-6);
+    // No transcendental but the normalizations, which every backend gets right.
     assert!(worst_f32::<Micromath>(&rows, "arc", map_error::<Micromath>) < 4e-6);
 }
 

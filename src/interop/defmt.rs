@@ -3,8 +3,8 @@
 use defmt::{Format, Formatter};
 
 use crate::dcm::Dcm;
-use crate::euler::{AnoEuler, TextbookEuler, ZyxEuler};
 use crate::error::AttitudeError;
+use crate::euler::{AnoEuler, TextbookEuler, ZyxEuler};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
@@ -24,7 +24,14 @@ impl<F: Real + Format> Format for Quaternion<F> {
 
 impl<F: Real + Format> Format for UnitQuaternion<F> {
     fn format(&self, f: Formatter<'_>) {
-        defmt::write!(f, "UnitQuaternion({}, {}, {}, {})", self.q0, self.q1, self.q2, self.q3);
+        defmt::write!(
+            f,
+            "UnitQuaternion({}, {}, {}, {})",
+            self.q0,
+            self.q1,
+            self.q2,
+            self.q3
+        );
     }
 }
 
