@@ -9,7 +9,17 @@ impl<F: Real> Mul for Dcm<F> {
     type Output = Self;
 
     /// The matrix product, [`Dcm::mul_dcm`]: `c_b_n * c_s_b` is C_s^n, the rotation `c_s_b`
-    /// applied first.
+    /// applied first. For DCMs of unit quaternions, `a.to_dcm() * b.to_dcm()` is
+    /// `(a * b).to_dcm()`.
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
+    /// let (a, b) = (UnitQuaternion::<f64>::from_axis_angle([1.0, 0.0, 0.0], 0.4),
+    ///               UnitQuaternion::<f64>::from_axis_angle([0.0, 1.0, 0.0], -1.1));
+    /// let (c, v) = (a.to_dcm() * b.to_dcm(), [0.2, -0.5, 0.9]);
+    /// let (by_matrix, by_quaternion) = (c * v, (a * b) * v);
+    /// assert!((0..3).all(|k| (by_matrix[k] - by_quaternion[k]).abs() < 1e-15));
+    /// ```
     #[inline]
     fn mul(self, rhs: Self) -> Self {
         self.mul_dcm(&rhs)

@@ -42,7 +42,7 @@ mod dcm_ops;
 mod error;
 pub mod euler;
 mod frames;
-mod interop;
+pub mod interop;
 mod interpolate;
 mod math;
 mod ops;

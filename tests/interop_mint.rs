@@ -1,6 +1,6 @@
 //! `mint` feature: round trips to glam and nalgebra through mint, and the rotations agree.
 
-use attitude::{Dcm, Quaternion, UnitQuaternion};
+use attitude::{AttitudeError, Dcm, Quaternion, UnitQuaternion};
 
 fn sample() -> UnitQuaternion<f32> {
     Quaternion::new(0.9f32, 0.1, 0.3, -0.2)
@@ -67,28 +67,8 @@ fn nalgebra_round_trip_is_the_same_rotation() {
 
 #[test]
 fn a_zero_or_nan_mint_quaternion_is_not_a_unit_quaternion() {
-    let zero = mint::Quaternion {
-        v: mint::Vector3 {
-            x: 0.0f32,
-            y: 0.0,
-            z: 0.0,
-        },
-        s: 0.0,
-    };
-    assert_eq!(
-        UnitQuaternion::try_from(zero),
-        Err(attitude::AttitudeError::Zero)
-    );
-    let nan = mint::Quaternion {
-        v: mint::Vector3 {
-            x: f32::NAN,
-            y: 0.0,
-            z: 0.0,
-        },
-        s: 1.0,
-    };
-    assert_eq!(
-        UnitQuaternion::try_from(nan),
-        Err(attitude::AttitudeError::NonFinite)
-    );
+    let zero: mint::Quaternion<f32> = Quaternion::new(0.0, 0.0, 0.0, 0.0).into();
+    assert_eq!(UnitQuaternion::try_from(zero), Err(AttitudeError::Zero));
+    let nan: mint::Quaternion<f32> = Quaternion::new(1.0, f32::NAN, 0.0, 0.0).into();
+    assert_eq!(UnitQuaternion::try_from(nan), Err(AttitudeError::NonFinite));
 }
