@@ -12,7 +12,7 @@
 //! | `bytemuck` | `Pod` / `Zeroable` on [`Quaternion`](crate::Quaternion), [`Dcm`](crate::Dcm) and the Euler types in `f32` and `f64` (`#[repr(C)]`), only `NoUninit` on [`UnitQuaternion`](crate::UnitQuaternion); the one feature with `unsafe` code (its impls) |
 //! | `approx` | `AbsDiffEq`, `RelativeEq`, `UlpsEq`: element-wise, except that a unit quaternion equals its negative (the same rotation) |
 //!
-//! The `defmt` feature needs Rust 1.81 (defmt's own minimum).
+//! The `defmt` feature needs Rust 1.76, defmt's own minimum (1.81 for its newest releases).
 
 #[cfg(feature = "approx")]
 mod approx;
