@@ -81,12 +81,12 @@ graph="$TARGET_DIR/callgraph-proof-$M4F.tsv"
 python3 tools/callgraph.py "$LLVM/llvm-objdump" "$LLVM/llvm-nm" "$(elf "$M4F" proof)" >"$graph"
 # Every f32 root must be clean: the to_euler orders, normalization, the DCM both ways, the
 # filters, integration and initialization, with every backend. Reported, not failed: whatever
-# reaches `libm::sincosf` (it works in f64) with the libm backend — from_euler, and the
-# decoupled filter's large-step fallback of the exponential map.
+# reaches `libm::sincosf` (it works in f64) with the libm backend — from_euler, the
+# exponential map (from_rotation_vector, the decoupled filter's large-step fallback) and slerp.
 must_be_clean() { # function backend
     case "$1/$2" in
         */*/f64) return 1 ;;
-        from_*/libm | decoupled_update/libm) return 1 ;;
+        from_*/libm | decoupled_update/libm | slerp/libm) return 1 ;;
         "all f32 hot functions"/*) return 1 ;;
         *) return 0 ;;
     esac

@@ -158,3 +158,52 @@ pub fn initial_attitude<F: Real, M: Math<F>>(
 ) -> Result<Quaternion<F>, AttitudeError> {
     initial_attitude_with::<F, M>(s.accel_m_s2, s.mag)
 }
+
+/// `UnitQuaternion::with_math::<M>().slerp`.
+#[inline(never)]
+pub fn slerp<F: Real, M: Math<F>>(
+    a: &UnitQuaternion<F>,
+    b: &UnitQuaternion<F>,
+    t: F,
+) -> UnitQuaternion<F> {
+    a.with_math::<M>().slerp(b, t)
+}
+
+/// `UnitQuaternion::with_math::<M>().nlerp`.
+#[inline(never)]
+pub fn nlerp<F: Real, M: Math<F>>(
+    a: &UnitQuaternion<F>,
+    b: &UnitQuaternion<F>,
+    t: F,
+) -> UnitQuaternion<F> {
+    a.with_math::<M>().nlerp(b, t)
+}
+
+/// `UnitQuaternion::with_math::<M>().to_axis_angle`.
+#[inline(never)]
+pub fn to_axis_angle<F: Real, M: Math<F>>(q: &UnitQuaternion<F>) -> ([F; 3], F) {
+    q.with_math::<M>().to_axis_angle()
+}
+
+/// `UnitQuaternion::with_math::<M>().to_rotation_vector_rad` (log).
+#[inline(never)]
+pub fn to_rotation_vector<F: Real, M: Math<F>>(q: &UnitQuaternion<F>) -> [F; 3] {
+    q.with_math::<M>().to_rotation_vector_rad()
+}
+
+/// `WithMath::<UnitQuaternion<F>, M>::from_rotation_vector_rad` (exp).
+#[inline(never)]
+pub fn from_rotation_vector<F: Real, M: Math<F>>(
+    phi_rad: [F; 3],
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    attitude::WithMath::<UnitQuaternion<F>, M>::from_rotation_vector_rad(phi_rad)
+}
+
+/// `WithMath::<UnitQuaternion<F>, M>::from_rotation_arc`.
+#[inline(never)]
+pub fn from_rotation_arc<F: Real, M: Math<F>>(
+    from: [F; 3],
+    to: [F; 3],
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    attitude::WithMath::<UnitQuaternion<F>, M>::from_rotation_arc(from, to)
+}

@@ -104,6 +104,28 @@ fn exercise<F: Real, M: Math<F>>() {
         black_box(u.to_ano_euler());
     }
 
+    // Issue 8 §3 operations (branch ops); the backend-dependent ones through their hot.rs
+    // wrappers, so the soft-double check below walks them too.
+    let u = q.normalize_or_identity();
+    let w = other.normalize_or_identity();
+    let t = input::<F>(0.3);
+    let v = [input::<F>(0.3), input(-1.0), input(2.0)];
+    keep(u * w);
+    keep(u * v);
+    keep(hot::slerp::<F, M>(&u, &w, t));
+    keep(hot::nlerp::<F, M>(&u, &w, t));
+    keep(hot::to_axis_angle::<F, M>(&u));
+    keep(hot::to_rotation_vector::<F, M>(&u));
+    keep(hot::from_rotation_vector::<F, M>(v));
+    keep(hot::from_rotation_arc::<F, M>(
+        v,
+        [input(0.0), input(0.0), input(1.0)],
+    ));
+    keep(q.try_inverse());
+    keep(dcm * dcm);
+    keep(dcm * v);
+    keep(u.to_zyx_euler().yaw_0_360_deg());
+
     keep((dcm.t11(), dcm.t12(), dcm.t13(), dcm.t21(), dcm.t22()));
     keep((dcm.t23(), dcm.t31(), dcm.t32(), dcm.t33(), dcm.rows()));
     keep(dcm.transpose());
