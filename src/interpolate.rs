@@ -66,13 +66,11 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
     #[must_use]
     pub fn slerp(self, other: &UnitQuaternion<F>, t: F) -> UnitQuaternion<F> {
         let a = self.into_inner();
-        if !t.is_finite() {
-            return a;
-        }
         // t·log(a* ⊗ b) as an axis and an angle: no square root on the way, which an
         // approximate backend would get wrong by its full error.
         let (axis, angle_rad) = axis_angle::<F, M>(&(a.conjugate() * **other));
         let turned_rad = angle_rad * t;
+        // NaN or infinite t (even with a zero angle: ∞·0 is NaN), or an overflowing product.
         if !turned_rad.is_finite() {
             return a;
         }

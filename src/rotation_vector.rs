@@ -9,7 +9,6 @@
 use crate::axis_angle::axis_angle;
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
-use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
 
@@ -67,17 +66,7 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
     #[must_use]
     #[inline]
     pub fn to_rotation_vector_rad(self) -> [F; 3] {
-        log_rad::<F, M>(self.get())
+        let (axis, angle_rad) = axis_angle::<F, M>(self.get());
+        axis.map(|c| c * angle_rad)
     }
-}
-
-/// log of a unit (or any finite nonzero) quaternion, the shorter way round: axis times angle.
-#[inline]
-pub(crate) fn log_rad<F: Real, M: Math<F>>(q: &Quaternion<F>) -> [F; 3] {
-    let (axis, angle_rad) = axis_angle::<F, M>(q);
-    [
-        axis[0] * angle_rad,
-        axis[1] * angle_rad,
-        axis[2] * angle_rad,
-    ]
 }
