@@ -53,8 +53,17 @@ fn a_unit_quaternion_is_normalized_on_the_way_in_and_rejects_zero_and_nan() {
     let err = serde_json::from_str::<UnitQuaternion<f64>>(r#"{"q0":0,"q1":0,"q2":0,"q3":0}"#)
         .unwrap_err();
     assert!(err.to_string().contains("zero"), "{err}");
-    // JSON has no NaN; a huge number overflows to infinity in f32.
-    let err = serde_json::from_str::<UnitQuaternion<f32>>(r#"{"q0":1e39,"q1":0,"q2":0,"q3":0}"#);
-    assert!(err.is_err());
+    // JSON has no NaN: a map of values does.
+    use serde::de::{value::Error, value::MapDeserializer, Deserialize};
+    let nan = MapDeserializer::<_, Error>::new(
+        [("q0", 1.0f32), ("q1", f32::NAN), ("q2", 0.0), ("q3", 0.0)].into_iter(),
+    );
+    let err = UnitQuaternion::<f32>::deserialize(nan).unwrap_err();
+    assert!(err.to_string().contains("NaN"), "{err}");
+    let fine = MapDeserializer::<_, Error>::new(
+        [("q0", 3.0f32), ("q1", 0.0), ("q2", 4.0), ("q3", 0.0)].into_iter(),
+    );
+    let u = UnitQuaternion::<f32>::deserialize(fine).unwrap();
+    assert!((u.q0 - 0.6).abs() < 1e-6 && (u.q2 - 0.8).abs() < 1e-6);
     assert!(serde_json::from_str::<Quaternion<f32>>(r#"{"q0":1,"q1":0}"#).is_err());
 }
