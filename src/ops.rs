@@ -65,8 +65,8 @@ impl<F: Real> Quaternion<F> {
     ///
     /// Errors: [`AttitudeError::Zero`] for the zero quaternion, [`AttitudeError::NonFinite`]
     /// for a NaN or infinite component or when the inverse itself overflows (|q| below about
-    /// 1e-38 in `f32`, 1e-308 in `f64`). Tiny and huge inputs are rescaled exactly first, so
-    /// |q|² never overflows on the way.
+    /// 3e-39 in `f32`, 6e-309 in `f64`, where 1/|q| passes the largest finite value). Tiny and
+    /// huge inputs are rescaled exactly first, so |q|² never overflows on the way.
     ///
     /// ```
     /// use attitude::Quaternion;
