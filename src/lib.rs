@@ -31,19 +31,27 @@
 //! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`], `docs/frames.md`
 //! and `docs/accuracy.md`.
 #![no_std]
-// The one exception, opt-in: `math::hw_sqrt` (feature `hw-sqrt`) allows it for one instruction.
-#![cfg_attr(not(feature = "hw-sqrt"), forbid(unsafe_code))]
-#![cfg_attr(feature = "hw-sqrt", deny(unsafe_code))]
+// Two opt-in exceptions, each confined to one module that allows it: `math::hw_sqrt` (feature
+// `hw-sqrt`, one FPU instruction) and `interop::bytemuck` (feature `bytemuck`, the Pod impls).
+#![cfg_attr(not(any(feature = "hw-sqrt", feature = "bytemuck")), forbid(unsafe_code))]
+#![cfg_attr(any(feature = "hw-sqrt", feature = "bytemuck"), deny(unsafe_code))]
 #![deny(missing_docs)]
 
 pub mod ahrs;
+mod axis_angle;
 mod dcm;
+mod dcm_ops;
 mod error;
 pub mod euler;
 mod frames;
+pub mod interop;
+mod interpolate;
 mod math;
+mod ops;
 mod quaternion;
 mod real;
+mod rotation_arc;
+mod rotation_vector;
 mod unit_quaternion;
 
 pub use dcm::Dcm;

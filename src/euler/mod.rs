@@ -153,6 +153,7 @@ fn all_finite<F: Real>(a: F, b: F, c: F) -> bool {
 }
 
 mod ano;
+mod compass;
 mod degrees;
 mod half_angle;
 mod safe_asin;

@@ -61,15 +61,7 @@ impl<F: Real> TextbookEuler<F> {
     /// ```
     #[must_use]
     pub fn heading_0_360_deg(&self) -> F {
-        let full = F::FULL_TURN_DEG;
-        let h = self.heading_deg();
-        let h = if h < F::ZERO { h + full } else { h };
-        // A tiny negative heading plus 360 can round up to 360 itself.
-        if h >= full {
-            F::ZERO
-        } else {
-            h
-        }
+        super::compass::deg_0_360(self.heading_deg())
     }
 
     /// Pitch θ in degrees, [−90°, 90°].

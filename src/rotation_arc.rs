@@ -1,0 +1,94 @@
+//! The shortest-arc rotation that turns one direction into another.
+
+use crate::error::AttitudeError;
+use crate::math::{Math, WithMath};
+use crate::quaternion::{cross, Quaternion};
+use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
+
+impl<F: Real> UnitQuaternion<F> {
+    /// The smallest rotation that turns the direction `from` into the direction `to` (any
+    /// nonzero lengths): q with `q * unit(from) = unit(to)`. Read with this crate's
+    /// convention, q is the body-to-navigation attitude that makes the body vector `from` point
+    /// along the navigation vector `to`.
+    ///
+    /// - Parallel directions give the identity (to rounding).
+    /// - Opposite directions (`to` = −k·`from`): every axis perpendicular to `from` gives a
+    ///   shortest arc; the one taken is a half turn about unit(from × e), e the coordinate axis
+    ///   along `from`'s smallest component (the first of equals). Nearly opposite directions
+    ///   are handled without that choice and stay accurate.
+    /// - Errors: [`AttitudeError::Zero`] when either vector is zero, [`AttitudeError::NonFinite`]
+    ///   when a component is NaN or infinite.
+    ///
+    /// With another backend: [`WithMath::<UnitQuaternion<F>, M>::from_rotation_arc`](WithMath::from_rotation_arc).
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
+    /// // The accelerometer's "up" in the body frame, turned onto the navigation frame's up.
+    /// let q = UnitQuaternion::<f64>::from_rotation_arc([0.0, 3.0, 4.0], [0.0, 0.0, 1.0]).unwrap();
+    /// let up = q * [0.0, 0.6, 0.8];
+    /// assert!(up[0].abs() < 1e-15 && up[1].abs() < 1e-15 && (up[2] - 1.0).abs() < 1e-15);
+    /// ```
+    #[inline(always)]
+    pub fn from_rotation_arc(from: [F; 3], to: [F; 3]) -> Result<Self, AttitudeError> {
+        WithMath::<Self, F::DefaultMath>::from_rotation_arc(from, to)
+    }
+}
+
+impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
+    /// As [`UnitQuaternion::from_rotation_arc`], with the backend `M`.
+    #[inline]
+    pub fn from_rotation_arc(from: [F; 3], to: [F; 3]) -> Result<UnitQuaternion<F>, AttitudeError> {
+        rotation_arc::<F, M>(from, to)
+    }
+}
+
+/// The unit vector along `v`: the quaternion normalization, which rescales exactly first so
+/// that tiny and huge vectors lose nothing.
+#[inline]
+fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Result<[F; 3], AttitudeError> {
+    let u = Quaternion::new(F::ZERO, v[0], v[1], v[2])
+        .with_math::<M>()
+        .try_normalize()?;
+    Ok([u.q1, u.q2, u.q3])
+}
+
+/// q = (|a + b|/2, a × h) with a, b the unit vectors and h = (a + b)/|a + b| the half-vector,
+/// which is (a·h, a × h) written so that it stays accurate up to opposite directions: there
+/// a + b loses its (second-order) component along a to rounding, which a·h would need but
+/// neither |a + b| nor a × h does. Only a + b = 0 exactly needs the half-turn choice.
+#[inline]
+fn rotation_arc<F: Real, M: Math<F>>(
+    from: [F; 3],
+    to: [F; 3],
+) -> Result<UnitQuaternion<F>, AttitudeError> {
+    let a = unit::<F, M>(from)?;
+    let b = unit::<F, M>(to)?;
+    let sum = Quaternion::new(F::ZERO, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
+    let Ok(h) = sum.with_math::<M>().try_normalize() else {
+        return Ok(half_turn_perpendicular_to::<F, M>(a));
+    };
+    let v = cross(a, [h.q1, h.q2, h.q3]);
+    // |a + b| as (a + b)·h: exact to rounding with every backend's normalization.
+    let cos_half = sum.dot(&h) * F::HALF;
+    // Unit to rounding (cos²(θ/2) + sin²(θ/2)); normalizing once more keeps the type's
+    // tolerance with an approximate backend's unit vectors too.
+    Quaternion::new(cos_half, v[0], v[1], v[2])
+        .with_math::<M>()
+        .try_normalize()
+}
+
+/// The rotation by π about a unit axis perpendicular to the unit vector `a`.
+fn half_turn_perpendicular_to<F: Real, M: Math<F>>(a: [F; 3]) -> UnitQuaternion<F> {
+    let (x, y, z) = (a[0].abs(), a[1].abs(), a[2].abs());
+    let e = if x <= y && x <= z {
+        [F::ONE, F::ZERO, F::ZERO]
+    } else if y <= z {
+        [F::ZERO, F::ONE, F::ZERO]
+    } else {
+        [F::ZERO, F::ZERO, F::ONE]
+    };
+    // |a × e| ≥ √(2/3) for the least-aligned axis, so this normalization cannot fail.
+    let axis = unit::<F, M>(cross(a, e)).unwrap_or([e[1], e[2], e[0]]);
+    UnitQuaternion::new_unchecked(Quaternion::new(F::ZERO, axis[0], axis[1], axis[2]))
+}
