@@ -33,7 +33,10 @@
 #![no_std]
 // Two opt-in exceptions, each confined to one module that allows it: `math::hw_sqrt` (feature
 // `hw-sqrt`, one FPU instruction) and `interop::bytemuck` (feature `bytemuck`, the Pod impls).
-#![cfg_attr(not(any(feature = "hw-sqrt", feature = "bytemuck")), forbid(unsafe_code))]
+#![cfg_attr(
+    not(any(feature = "hw-sqrt", feature = "bytemuck")),
+    forbid(unsafe_code)
+)]
 #![cfg_attr(any(feature = "hw-sqrt", feature = "bytemuck"), deny(unsafe_code))]
 #![deny(missing_docs)]
 

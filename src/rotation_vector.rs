@@ -2,8 +2,7 @@
 //!
 //! A rotation vector φ has the rotation axis as its direction and the angle in radians as its
 //! length: q = exp(φ/2) = (cos(|φ|/2), φ/|φ|·sin(|φ|/2)). The forward map is the gyro
-//! integrator's kernel
-//! ([`rotation_vector_to_quaternion`](crate::ahrs::integrate::rotation_vector_to_quaternion));
+//! integrator's kernel (in `ahrs::integrate`, shared with [`exponential`](crate::ahrs::integrate::exponential));
 //! this file adds its inverse and puts both on [`UnitQuaternion`].
 
 use crate::axis_angle::axis_angle;

@@ -207,7 +207,7 @@ fn norm_stays_one_over_a_million_steps_f32() {
     let mut q = [UnitQuaternion::<f32>::IDENTITY; 4];
     let mut raw = Quaternion::<f32>::IDENTITY;
     let dq =
-        integrate::rotation_vector_to_quaternion([rate[0] * h, rate[1] * h, rate[2] * h]).unwrap();
+        UnitQuaternion::from_rotation_vector_rad([rate[0] * h, rate[1] * h, rate[2] * h]).unwrap();
     let mut worst = [0.0f32; 4];
     for _ in 0..1_000_000 {
         q[0] = integrate::first_order(&q[0], rate, h).unwrap();
@@ -284,11 +284,11 @@ fn bad_inputs_are_errors_not_nan() {
         q
     );
     assert_eq!(
-        integrate::rotation_vector_to_quaternion([0.0f64; 3]).unwrap(),
+        UnitQuaternion::from_rotation_vector_rad([0.0f64; 3]).unwrap(),
         UnitQuaternion::IDENTITY
     );
     // A subnormal angle stays accurate (series branch).
-    let tiny = integrate::rotation_vector_to_quaternion([1e-40f32, 0.0, 0.0]).unwrap();
+    let tiny = UnitQuaternion::from_rotation_vector_rad([1e-40f32, 0.0, 0.0]).unwrap();
     assert_eq!(tiny.q0, 1.0);
     assert!(tiny.q1 > 0.0);
 }
@@ -310,10 +310,10 @@ fn rotation_vector_series_and_sin_cos_branches_agree_to_rounding() {
             phi[1] * s / theta,
             phi[2] * s / theta,
         ];
-        let q64 = integrate::rotation_vector_to_quaternion(phi)
+        let q64 = UnitQuaternion::from_rotation_vector_rad(phi)
             .unwrap()
             .to_array();
-        let q32 = integrate::rotation_vector_to_quaternion(phi.map(|x| x as f32))
+        let q32 = UnitQuaternion::from_rotation_vector_rad(phi.map(|x| x as f32))
             .unwrap()
             .to_array();
         for k in 0..4 {

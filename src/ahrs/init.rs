@@ -18,7 +18,6 @@ use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::vec3;
 use crate::dcm::Dcm;
 use crate::math::{Math, WithMath};
-use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
 
@@ -80,21 +79,10 @@ pub(crate) fn attitude_from_directions<F: Real, M: Math<F>>(
         .try_to_quaternion()
         .ok()
     });
-    with_heading.unwrap_or_else(|| tilt_only::<F, M>(up_b))
-}
-
-/// The shortest-arc rotation taking the unit vector `up_b` (sensor frame) to (0, 0, 1).
-fn tilt_only<F: Real, M: Math<F>>(up_b: [F; 3]) -> UnitQuaternion<F> {
-    // For unit vectors a, b, (1 + a·b, a × b) normalized is the rotation by the angle between
-    // them about their common normal (the half-angle identity); here a × z = (a_y, −a_x, 0).
-    let q = Quaternion::new(F::ONE + up_b[2], up_b[1], -up_b[0], F::ZERO);
-    // Exactly upside down there is no unique shortest arc: turn 180° about the sensor x axis.
-    q.with_math::<M>()
-        .try_normalize()
-        .unwrap_or(UnitQuaternion::new_unchecked(Quaternion::new(
-            F::ZERO,
-            F::ONE,
-            F::ZERO,
-            F::ZERO,
-        )))
+    // Without a heading: the shortest arc that takes the sensor's up to ENU up (no invented
+    // turn about the vertical). `up_b` is a unit vector the gate accepted, so the arc exists.
+    with_heading.unwrap_or_else(|| {
+        WithMath::<UnitQuaternion<F>, M>::from_rotation_arc(up_b, [F::ZERO, F::ZERO, F::ONE])
+            .unwrap_or(UnitQuaternion::IDENTITY)
+    })
 }

@@ -9,7 +9,8 @@
 //! With another backend, each step is a method of the view [`WithMath`] under the same name:
 //! `q.with_math::<M>().first_order(gyro_rad_s, dt_s)` for a [`Quaternion`] `q`
 //! (`u.into_inner().with_math::<M>()` for a [`UnitQuaternion`] `u`), and
-//! `WithMath::<UnitQuaternion<F>, M>::rotation_vector_to_quaternion(phi_rad)`;
+//! `WithMath::<UnitQuaternion<F>, M>::from_rotation_vector_rad(phi_rad)` for the rotation of one
+//! rotation vector ([`UnitQuaternion::from_rotation_vector_rad`], the kernel of [`exponential`]);
 //! [`ConingIntegrator`] takes the backend as a type parameter, like the filters.
 //!
 //! | method | rate samples per step | global error, ω varying | ω constant over the step | cost per step |
@@ -139,18 +140,6 @@ pub fn exponential<F: Real>(
         .exponential(gyro_rad_s, dt_s)
 }
 
-/// The rotation by the rotation vector φ (axis φ/|φ|, angle |φ| in radians, body frame) as a unit
-/// quaternion: exp(φ/2) = (cos(|φ|/2), φ/|φ|·sin(|φ|/2)). A series replaces sin/cos below
-/// 0.5 rad in f32 and 0.017 rad in f64 (accurate to rounding, exact identity at φ = 0, and
-/// cheap: no sin_cos call for ordinary gyro steps); `Err` when φ is not finite or |φ|²
-/// overflows.
-#[inline(always)]
-pub fn rotation_vector_to_quaternion<F: Real>(
-    phi_rad: [F; 3],
-) -> Result<UnitQuaternion<F>, AttitudeError> {
-    WithMath::<UnitQuaternion<F>, F::DefaultMath>::rotation_vector_to_quaternion(phi_rad)
-}
-
 /// One step from an incremental angle Δθ = ∫ω dt over the sample (rad, sensor frame):
 /// q ⊗ exp(Δθ/2), normalized. Exact when the rate axis is fixed during the sample; under
 /// coning use [`ConingIntegrator`].
@@ -237,8 +226,11 @@ impl<F: Real, M: Math<F>> WithMath<Quaternion<F>, M> {
 }
 
 impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
-    /// As [`rotation_vector_to_quaternion`], with the backend `M`.
-    pub fn rotation_vector_to_quaternion(
+    /// The kernel of [`UnitQuaternion::from_rotation_vector_rad`] (exp(φ/2)), shared with the
+    /// integrators: a series replaces sin/cos below 0.5 rad in f32 and 0.017 rad in f64
+    /// (accurate to rounding, exact identity at φ = 0, and no sin_cos call for ordinary gyro
+    /// steps); `Err` when φ is not finite or |φ|² overflows.
+    pub(crate) fn rotation_vector_to_quaternion(
         phi_rad: [F; 3],
     ) -> Result<UnitQuaternion<F>, AttitudeError> {
         let theta2 = vec3::dot(phi_rad, phi_rad);

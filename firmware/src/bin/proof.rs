@@ -242,7 +242,7 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(q.with_math::<M>().rk2(gyro, gyro, dt));
     keep(integrate::rk4(&q, gyro, gyro, gyro, dt));
     keep(q.with_math::<M>().exponential(gyro, dt));
-    keep(attitude::WithMath::<attitude::UnitQuaternion<F>, M>::rotation_vector_to_quaternion(gyro));
+    keep(attitude::WithMath::<attitude::UnitQuaternion<F>, M>::from_rotation_vector_rad(gyro));
     keep(q.with_math::<M>().delta_angle(gyro));
     keep(integrate::two_sample_rotation_vector(gyro, mag));
     keep(ahrs::initial_attitude(accel, Some(mag)));
