@@ -56,6 +56,7 @@ mod real;
 mod rotation_arc;
 mod rotation_vector;
 mod unit_quaternion;
+mod vec3;
 
 pub use dcm::Dcm;
 pub use error::AttitudeError;

@@ -6,6 +6,7 @@ use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
+use crate::vec3::cross;
 
 /// A Hamilton quaternion Q = q0 + q1·i + q2·j + q3·k, scalar first (秦永元 eq. 9.2.32).
 ///
@@ -342,15 +343,6 @@ impl<F: Real, M: Math<F>> WithMath<Quaternion<F>, M> {
             _ => F::PI,
         }
     }
-}
-
-#[inline]
-pub(crate) fn cross<F: Real>(a: [F; 3], b: [F; 3]) -> [F; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 impl<F: Real> Mul for Quaternion<F> {

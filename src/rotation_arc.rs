@@ -2,9 +2,10 @@
 
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
-use crate::quaternion::{cross, Quaternion};
+use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
+use crate::vec3::{cross, try_unit};
 
 impl<F: Real> UnitQuaternion<F> {
     /// The smallest rotation that turns the direction `from` into the direction `to` (any
@@ -43,16 +44,6 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
     }
 }
 
-/// The unit vector along `v`: the quaternion normalization, which rescales exactly first so
-/// that tiny and huge vectors lose nothing.
-#[inline]
-fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Result<[F; 3], AttitudeError> {
-    let u = Quaternion::new(F::ZERO, v[0], v[1], v[2])
-        .with_math::<M>()
-        .try_normalize()?;
-    Ok([u.q1, u.q2, u.q3])
-}
-
 /// q = (|a + b|/2, a × h) with a, b the unit vectors and h = (a + b)/|a + b| the half-vector,
 /// which is (a·h, a × h) written so that it stays accurate up to opposite directions: there
 /// a + b loses its (second-order) component along a to rounding, which a·h would need but
@@ -62,8 +53,8 @@ fn rotation_arc<F: Real, M: Math<F>>(
     from: [F; 3],
     to: [F; 3],
 ) -> Result<UnitQuaternion<F>, AttitudeError> {
-    let a = unit::<F, M>(from)?;
-    let b = unit::<F, M>(to)?;
+    let a = try_unit::<F, M>(from)?;
+    let b = try_unit::<F, M>(to)?;
     let sum = Quaternion::new(F::ZERO, a[0] + b[0], a[1] + b[1], a[2] + b[2]);
     let Ok(h) = sum.with_math::<M>().try_normalize() else {
         return Ok(half_turn_perpendicular_to::<F, M>(a));
@@ -78,6 +69,24 @@ fn rotation_arc<F: Real, M: Math<F>>(
         .try_normalize()
 }
 
+/// The shortest arc from the unit vector `v` to straight up (0, 0, 1), the tilt correction of
+/// the filters and of a tilt-only start: `from_rotation_arc(v, z)` for a vector already unit,
+/// at the cost of one inverse square root (axis v × z, angle acos(v_z)). Exactly opposite (v_z = −1) has no unique axis;
+/// the half turn about x is taken. The result never has a vertical part (q3 = 0).
+pub(crate) fn arc_to_up<F: Real, M: Math<F>>(v: [F; 3]) -> Quaternion<F> {
+    let one_plus_z = F::ONE + v[2];
+    if !one_plus_z.is_finite() || one_plus_z <= F::EPSILON {
+        return Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO);
+    }
+    // q = (cos(α/2), sin(α/2)·axis) with cos α = v_z: cos(α/2) = sqrt((1+v_z)/2) and
+    // sin(α/2)·(v_y, −v_x, 0)/|v_h| = (v_y, −v_x, 0)/(2·cos(α/2)).
+    // One inverse root gives both: w = x/√x and 1/(2w) = (1/√x)/2, x = (1 + v_z)/2.
+    let x = one_plus_z * F::HALF;
+    let r = M::inv_sqrt(x);
+    let (w, k) = (x * r, r * F::HALF);
+    Quaternion::new(w, v[1] * k, -v[0] * k, F::ZERO)
+}
+
 /// The rotation by π about a unit axis perpendicular to the unit vector `a`.
 fn half_turn_perpendicular_to<F: Real, M: Math<F>>(a: [F; 3]) -> UnitQuaternion<F> {
     let (x, y, z) = (a[0].abs(), a[1].abs(), a[2].abs());
@@ -89,6 +98,6 @@ fn half_turn_perpendicular_to<F: Real, M: Math<F>>(a: [F; 3]) -> UnitQuaternion<
         [F::ZERO, F::ZERO, F::ONE]
     };
     // |a × e| ≥ √(2/3) for the least-aligned axis, so this normalization cannot fail.
-    let axis = unit::<F, M>(cross(a, e)).unwrap_or([e[1], e[2], e[0]]);
+    let axis = try_unit::<F, M>(cross(a, e)).unwrap_or([e[1], e[2], e[0]]);
     UnitQuaternion::new_unchecked(Quaternion::new(F::ZERO, axis[0], axis[1], axis[2]))
 }

@@ -15,11 +15,12 @@
 
 use crate::ahrs::init_error::InitError;
 use crate::ahrs::sample_gate::SampleGate;
-use crate::ahrs::vec3;
 use crate::dcm::Dcm;
 use crate::math::{Math, WithMath};
 use crate::real::Real;
+use crate::rotation_arc::arc_to_up;
 use crate::unit_quaternion::UnitQuaternion;
+use crate::vec3;
 
 /// The sensor attitude relative to ENU from one accelerometer sample (any unit; only its
 /// direction is used) and optionally one magnetometer sample (any unit).
@@ -79,10 +80,7 @@ pub(crate) fn attitude_from_directions<F: Real, M: Math<F>>(
         .try_to_quaternion()
         .ok()
     });
-    // Without a heading: the shortest arc that takes the sensor's up to ENU up (no invented
-    // turn about the vertical). `up_b` is a unit vector the gate accepted, so the arc exists.
-    with_heading.unwrap_or_else(|| {
-        WithMath::<UnitQuaternion<F>, M>::from_rotation_arc(up_b, [F::ZERO, F::ZERO, F::ONE])
-            .unwrap_or(UnitQuaternion::IDENTITY)
-    })
+    // Without a heading: the shortest arc that takes the sensor's up (a unit vector the gate
+    // accepted) to ENU up, so no turn about the vertical is invented.
+    with_heading.unwrap_or_else(|| UnitQuaternion::new_unchecked(arc_to_up::<F, M>(up_b)))
 }

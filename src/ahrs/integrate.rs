@@ -38,12 +38,12 @@
 
 use core::marker::PhantomData;
 
-use crate::ahrs::vec3;
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::{unit_from_sin_cos, UnitQuaternion};
+use crate::vec3;
 
 /// ½·q ⊗ (0, ω): the quaternion rate for the body rate ω.
 #[inline]

@@ -37,13 +37,13 @@ use crate::ahrs::init_error::InitError;
 use crate::ahrs::phase::Phase;
 use crate::ahrs::report::{GyroStatus, UpdateReport};
 use crate::ahrs::sample_gate::SampleGate;
-use crate::ahrs::vec3;
 use crate::ahrs::AttitudeFilter;
 use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
+use crate::vec3;
 
 /// Gains and limits of a [`Mahony`] filter.
 #[derive(Clone, Copy, Debug, PartialEq)]

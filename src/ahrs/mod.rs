@@ -52,6 +52,7 @@ use crate::error::AttitudeError;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
+use crate::vec3;
 
 /// An orientation estimator. The estimate is the sensor (body) frame relative to ENU
 /// (x east, y north, z up); sensor convention: the accelerometer reads +g on z when flat.
@@ -138,7 +139,6 @@ pub mod nav_frame;
 mod phase;
 pub mod report;
 pub mod sample_gate;
-mod vec3;
 
 pub use config_error::ConfigError;
 pub use init::initial_attitude;

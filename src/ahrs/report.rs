@@ -4,9 +4,9 @@
 //! [`SampleGate`](crate::ahrs::SampleGate), so a given bad sample gets the same report from
 //! each of them; the table of answers is in [`sample_gate`](crate::ahrs::sample_gate).
 
-use crate::ahrs::vec3;
 use crate::math::Math;
 use crate::real::Real;
+use crate::vec3;
 
 /// The time step of one update.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]

@@ -46,10 +46,10 @@
 use crate::ahrs::config_error::{check_positive, ConfigError};
 use crate::ahrs::init_error::InitError;
 use crate::ahrs::report::{AccelStatus, DtStatus, GyroStatus, MagStatus, UpdateReport};
-use crate::ahrs::vec3;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::vec3;
 
 /// Standard gravity, m/s² (the accelerometer norm of a sensor at rest).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;

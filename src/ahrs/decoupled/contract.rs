@@ -1,8 +1,8 @@
 //! The [`AttitudeFilter`] contract of the decoupled filter: the sample gate around its
 //! update, start, reset and the setters.
 
+use super::kernels::renormalize;
 use super::mag_gate::MagUse;
-use super::vec3::{renormalize, sub};
 use super::DecoupledFilter;
 use crate::ahrs::heading::turn_to_heading;
 use crate::ahrs::init_error::InitError;
@@ -14,6 +14,7 @@ use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
+use crate::vec3::sub;
 
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// After `set_quaternion` / `set_heading` the given heading is trusted: the magnetometer

@@ -23,8 +23,8 @@
 //! then the gyro alone would let the heading drift without bound, and a field that is wrong
 //! only part of the time still averages towards north.
 
+use super::kernels::{at_least, at_most, lowpass_gain};
 use super::params::DecoupledParams;
-use super::vec3::{at_least, at_most, lowpass_gain};
 use crate::math::Math;
 use crate::real::Real;
 

@@ -9,10 +9,10 @@
 //! the reference for `mag_min_undisturbed_s`. A disturbance fixed in the room does not turn
 //! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
 
+use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
-use super::vec3::{at_least, at_most, lowpass, lowpass_gain, sub, V3};
-use crate::ahrs::vec3::is_finite;
 use crate::real::Real;
+use crate::vec3::{is_finite, sub};
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagOffset<F: Real> {

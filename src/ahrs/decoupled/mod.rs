@@ -73,11 +73,11 @@
 //! state can never become NaN.
 
 mod contract;
+mod kernels;
 mod mag_gate;
 mod mag_offset;
 mod params;
 mod rest;
-mod vec3;
 
 pub use params::DecoupledParams;
 
@@ -86,18 +86,20 @@ pub use params::DecoupledParams;
 const INC_STALE_INV2: u32 = 1 << 26;
 
 use super::phase::Phase;
-use super::vec3::up_in_sensor;
 use super::ConfigError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::rotation_arc::arc_to_up;
+use crate::vec3::up_in_sensor;
+use crate::vec3::{dot, sub};
+use kernels::{
+    at_least, at_most, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_atan2,
+    small_sin_cos, V3,
+};
 use mag_gate::{MagGate, MagUse};
 use mag_offset::MagOffset;
 use rest::RestBias;
-use vec3::{
-    at_least, at_most, dot, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_atan2,
-    small_sin_cos, sub, tilt_to_up, V3,
-};
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
 ///
@@ -124,7 +126,7 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     acc_starting: bool,
     /// The low-pass value `q_inc` was built from.
     acc_at_inc_m_s2: V3<F>,
-    /// q0, q1, q2 of `q_inc`: a tilt has no vertical part (q3 = 0, see `tilt_to_up`).
+    /// q0, q1, q2 of `q_inc`: a tilt has no vertical part (q3 = 0, see `arc_to_up`).
     q_inc: [F; 3],
     /// Rz(δ) as (cos δ/2, sin δ/2): kept as a unit pair rather than an angle, so that neither
     /// applying nor correcting it needs a sin/cos call in steady state.
@@ -230,7 +232,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let stale2 = F::ONE / F::from_u32(INC_STALE_INV2);
         if dot(moved, moved) >= stale2 * n2 && n2 > F::EPSILON && n2.is_finite() {
             let r = M::inv_sqrt(n2);
-            let q_inc = tilt_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
+            let q_inc = arc_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
             // The heading start's mean field is kept in the inclination-corrected frame, so
             // that it follows the samples without a rotation each: it turns with q_inc.
             let mean_gyr = self

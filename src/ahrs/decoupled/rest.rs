@@ -6,10 +6,10 @@
 //! their own 0.5 s low-pass values and the gyro's low-pass is itself small (a slow steady turn
 //! is not rest).
 
+use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
-use super::vec3::{at_least, at_most, dot, lowpass, lowpass_gain, sub, V3};
-use crate::ahrs::vec3::is_finite;
 use crate::real::Real;
+use crate::vec3::{dot, is_finite, sub};
 
 /// 1/τ of the low-pass values the deviations are measured from (τ = 0.5 s).
 const REST_LOWPASS_PER_S: u32 = 2;

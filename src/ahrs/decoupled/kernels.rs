@@ -1,21 +1,13 @@
-//! The few 3-vector and quaternion operations the filter needs, written for values near unit
-//! size (sensor readings, unit quaternions), so no overflow rescaling is done here.
+//! The filter's own numerical kernels: low-pass steps and gains, clamps, near-unit
+//! renormalization and small-angle trigonometry, written for values near unit size (sensor
+//! readings, unit quaternions), so no overflow rescaling is done here. 3-vector algebra is the
+//! crate's (`crate::vec3`).
 
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 
 pub(super) type V3<F> = [F; 3];
-
-#[inline]
-pub(super) fn dot<F: Real>(a: V3<F>, b: V3<F>) -> F {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-#[inline]
-pub(super) fn sub<F: Real>(a: V3<F>, b: V3<F>) -> V3<F> {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
 
 /// `state += k·(x − state)`: one step of a first-order low-pass filter with gain `k` in (0, 1].
 #[inline]
@@ -116,23 +108,6 @@ pub(super) fn small_sin_cos<F: Real, M: Math<F>>(x: F) -> (F, F) {
     } else {
         M::sin_cos(x)
     }
-}
-
-/// The smallest rotation that turns the unit vector `v` (navigation frame) into straight up
-/// (0, 0, 1): axis v × z, angle acos(v_z). Exactly opposite (v_z = −1) has no unique axis;
-/// the half turn about x is taken. The result never has a vertical part (q3 = 0).
-pub(super) fn tilt_to_up<F: Real, M: Math<F>>(v: V3<F>) -> Quaternion<F> {
-    let one_plus_z = F::ONE + v[2];
-    if !one_plus_z.is_finite() || one_plus_z <= F::EPSILON {
-        return Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO);
-    }
-    // q = (cos(α/2), sin(α/2)·axis) with cos α = v_z: cos(α/2) = sqrt((1+v_z)/2) and
-    // sin(α/2)·(v_y, −v_x, 0)/|v_h| = (v_y, −v_x, 0)/(2·cos(α/2)).
-    // One inverse root gives both: w = x/√x and 1/(2w) = (1/√x)/2, x = (1 + v_z)/2.
-    let x = one_plus_z * F::HALF;
-    let r = M::inv_sqrt(x);
-    let (w, k) = (x * r, r * F::HALF);
-    Quaternion::new(w, v[1] * k, -v[0] * k, F::ZERO)
 }
 
 #[cfg(test)]

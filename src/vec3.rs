@@ -1,5 +1,7 @@
-//! Small 3-vector helpers shared by the estimators (crate-internal).
+//! The crate's one 3-vector vocabulary (`[F; 3]`, crate-internal): products, sums, finiteness,
+//! unit vectors. Every module that works on 3-vectors takes them from here.
 
+use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -38,14 +40,20 @@ pub(crate) fn is_finite<F: Real>(a: [F; 3]) -> bool {
     a[0].is_finite() && a[1].is_finite() && a[2].is_finite()
 }
 
+/// The unit vector along `v`, or why there is none (`Zero`, `NonFinite`). The quaternion
+/// normalization does it, which rescales exactly first so that tiny and huge vectors lose nothing.
+#[inline]
+pub(crate) fn try_unit<F: Real, M: Math<F>>(v: [F; 3]) -> Result<[F; 3], AttitudeError> {
+    let u = Quaternion::new(F::ZERO, v[0], v[1], v[2])
+        .with_math::<M>()
+        .try_normalize()?;
+    Ok([u.q1, u.q2, u.q3])
+}
+
 /// The unit vector along `v`, or `None` for a zero or non-finite vector.
 #[inline]
 pub(crate) fn unit<F: Real, M: Math<F>>(v: [F; 3]) -> Option<[F; 3]> {
-    let u = Quaternion::new(F::ZERO, v[0], v[1], v[2])
-        .with_math::<M>()
-        .try_normalize()
-        .ok()?;
-    Some([u.q1, u.q2, u.q3])
+    try_unit::<F, M>(v).ok()
 }
 
 /// a − b.
