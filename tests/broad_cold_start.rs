@@ -3,7 +3,7 @@
 //! there (moving, tilted, possibly inside a magnetic disturbance), scored with BROAD's metric
 //! on the rest. The bounds are far below what a filter that takes its first sample's field as
 //! Earth's reaches there, with margin above what one that waits for a confirmed field reaches
-//! (both figures: `changes/filter.md`).
+//! (both figures: docs/estimation.md, "From any start").
 //!
 //! Without the data this test fails: it must not pass having checked nothing.
 
