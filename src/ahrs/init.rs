@@ -10,8 +10,7 @@
 //! of its matrix, i.e. builds C_n^b and converts it as if it were C_b^n: after its Rz(90°)
 //! its start is (q0, q2, −q1, −q3) for the correct (q0, q1, q2, q3) here, the heading mirrored.
 //! That is why its Mahony figures are slightly higher than this filter's from this start
-//! (trial 02: 2.97° against 2.86°; from BROAD's start this filter gives 2.966°, BROAD's value):
-//! Mahony needs tens of seconds to remove the initial heading error.
+//! (docs/estimation.md): Mahony needs tens of seconds to remove the initial heading error.
 
 use crate::ahrs::init_error::InitError;
 use crate::ahrs::sample_gate::SampleGate;

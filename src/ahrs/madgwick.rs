@@ -32,10 +32,8 @@
 //! C in the unit form (½ − q² …), which differs from the rotation matrix off the unit sphere,
 //! so the gradient has a component along q that depends on where north lies in the navigation
 //! frame; the normalization ∇/|∇| then turns it into a different step length. Written directly
-//! in ENU (b along +y) it is a measurably different filter: on the four BROAD trials the
-//! halved variant then lands up to 6 % off BROAD's figures (trial 16: 4.53° instead of 4.82°)
-//! and the report's form gives 7.30° instead of 5.95° on trial 29. Kept in NWU, the halved
-//! variant reproduces BROAD's figures to the printed digits.
+//! in ENU (b along +y) it is a measurably different filter on BROAD's trials. Kept in NWU,
+//! the halved variant reproduces BROAD's figures to the printed digits (docs/estimation.md).
 
 use core::marker::PhantomData;
 

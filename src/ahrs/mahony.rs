@@ -102,12 +102,11 @@ impl<F: Real> Default for MahonyConfig<F> {
     /// BROAD's best common gains for this filter over all 39 of its trials (kp = 0.74,
     /// ki = 0.0012), plus the anti-windup guards (integral clamped to ±0.1 rad/s, frozen above
     /// 20°/s as in Betaflight) and the magnetometer for heading only; no accelerometer band,
-    /// dt ≤ 1 s.
+    /// the default [`SampleGate`] otherwise.
     ///
-    /// The band is off because on BROAD's data it made the estimate worse: with ±15 % (or
-    /// ±25 %) around 1 g the fast-translation trial 16 went from 18.6° to 27° (39°) total RMSE,
-    /// since the rejected stretches are integrated open-loop and a large fraction of moving
-    /// samples is rejected. Turn it on (`gate.accel_tolerance`) for vehicles whose
+    /// The band is off because under sustained acceleration (BROAD's fast-translation trial) it
+    /// makes the estimate worse: a large fraction of the moving samples is rejected, and the
+    /// rejected stretches are integrated open-loop. Turn it on (`gate.accel_tolerance`) for vehicles whose
     /// accelerations are rare spikes rather than sustained.
     fn default() -> Self {
         Self {
