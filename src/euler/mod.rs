@@ -58,7 +58,7 @@ macro_rules! euler_extraction {
         }
 
         impl<F: Real> UnitQuaternion<F> {
-            #[doc = concat!("As [`Quaternion::", stringify!($method), "`], without its input checks (a unit quaternion passes them).")]
+            #[doc = concat!("As [`Quaternion::", stringify!($method), "`], the same angles for a unit input, without the zero, non-finite and rescaling branches an arbitrary quaternion needs.")]
             #[must_use]
             #[inline(always)]
             pub fn $method(&self) -> $angles<F> {
