@@ -6,18 +6,12 @@
 //! cargo run --release --example demo [-- FILE.csv.gz]
 //! ```
 
-#[path = "broad/metric.rs"]
-#[allow(dead_code)]
-mod metric;
-#[path = "broad/trial.rs"]
-#[allow(dead_code)]
-mod trial;
-
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
 use attitude::Quaternion;
+use attitude_eval::{metric, trial};
 
 const SAMPLE: &str = "examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
 

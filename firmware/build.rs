@@ -7,20 +7,14 @@ use std::fmt::Write as _;
 use std::fs;
 use std::path::{Path, PathBuf};
 
-#[path = "../examples/broad/trial.rs"]
-#[allow(dead_code)]
-mod trial;
-
-#[path = "src/broad_slice.rs"]
-#[allow(dead_code)]
-mod broad_slice;
+use attitude_eval::{slice, trial};
 
 /// Bytes per row: kind index, 4 × f32 quaternion, 9 × i32 angles.
 const ROW_BYTES: usize = 1 + 4 * 4 + 9 * 4;
 /// Angles are stored as round(angle · 2^29) in an i32 (|angle| ≤ π < 4): a quantization error
-/// of at most 2^-30 ≈ 9.3e-10 rad, under 0.05 % of the tightest bound checked (2e-6 rad).
-/// Must equal `reference::ANGLE_UNITS_PER_RAD`; the host parity test quantizes the same way.
-const ANGLE_UNITS_PER_RAD: f64 = (1u64 << 29) as f64;
+/// of at most 2^-30 ≈ 9.3e-10 rad, under 0.05 % of the tightest bound checked (2e-6 rad). The
+/// host parity test quantizes with the same constant.
+use attitude_eval::reference::ANGLE_UNITS_PER_RAD;
 
 fn main() {
     let out = PathBuf::from(env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
@@ -82,27 +76,20 @@ fn main() {
     write_broad_slice(&out);
 }
 
-/// Packs the BROAD slice (src/broad_slice.rs) into `broad_slice.bin`: the sample period's f32
+/// Packs the BROAD slice (`attitude_eval::slice`) into `broad_slice.bin`: the sample period's f32
 /// bits, then the samples.
 fn write_broad_slice(out: &Path) {
-    let path = Path::new("..").join(broad_slice::TRIAL_FILE);
+    let path = Path::new("..").join(slice::TRIAL_FILE);
     println!("cargo:rerun-if-changed={}", path.display());
     let trial = trial::load(&path).unwrap_or_else(|e| panic!("BROAD slice: {e}"));
-    let end = broad_slice::FIRST_SAMPLE + broad_slice::SAMPLES;
+    let end = slice::FIRST_SAMPLE + slice::SAMPLES;
     let samples = trial
         .samples
-        .get(broad_slice::FIRST_SAMPLE..end)
+        .get(slice::FIRST_SAMPLE..end)
         .expect("trial too short");
-    let mut bin = broad_slice::dt_s(trial.rate_hz).to_le_bytes().to_vec();
+    let mut bin = slice::dt_s(trial.rate_hz).to_le_bytes().to_vec();
     for s in samples {
-        let packed = broad_slice::SliceSample::from_f64(
-            s.gyro_rad_s,
-            s.acc_m_s2,
-            s.mag_ut,
-            s.opt,
-            s.movement,
-        );
-        bin.extend_from_slice(&packed.to_bytes());
+        bin.extend_from_slice(&s.to_f32().to_bytes());
     }
     fs::write(out.join("broad_slice.bin"), bin).expect("write broad_slice.bin");
 }

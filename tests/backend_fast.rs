@@ -5,10 +5,9 @@
 //! minute in release: `cargo test --release --test backend_fast -- --include-ignored`.
 
 mod common;
-#[path = "../examples/accuracy/sweep.rs"]
-mod sweep;
 
 use attitude::{Fast, Libm, Math, Quaternion};
+use attitude_eval::sweep;
 use common::SplitMix;
 use sweep::{ano_singularity_deg, measure_f32, sweep_quaternions, Order};
 

@@ -7,22 +7,7 @@
 //!
 //! Without the data this test fails: it must not pass having checked nothing.
 
-#[path = "../examples/broad/filters.rs"]
-#[allow(dead_code)]
-mod filters;
-#[path = "../examples/broad/metric.rs"]
-#[allow(dead_code)]
-mod metric;
-#[path = "../examples/broad/run.rs"]
-#[allow(dead_code)]
-mod run;
-#[path = "../examples/broad/tally.rs"]
-#[allow(dead_code)]
-mod tally;
-#[path = "../examples/broad/trial.rs"]
-#[allow(dead_code)]
-mod trial;
-
+use attitude_eval::{filters, run, trial};
 use std::path::PathBuf;
 
 use filters::FilterSpec;

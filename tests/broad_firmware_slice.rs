@@ -1,35 +1,24 @@
 //! The host side of the firmware's filter run (`firmware/src/bin/broad.rs`): the same BROAD
-//! slice (`firmware/src/broad_slice.rs`), the same run and metric (`firmware/src/broad_run.rs`),
-//! both included verbatim, in f32 on the host. Prints the RMSE; with
+//! slice (`attitude_eval::slice`), the same run and metric (`attitude_eval::slice_run`), in f32
+//! on the host. Prints the RMSE; with
 //! `ATTITUDE_BROAD_TARGET_LOG=<transcript of the target run>` (as firmware/run.sh sets it) it
 //! also requires the target's figures to match within 0.01°.
 
-#[path = "../examples/broad/trial.rs"]
-#[allow(dead_code)]
-mod trial;
-
-#[path = "../firmware/src/broad_slice.rs"]
-#[allow(dead_code)]
-mod broad_slice;
-
-#[path = "../firmware/src/broad_run.rs"]
-mod broad_run;
-
-use broad_slice::{SliceSample, FIRST_SAMPLE, SAMPLES};
-
+use attitude_eval::metric::Rmse;
+use attitude_eval::slice::{self, FIRST_SAMPLE, SAMPLES};
+use attitude_eval::{slice_run, trial};
 /// Host and target must agree this closely (degrees).
 const TOLERANCE_DEG: f64 = 0.01;
 
-fn host_rmse() -> broad_run::metric::Rmse {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(broad_slice::TRIAL_FILE);
+fn host_rmse() -> Rmse {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(slice::TRIAL_FILE);
     let trial = trial::load(&path).unwrap_or_else(|e| panic!("{e}"));
     let samples = &trial.samples[FIRST_SAMPLE..FIRST_SAMPLE + SAMPLES];
     let packed = samples.iter().map(|s| {
         // Through the packed form, as the target receives it.
-        let s = SliceSample::from_f64(s.gyro_rad_s, s.acc_m_s2, s.mag_ut, s.opt, s.movement);
-        SliceSample::from_bytes(&s.to_bytes())
+        attitude_eval::sample::Sample::from_bytes(&s.to_f32().to_bytes())
     });
-    broad_run::rmse(packed, broad_slice::dt_s(trial.rate_hz)).expect("the slice has movement")
+    slice_run::rmse(packed, slice::dt_s(trial.rate_hz)).expect("the slice has movement")
 }
 
 /// `(total, heading, inclination)` from the target's `broad slice rmse_deg …` line.

@@ -7,22 +7,7 @@
 //! - the decoupled filter with its defaults beats BROAD's Madgwick on every trial and has a
 //!   mean total RMSE of at most 2°.
 
-#[path = "../examples/broad/filters.rs"]
-#[allow(dead_code)]
-mod filters;
-#[path = "../examples/broad/metric.rs"]
-#[allow(dead_code)]
-mod metric;
-#[path = "../examples/broad/run.rs"]
-#[allow(dead_code)]
-mod run;
-#[path = "../examples/broad/tally.rs"]
-#[allow(dead_code)]
-mod tally;
-#[path = "../examples/broad/trial.rs"]
-#[allow(dead_code)]
-mod trial;
-
+use attitude_eval::{filters, run, trial};
 use std::path::PathBuf;
 
 use filters::FilterSpec;

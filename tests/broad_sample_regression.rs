@@ -3,22 +3,7 @@
 //! the classic filters', so a regression of the decoupled filter — or a change that silently
 //! makes the classic filters as good — fails here.
 
-#[path = "../examples/broad/filters.rs"]
-#[allow(dead_code)]
-mod filters;
-#[path = "../examples/broad/metric.rs"]
-#[allow(dead_code)]
-mod metric;
-#[path = "../examples/broad/run.rs"]
-#[allow(dead_code)]
-mod run;
-#[path = "../examples/broad/tally.rs"]
-#[allow(dead_code)]
-mod tally;
-#[path = "../examples/broad/trial.rs"]
-#[allow(dead_code)]
-mod trial;
-
+use attitude_eval::{filters, run, trial};
 use std::path::Path;
 
 use filters::FilterSpec;

@@ -1,10 +1,9 @@
 //! The `euler` example as its users call it: the interface other tools depend on.
 
 mod common;
-#[path = "../examples/euler/line.rs"]
-mod line;
 
 use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+use attitude_eval::euler_line as line;
 use std::io::Write;
 use std::path::PathBuf;
 use std::process::{Command, Stdio};

@@ -7,13 +7,11 @@
 //! `u32`/`u64` through `from_bits`, mixed with the special values and with ordinary magnitudes so
 //! that each region gets cases. `PROPTEST_CASES` raises the count for a longer local run.
 
-#[path = "../examples/euler/line.rs"]
-mod line;
-
 use attitude::{
     AnoEuler, AttitudeError, Dcm, Fast, Libm, Math, Micromath, Quaternion, Real, TextbookEuler,
     UnitQuaternion, ZyxEuler,
 };
+use attitude_eval::euler_line as line;
 use line::{parse_line, Line};
 use proptest::prelude::*;
 

@@ -6,11 +6,8 @@
 //! again, which fails unless every `checksum <backend> <family> <hex>` line of every transcript
 //! equals the host's value.
 
-#[path = "../firmware/src/reference.rs"]
-#[allow(dead_code)]
-mod reference;
-
 use attitude::Math;
+use attitude_eval::reference;
 use reference::{
     check_row, dequantize_angle, row_errors, Bounded, Checksums, Errors, Row, Tally,
     ANGLE_UNITS_PER_RAD,

@@ -30,7 +30,7 @@ for g in ("libm", "fast", "micromath"):
         rows.append((g, b))
 rows += [("common", "to_dcm"), ("common", "empty_loop")]
 peers = ["glam_to_euler_zyx", "nalgebra_euler_angles", "quaternion_core_zyx",
-         "micromath_to_euler", "seed_libm_zyx", "glam_normalize", "glam_vec4_try_normalize",
+         "micromath_to_euler", "plain_libm_zyx", "glam_normalize", "glam_vec4_try_normalize",
          "nalgebra_normalize",
          "glam_to_dcm", "glam_dcm_to_quaternion", "glam_from_euler_zyx"]
 rows += [("peers", b) for b in peers]

@@ -5,10 +5,10 @@
 //! faster grid). f32 rows compare against the Libm f64 evaluation of the same f32 quaternion;
 //! f64 rows against the angles the grid was built from.
 
-mod sweep;
-
 use attitude::{Fast, Libm, Math, Micromath};
-use sweep::{ano_singularity_deg, measure_f32, measure_f64, sweep_quaternions, Order, Worst};
+use attitude_eval::sweep::{
+    ano_singularity_deg, measure_f32, measure_f64, sweep_quaternions, Order, Worst,
+};
 
 fn row(order: Order, backend: &str, precision: &str, w: Worst) {
     let deg = |r: f64| format!("{:.2e}", r.to_degrees());

@@ -21,14 +21,6 @@
 //! bad data (a skipped file or a warning), 2 for a usage error (unknown option or filter, a
 //! parameter the filter refuses).
 
-mod args;
-mod filters;
-mod metric;
-mod plot;
-mod run;
-mod tally;
-mod trial;
-
 use std::fs;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -36,6 +28,7 @@ use std::process::ExitCode;
 
 use args::{Args, Backend, Command, Precision};
 use attitude::{Fast, Libm, Micromath};
+use attitude_eval::{args, filters, metric, plot, run, tally, trial};
 use metric::Rmse;
 
 fn main() -> ExitCode {

@@ -16,14 +16,12 @@
 //! and content and no output line; after converting every valid line the command then exits with
 //! status 1. Usage errors exit with status 2.
 
-mod line;
-
 use std::io::{self, BufRead, BufWriter, Write};
 use std::process::ExitCode;
 use std::str::FromStr;
 
 use attitude::{Math, Quaternion, Real};
-use line::{parse_line, Line};
+use attitude_eval::euler_line::{parse_line, Line};
 
 #[derive(Clone, Copy)]
 enum Order {

@@ -4,16 +4,13 @@
 #![no_std]
 #![deny(missing_docs)]
 
-pub mod broad_run;
-pub mod broad_slice;
 pub mod hot;
 pub mod naive;
-pub mod reference;
 pub mod table;
 
 /// Calls `$mac!(Backend, "name")` once per `attitude` math backend for `f32`. Adding a
 /// backend to the self test, the panic proof and the bench is one line here (plus its
-/// `Bounded` impl in reference.rs and one line in tests/robustness_firmware_parity.rs).
+/// `Bounded` impl in `attitude_eval::reference` and one line in tests/robustness_firmware_parity.rs).
 #[macro_export]
 macro_rules! for_each_backend {
     ($mac:ident) => {

@@ -1,6 +1,6 @@
 //! The reference vectors as build.rs packed them (see build.rs for the layout).
 
-use crate::reference::{dequantize_angle, Row};
+use attitude_eval::reference::{dequantize_angle, Row};
 
 include!(concat!(env!("OUT_DIR"), "/reference_layout.rs"));
 

@@ -2,11 +2,8 @@
 //! when the line is four comma-separated numbers.
 #![no_main]
 
-#[path = "../../examples/euler/line.rs"]
-mod line;
-
+use attitude_eval::euler_line::{parse_line, Line};
 use libfuzzer_sys::fuzz_target;
-use line::{parse_line, Line};
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = core::str::from_utf8(data) else {

@@ -1,12 +1,13 @@
 //! The recommended filter on the target: `DecoupledFilter` (f32, default backend) over the BROAD
-//! slice that build.rs packs (src/broad_slice.rs), scored with BROAD's metric. Prints
+//! slice that build.rs packs (`attitude_eval::slice`), scored with BROAD's metric. Prints
 //! `broad slice rmse_deg total T heading H inclination I`; run.sh compares it with the host's
 //! run of the same samples (tests/broad_firmware_slice.rs) and fails beyond 0.01°.
 #![no_std]
 #![no_main]
 
-use attitude_firmware::broad_run;
-use attitude_firmware::broad_slice::{SliceSample, SAMPLES, SAMPLE_BYTES};
+use attitude_eval::sample::Sample;
+use attitude_eval::slice::{SAMPLES, SAMPLE_BYTES};
+use attitude_eval::slice_run;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::hprintln;
 
@@ -18,9 +19,9 @@ fn main() -> ! {
     let dt_s = f32::from_le_bytes([dt[0], dt[1], dt[2], dt[3]]);
     let samples = body.chunks_exact(SAMPLE_BYTES).filter_map(|c| {
         let bytes: &[u8; SAMPLE_BYTES] = c.try_into().ok()?;
-        Some(SliceSample::from_bytes(bytes))
+        Some(Sample::from_bytes(bytes))
     });
-    let ok = match broad_run::rmse(samples, dt_s) {
+    let ok = match slice_run::rmse(samples, dt_s) {
         Some(r) => {
             hprintln!(
                 "broad slice rmse_deg total {} heading {} inclination {} ({} samples)",

@@ -5,7 +5,7 @@
 #![no_std]
 #![no_main]
 
-use attitude_firmware::reference::{check_row, Checksums, Tally};
+use attitude_eval::reference::{check_row, Checksums, Tally};
 use attitude_firmware::{for_each_backend, table, MACHINE};
 use cortex_m_rt::entry;
 use cortex_m_semihosting::hprintln;

@@ -9,8 +9,8 @@
 //! median ns per call. `-- --test` runs three rounds only (CI: it compiles and runs, nothing is
 //! judged).
 
-mod inputs;
-mod peers;
+use attitude_eval::bench_inputs as inputs;
+use attitude_peers::zyx as peers;
 
 use attitude::Quaternion;
 use std::hint::black_box;

@@ -1,6 +1,5 @@
 //! The dense attitude sweep shared by `examples/accuracy` and `tests/backend_fast.rs`, and the
 //! error measures of one extraction against the `f64` evaluation of the same `f32` input.
-#![allow(dead_code)]
 
 use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
 use attitude::{Libm, Math, Quaternion, TextbookEuler, ZyxEuler};

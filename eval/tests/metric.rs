@@ -1,11 +1,8 @@
-//! BROAD's error metric (examples/broad/metric.rs) on cases with a known answer.
-
-#[path = "../examples/broad/metric.rs"]
-#[allow(dead_code)]
-mod metric;
+//! BROAD's error metric (`attitude_eval::metric`) on cases with a known answer.
 
 use attitude::Quaternion;
 use attitude::UnitQuaternion;
+use attitude_eval::metric;
 use metric::{errors_rad, rmse};
 
 fn q(axis: [f64; 3], deg: f64) -> Quaternion<f64> {

@@ -1,7 +1,6 @@
 //! The peers' Z-Y-X extraction on the same task: unit quaternion `[q0, q1, q2, q3]` (scalar
 //! first, C_b^n) → `[roll, pitch, yaw]` radians with C_b^n = Rz(yaw)·Ry(pitch)·Rx(roll).
-//! `tests/backend_peers.rs` checks that each mapping agrees with `attitude::ZyxEuler`.
-#![allow(dead_code)]
+//! `peers/tests/backend_peers.rs` checks that each mapping agrees with `attitude::ZyxEuler`.
 
 /// glam: `EulerRot::ZYX` is the intrinsic Z-Y-X sequence and returns (yaw, pitch, roll).
 #[inline]
@@ -39,11 +38,11 @@ pub fn micromath_zyx(q: &[f32; 4]) -> [f32; 3] {
     [roll, pitch, yaw]
 }
 
-/// The seed's formulas evaluated plainly with libm: DCM elements of eq. 9.2.34, then
-/// roll = atan2(T32, T33), pitch = asin(−T31) (clamped, the seed's `safe_asin`),
-/// yaw = atan2(T21, T11). What a straightforward port costs.
+/// The textbook formulas evaluated plainly with libm: DCM elements of eq. 9.2.34, then
+/// roll = atan2(T32, T33), pitch = asin(−T31) (clamped to ±90° outside [−1, 1]),
+/// yaw = atan2(T21, T11). What a straightforward port of a flight controller's code costs.
 #[inline]
-pub fn seed_libm_zyx(q: &[f32; 4]) -> [f32; 3] {
+pub fn plain_libm_zyx(q: &[f32; 4]) -> [f32; 3] {
     let [q0, q1, q2, q3] = *q;
     let t11 = q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3;
     let t21 = 2.0 * (q1 * q2 + q0 * q3);

@@ -1,6 +1,6 @@
-//! The reference-vector check, shared word for word by the firmware and the host test
-//! `tests/robustness_firmware_parity.rs` (which includes this file with `#[path]`), so that both
-//! run the same calls in the same order and their result checksums can be compared bit for bit.
+//! The reference-vector check, one code for the firmware and the host test
+//! `tests/robustness_firmware_parity.rs`, so that both run the same calls in the same order and
+//! their result checksums can be compared bit for bit.
 //!
 //! Depends on `core` and `attitude` only: no allocation, no formatting, no I/O.
 
@@ -77,7 +77,7 @@ impl Bounded for attitude::Micromath {
     };
 }
 
-/// The firmware stores reference angles as round(angle · 2^29) in an i32 (build.rs), a
+/// The firmware stores reference angles as round(angle · 2^29) in an i32 (`firmware/build.rs`), a
 /// quantization error of at most 2^-30 rad; the host test quantizes the same way, so both sides
 /// check exactly the same numbers.
 pub const ANGLE_UNITS_PER_RAD: f64 = (1u64 << 29) as f64;

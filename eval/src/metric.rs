@@ -5,7 +5,7 @@
 //! samples of the movement phase that have a reference.
 //!
 //! `no_std` (libm, not std's float methods), so that the firmware's filter run on the emulated
-//! Cortex-M4F scores with this same code (`firmware/src/broad_run.rs`).
+//! Cortex-M4F scores with this same code ([`slice_run`](crate::slice_run)).
 
 /// RMSE of the three errors, degrees.
 #[derive(Clone, Copy, Debug, PartialEq)]

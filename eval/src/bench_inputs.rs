@@ -1,12 +1,12 @@
-//! The fixed benchmark input set, shared by `benches/*.rs` and `examples/instr_count`.
+//! The fixed benchmark input set, shared by the root bench `benches/orders.rs`, the peer
+//! benches in `peers/benches/` and `peers/examples/instr_count.rs`.
 //!
 //! 1280 unit `f32` quaternions, generated deterministically (no file, no randomness at run
 //! time): 1024 uniform on the unit 3-sphere (Shoemake's subgroup algorithm driven by
 //! SplitMix64 with seed 0x0A77_17DE) followed by 256 near gimbal lock (Z-Y-X pitch
 //! ±(90° − 10^-k°), k = 0…7, with yaw and roll from the same generator), so branchy
 //! implementations pay for their lock handling in proportion. The first quaternion is
-//! printed by the `inputs_are_the_documented_set` test of `tests/backend_peers.rs`.
-#![allow(dead_code)]
+//! printed by the `inputs_are_the_documented_set` test of `peers/tests/backend_peers.rs`.
 
 /// Number of quaternions in the set.
 pub const N: usize = 1280;

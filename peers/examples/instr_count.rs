@@ -4,10 +4,8 @@
 //!
 //! Usage: `instr_count <function> <repetitions>`; `instr_count list` prints the names.
 
-#[path = "../../benches/inputs/mod.rs"]
-mod inputs;
-#[path = "../../benches/peers/mod.rs"]
-mod peers;
+use attitude_eval::bench_inputs as inputs;
+use attitude_peers::zyx as peers;
 
 use attitude::{Dcm, Fast, Libm, Math, Micromath, Quaternion, ZyxEuler};
 use std::hint::black_box;
@@ -77,7 +75,7 @@ fn jobs() -> Vec<Job> {
             each(&d.raw, peers::quaternion_core_zyx)
         }),
         ("micromath_to_euler", |d| each(&d.raw, peers::micromath_zyx)),
-        ("seed_libm_zyx", |d| each(&d.raw, peers::seed_libm_zyx)),
+        ("plain_libm_zyx", |d| each(&d.raw, peers::plain_libm_zyx)),
         ("glam_vec4_try_normalize", |d| {
             each(&d.raw, |q| {
                 glam::Vec4::new(q[1], q[2], q[3], q[0]).try_normalize()

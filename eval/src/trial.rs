@@ -1,7 +1,6 @@
 //! Loading one BROAD trial from the CSV written by the data converter, plain or gzip.
 //!
-//! Format (see `../shared/data/broad/README.md`): `#` comment lines (one may carry
-//! `sampling_rate_hz=…`), a column line, then one row per sample with the 14 columns
+//! Format: `#` comment lines (one may carry `sampling_rate_hz=…`), a column line, then one row per sample with the 14 columns
 //! `gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z,opt_w,opt_x,opt_y,opt_z,movement`.
 //! The four `opt_*` cells are all empty where the optical markers were lost.
 //!
@@ -15,40 +14,7 @@ use std::fs::File;
 use std::io::{BufRead, BufReader, Read};
 use std::path::Path;
 
-/// The columns, in the order the converter writes them.
-pub const COLUMNS: [&str; 14] = [
-    "gyr_x", "gyr_y", "gyr_z", "acc_x", "acc_y", "acc_z", "mag_x", "mag_y", "mag_z", "opt_w",
-    "opt_x", "opt_y", "opt_z", "movement",
-];
-
-/// BROAD's sampling rate, used when the file does not state one.
-pub const DEFAULT_RATE_HZ: f64 = 285.714_285_7;
-
-/// One sample of a trial.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Sample {
-    /// Gyroscope, sensor frame, rad/s.
-    pub gyro_rad_s: [f64; 3],
-    /// Accelerometer, sensor frame, m/s² (+g on z when flat).
-    pub acc_m_s2: [f64; 3],
-    /// Magnetometer, sensor frame, µT.
-    pub mag_ut: [f64; 3],
-    /// Optical reference, scalar first, sensor relative to ENU; `None` where markers were lost.
-    pub opt: Option<[f64; 4]>,
-    /// Part of the movement phase (the only samples the metric scores).
-    pub movement: bool,
-}
-
-impl Sample {
-    /// `true` when every gyro, accelerometer and magnetometer value is finite.
-    pub fn is_finite(&self) -> bool {
-        self.gyro_rad_s
-            .iter()
-            .chain(&self.acc_m_s2)
-            .chain(&self.mag_ut)
-            .all(|x| x.is_finite())
-    }
-}
+use crate::sample::{Sample, COLUMNS, DEFAULT_RATE_HZ};
 
 /// A loaded trial.
 #[derive(Clone, Debug)]

@@ -4,8 +4,8 @@
 //! Each benchmark runs its function once over the whole input set per iteration; divide by
 //! 1280 for ns per call (`python3 tools/bench_table.py` does, and prints the ratios).
 
-mod inputs;
-mod peers;
+use attitude_eval::bench_inputs as inputs;
+use attitude_peers::zyx as peers;
 
 use attitude::{Dcm, Fast, Libm, Math, Micromath, Quaternion, ZyxEuler};
 use criterion::{black_box, criterion_group, criterion_main, Criterion};
@@ -82,8 +82,8 @@ fn all(c: &mut Criterion) {
     g.bench_function("micromath_to_euler", |b| {
         b.iter(over(&raw, peers::micromath_zyx))
     });
-    g.bench_function("seed_libm_zyx", |b| {
-        b.iter(over(&raw, peers::seed_libm_zyx))
+    g.bench_function("plain_libm_zyx", |b| {
+        b.iter(over(&raw, peers::plain_libm_zyx))
     });
     let glam_qs: Vec<glam::Quat> = raw
         .iter()

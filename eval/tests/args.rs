@@ -1,14 +1,8 @@
 //! Command-line parsing and filter construction of the `broad` example: every wrong input is
 //! an error message, never a panic.
 
-#[path = "../examples/broad/args.rs"]
-#[allow(dead_code)]
-mod args;
-#[path = "../examples/broad/filters.rs"]
-#[allow(dead_code)]
-mod filters;
-
 use args::{parse, Backend, Command, Precision};
+use attitude_eval::{args, filters};
 use filters::{build, FilterSpec};
 
 fn p(args: &[&str]) -> Result<Command, String> {

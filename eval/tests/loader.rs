@@ -1,17 +1,15 @@
-//! The BROAD trial loader (examples/broad/trial.rs): the committed sample, malformed input
+//! The BROAD trial loader (`attitude_eval::trial`): the committed sample, malformed input
 //! that must give an error naming the line, never a panic, and non-finite sensor values that
 //! load as bad samples.
 
-#[path = "../examples/broad/trial.rs"]
-#[allow(dead_code)]
-mod trial;
-
+use attitude_eval::trial;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
-use trial::{load, parse, trial_name, LoadError, DEFAULT_RATE_HZ};
+use attitude_eval::sample::DEFAULT_RATE_HZ;
+use trial::{load, parse, trial_name, LoadError};
 
-const SAMPLE: &str = "examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
+const SAMPLE: &str = "../examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
 const HEADER: &str =
     "gyr_x,gyr_y,gyr_z,acc_x,acc_y,acc_z,mag_x,mag_y,mag_z,opt_w,opt_x,opt_y,opt_z,movement";
 const ROW_REF: &str = "0.1,0.2,0.3,0.0,0.0,9.81,20,0,-40,1,0,0,0,1";

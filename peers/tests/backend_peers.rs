@@ -1,10 +1,8 @@
 //! The benchmark peers compute the same task as `attitude::ZyxEuler` on the benchmark inputs
 //! (so `cargo bench` compares like with like), and the input set is the documented one.
 
-#[path = "../benches/inputs/mod.rs"]
-mod inputs;
-#[path = "../benches/peers/mod.rs"]
-mod peers;
+use attitude_eval::bench_inputs as inputs;
+use attitude_peers::zyx as peers;
 
 use attitude::{Fast, Quaternion};
 
@@ -37,7 +35,7 @@ fn exact_peers_agree_with_zyx_euler() {
         ("glam", peers::glam_zyx as fn(&[f32; 4]) -> [f32; 3]),
         ("nalgebra", peers::nalgebra_zyx),
         ("quaternion-core", peers::quaternion_core_zyx),
-        ("seed libm", peers::seed_libm_zyx),
+        ("plain libm", peers::plain_libm_zyx),
     ] {
         let w = worst_vs_attitude(f);
         assert!(w < 1e-4, "{name}: worst {w:e} rad");
