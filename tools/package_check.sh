@@ -18,7 +18,7 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 
 # Cargo adds .cargo_vcs_info.json (only in a git checkout), Cargo.toml.orig and Cargo.lock itself.
-if ! all=$(cargo package --list --allow-dirty 2>"$log"); then
+if ! all=$(cargo package -p attitude --list --allow-dirty 2>"$log"); then
     cat "$log" >&2
     echo "package_check: cargo package --list failed" >&2
     exit 1
@@ -46,7 +46,7 @@ fi
 
 # Builds the packaged crate on its own (the verify step), so a file the library needs but the
 # include list forgets fails here rather than on crates.io.
-if ! cargo package --allow-dirty >"$log" 2>&1; then
+if ! cargo package -p attitude --allow-dirty >"$log" 2>&1; then
     cat "$log" >&2
     complain "cargo package (with verification) failed"
 fi

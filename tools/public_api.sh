@@ -6,9 +6,8 @@
 #   tools/public_api.sh --base REV  also fail if api/public-api.txt differs from git REV while
 #                                   CHANGELOG.md does not (CI passes its target branch, if any)
 #
-# Documented with every feature that adds API, as docs.rs shows it. The `default-*` backend
-# selectors are left out: they are mutually exclusive and choose, not add (issue 8 removes them;
-# then this is exactly --all-features).
+# Documented with every feature, as docs.rs shows it (`all-features`): each one is additive.
+# `default` is the empty set, so naming it or not changes nothing.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -27,14 +26,14 @@ read -r features target_dir < <(cargo metadata --no-deps --format-version 1 | py
 import json, sys
 metadata = json.load(sys.stdin)
 package = next(p for p in metadata["packages"] if p["name"] == "attitude")
-features = ",".join(f for f in sorted(package["features"]) if not f.startswith("default"))
+features = ",".join(f for f in sorted(package["features"]) if f != "default")
 print(features or "none", metadata["target_directory"])')
 if [ "$features" = none ]; then features=; fi
 doc_dir="$target_dir/doc/attitude"
 
 # rustdoc never deletes the page of a removed item, so start from an empty crate directory.
 rm -rf "$doc_dir"
-cargo doc --no-deps --quiet --features "$features"
+cargo doc -p attitude --no-deps --quiet --features "$features"
 current=$(python3 tools/public_api.py "$doc_dir")
 
 if [ "$bless" = 1 ]; then
