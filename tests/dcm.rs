@@ -81,7 +81,7 @@ proptest! {
     }
 
     /// Where eq. 9.2.41 is well conditioned (|θ| ≤ 80°), the crate's angles are its angles,
-    /// and likewise for the Z-Y-X formulas of CONVENTIONS.md.
+    /// and likewise for the Z-Y-X formulas of docs/frames.md.
     #[test]
     fn angles_equal_the_dcm_formulas_away_from_lock(q in unit_quaternion()) {
         let t = q.to_dcm();

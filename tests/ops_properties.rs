@@ -1,4 +1,4 @@
-//! Property tests of the operations of issue 8 §3 against the crate's existing conversions
+//! Property tests of the quaternion operations (slerp, log/exp, shortest arc, product, angle) against the crate's existing conversions
 //! (to_dcm, angle_to, from_axis_angle, rotate_body_to_nav, the Euler angles), and the answers
 //! they document for bad input.
 

@@ -1,4 +1,4 @@
-//! The operations of issue 8 §3 against scipy's Rotation (tests/data/ops_reference.csv, made
+//! The quaternion operations against scipy's Rotation (tests/data/ops_reference.csv, made
 //! by tools/gen_ops_reference.py from f32 inputs): slerp (including extrapolation), log, the
 //! shortest arc and the product, in f64 and in f32 with every backend.
 

@@ -1,4 +1,4 @@
-//! The textbook, ANO and Z-Y-X orders against each other, as CONVENTIONS.md states the relations.
+//! The textbook, ANO and Z-Y-X orders against each other, as docs/frames.md states the relations.
 
 mod common;
 
@@ -65,7 +65,7 @@ proptest! {
     }
 }
 
-/// ANO yaw against the textbook heading after relabelling, within CONVENTIONS.md's tilt bounds
+/// ANO yaw against the textbook heading after relabelling, within docs/frames.md's tilt bounds
 /// (both |roll| and |pitch| at most the tilt), and the bounds are nearly reached (they are the
 /// real size of the discrepancy, not loose).
 #[test]

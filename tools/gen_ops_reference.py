@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Generates tests/data/ops_reference.csv: the operations of issue 8 §3 computed by scipy's
+"""Generates tests/data/ops_reference.csv: the quaternion operations computed by scipy's
 Rotation, an oracle independent of the crate.
 
 Every input is rounded to f32 first and the reference is computed in f64 from that f32 value,

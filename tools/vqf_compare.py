@@ -3,7 +3,7 @@
 from the first sample and from cold starts part-way in, scored with BROAD's metric.
 
     pip install vqf numpy
-    python3 tools/vqf_compare.py ../shared/data/broad/*.csv.gz
+    python3 tools/vqf_compare.py BROAD/*.csv.gz
     python3 tools/vqf_compare.py --vqf-only --starts 0,0.5 FILE.csv.gz...
 
 A start fraction F drops the first F of each trial's rows (header lines kept) and starts both

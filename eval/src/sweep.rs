@@ -199,7 +199,7 @@ pub fn measure_f64<M: Math<f64>>(step_deg: f64, order: Order) -> Worst {
                     ),
                     Order::Ano => {
                         // ANO roll and pitch are the Z-Y-X ones; ANO yaw is the Z-Y-X yaw of
-                        // the conjugate (CONVENTIONS.md), taken with the half-angle method.
+                        // the conjugate (docs/frames.md), taken with the half-angle method.
                         let q = ZyxEuler::<f64>::from_degrees(RollDeg(b), PitchDeg(p), YawDeg(a))
                             .to_quaternion();
                         let yaw = q.conjugate().to_zyx_euler().yaw_rad.to_degrees();

@@ -87,7 +87,7 @@ pub trait AttitudeFilter<F: Real> {
     /// is refused (`AttitudeError`) and the state left unchanged.
     fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError>;
     /// Turns the estimate about the vertical to the ENU heading `heading_rad` (the textbook
-    /// order's Ψ, positive north-by-east: see `CONVENTIONS.md`), tilt unchanged. With a
+    /// order's Ψ, positive north-by-east: see `docs/frames.md`), tilt unchanged. With a
     /// magnetometer the filter keeps pulling the heading to magnetic north afterwards. A NaN
     /// or ±∞ heading is refused (`AttitudeError::NonFinite`), state unchanged. At pitch ±90°
     /// the heading is not observable and the split between heading and roll is arbitrary.

@@ -25,10 +25,10 @@ use super::{fast_atan2, fast_sincos, fast_sqrt, Math};
 /// a fast approximation would only lose accuracy.
 ///
 /// ```
-/// use attitude::{Fast, Quaternion};
+/// use attitude::{Fast, Libm, Quaternion};
 /// let q = Quaternion::new(0.9f32, 0.1, 0.3, -0.2).normalize_or_identity();
 /// let fast = q.with_math::<Fast>().to_zyx_euler();
-/// let libm = q.to_zyx_euler();
+/// let libm = q.with_math::<Libm>().to_zyx_euler();
 /// assert!((fast.yaw_rad - libm.yaw_rad).abs() < 1e-6);
 /// ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

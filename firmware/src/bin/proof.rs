@@ -104,7 +104,7 @@ fn exercise<F: Real, M: Math<F>>() {
         black_box(u.to_ano_euler());
     }
 
-    // Issue 8 §3 operations (branch ops); the backend-dependent ones through their hot.rs
+    // The quaternion operations (slerp, log, arc, product); the backend-dependent ones through their hot.rs
     // wrappers, so the soft-double check below walks them too.
     let u = q.normalize_or_identity();
     let w = other.normalize_or_identity();
