@@ -1,15 +1,17 @@
 //! The exponential and logarithm maps between unit quaternions and rotation vectors.
 //!
 //! A rotation vector φ has the rotation axis as its direction and the angle in radians as its
-//! length: q = exp(φ/2) = (cos(|φ|/2), φ/|φ|·sin(|φ|/2)). The forward map is the gyro
-//! integrator's kernel (in `ahrs::integrate`, shared with [`exponential`](crate::ahrs::integrate::exponential));
-//! this file adds its inverse and puts both on [`UnitQuaternion`].
+//! length: q = exp(φ/2) = (cos(|φ|/2), φ/|φ|·sin(|φ|/2)). Both maps live here; the gyro
+//! integrators ([`exponential`](crate::ahrs::integrate::exponential) and the others in
+//! `ahrs::integrate`) and the filters apply the forward one.
 
 use crate::axis_angle::axis_angle;
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
+use crate::quaternion::Quaternion;
 use crate::real::Real;
-use crate::unit_quaternion::UnitQuaternion;
+use crate::unit_quaternion::{unit_from_sin_cos, UnitQuaternion};
+use crate::vec3;
 
 impl<F: Real> UnitQuaternion<F> {
     /// exp: the rotation by the rotation vector `phi_rad` (axis φ/|φ|, angle |φ| radians, any
@@ -67,5 +69,43 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
     pub fn to_rotation_vector_rad(self) -> [F; 3] {
         let (axis, angle_rad) = axis_angle::<F, M>(self.get());
         axis.map(|c| c * angle_rad)
+    }
+
+    /// The kernel of [`UnitQuaternion::from_rotation_vector_rad`] (exp(φ/2)), which the
+    /// integrators of `ahrs::integrate` and the filters apply: a series replaces sin/cos below
+    /// 0.5 rad in f32 and 0.017 rad in f64 (accurate to rounding, exact identity at φ = 0, and
+    /// no sin_cos call for ordinary gyro steps); `Err` when φ is not finite or |φ|² overflows.
+    pub(crate) fn rotation_vector_to_quaternion(
+        phi_rad: [F; 3],
+    ) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let theta2 = vec3::dot(phi_rad, phi_rad);
+        if !theta2.is_finite() {
+            return Err(AttitudeError::NonFinite);
+        }
+        // cos(θ/2) and sin(θ/2)/θ by their series below a type-dependent angle: no division by
+        // a tiny θ, exact at 0, and no sin_cos call for the small steps a fast loop takes.
+        let (c, sinc_half, from_sin_cos) = if theta2 < F::ROTATION_VECTOR_SERIES_MAX_SQUARED {
+            let t4 = theta2 * theta2;
+            let c = F::ONE - theta2 / F::from_u32(8) + t4 / F::from_u32(384)
+                - t4 * theta2 / F::from_u32(46080);
+            let s = F::HALF - theta2 / F::from_u32(48) + t4 / F::from_u32(3840);
+            (c, s, false)
+        } else {
+            let theta = M::sqrt(theta2);
+            let (s, c) = M::sin_cos(theta * F::HALF);
+            (c, s / theta, true)
+        };
+        let q = Quaternion::new(
+            c,
+            phi_rad[0] * sinc_half,
+            phi_rad[1] * sinc_half,
+            phi_rad[2] * sinc_half,
+        );
+        Ok(if from_sin_cos {
+            unit_from_sin_cos::<F, M>(q)
+        } else {
+            // The series is unit to rounding by construction.
+            UnitQuaternion::new_unchecked(q)
+        })
     }
 }

@@ -10,7 +10,8 @@
 //! `q.with_math::<M>().first_order(gyro_rad_s, dt_s)` for a [`Quaternion`] `q`
 //! (`u.into_inner().with_math::<M>()` for a [`UnitQuaternion`] `u`), and
 //! `WithMath::<UnitQuaternion<F>, M>::from_rotation_vector_rad(phi_rad)` for the rotation of one
-//! rotation vector ([`UnitQuaternion::from_rotation_vector_rad`], the kernel of [`exponential`]);
+//! rotation vector ([`UnitQuaternion::from_rotation_vector_rad`], the core's exponential map,
+//! which [`exponential`] and [`delta_angle`] apply);
 //! [`ConingIntegrator`] takes the backend as a type parameter, like the filters.
 //!
 //! | method | rate samples per step | global error, ω varying | ω constant over the step | cost per step |
@@ -42,7 +43,7 @@ use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
-use crate::unit_quaternion::{unit_from_sin_cos, UnitQuaternion};
+use crate::unit_quaternion::UnitQuaternion;
 use crate::vec3;
 
 /// ½·q ⊗ (0, ω): the quaternion rate for the body rate ω.
@@ -222,46 +223,6 @@ impl<F: Real, M: Math<F>> WithMath<Quaternion<F>, M> {
         }
         let dq = WithMath::<UnitQuaternion<F>, M>::rotation_vector_to_quaternion(delta_theta_rad)?;
         (*self.get() * *dq).with_math::<M>().try_normalize()
-    }
-}
-
-impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
-    /// The kernel of [`UnitQuaternion::from_rotation_vector_rad`] (exp(φ/2)), shared with the
-    /// integrators: a series replaces sin/cos below 0.5 rad in f32 and 0.017 rad in f64
-    /// (accurate to rounding, exact identity at φ = 0, and no sin_cos call for ordinary gyro
-    /// steps); `Err` when φ is not finite or |φ|² overflows.
-    pub(crate) fn rotation_vector_to_quaternion(
-        phi_rad: [F; 3],
-    ) -> Result<UnitQuaternion<F>, AttitudeError> {
-        let theta2 = vec3::dot(phi_rad, phi_rad);
-        if !theta2.is_finite() {
-            return Err(AttitudeError::NonFinite);
-        }
-        // cos(θ/2) and sin(θ/2)/θ by their series below a type-dependent angle: no division by
-        // a tiny θ, exact at 0, and no sin_cos call for the small steps a fast loop takes.
-        let (c, sinc_half, from_sin_cos) = if theta2 < F::ROTATION_VECTOR_SERIES_MAX_SQUARED {
-            let t4 = theta2 * theta2;
-            let c = F::ONE - theta2 / F::from_u32(8) + t4 / F::from_u32(384)
-                - t4 * theta2 / F::from_u32(46080);
-            let s = F::HALF - theta2 / F::from_u32(48) + t4 / F::from_u32(3840);
-            (c, s, false)
-        } else {
-            let theta = M::sqrt(theta2);
-            let (s, c) = M::sin_cos(theta * F::HALF);
-            (c, s / theta, true)
-        };
-        let q = Quaternion::new(
-            c,
-            phi_rad[0] * sinc_half,
-            phi_rad[1] * sinc_half,
-            phi_rad[2] * sinc_half,
-        );
-        Ok(if from_sin_cos {
-            unit_from_sin_cos::<F, M>(q)
-        } else {
-            // The series is unit to rounding by construction.
-            UnitQuaternion::new_unchecked(q)
-        })
     }
 }
 
