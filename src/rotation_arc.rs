@@ -71,20 +71,31 @@ fn rotation_arc<F: Real, M: Math<F>>(
 
 /// The shortest arc from the unit vector `v` to straight up (0, 0, 1), the tilt correction of
 /// the filters and of a tilt-only start: `from_rotation_arc(v, z)` for a vector already unit,
-/// at the cost of one inverse square root (axis v × z, angle acos(v_z)). Exactly opposite (v_z = −1) has no unique axis;
-/// the half turn about x is taken. The result never has a vertical part (q3 = 0).
-pub(crate) fn arc_to_up<F: Real, M: Math<F>>(v: [F; 3]) -> Quaternion<F> {
-    let one_plus_z = F::ONE + v[2];
-    if !one_plus_z.is_finite() || one_plus_z <= F::EPSILON {
-        return Quaternion::new(F::ZERO, F::ONE, F::ZERO, F::ZERO);
-    }
-    // q = (cos(α/2), sin(α/2)·axis) with cos α = v_z: cos(α/2) = sqrt((1+v_z)/2) and
-    // sin(α/2)·(v_y, −v_x, 0)/|v_h| = (v_y, −v_x, 0)/(2·cos(α/2)).
-    // One inverse root gives both: w = x/√x and 1/(2w) = (1/√x)/2, x = (1 + v_z)/2.
-    let x = one_plus_z * F::HALF;
-    let r = M::inv_sqrt(x);
-    let (w, k) = (x * r, r * F::HALF);
-    Quaternion::new(w, v[1] * k, -v[0] * k, F::ZERO)
+/// at the cost of one normalization (axis v × z, angle acos(v_z)). Exactly opposite (v_z = −1,
+/// no horizontal part) has no unique axis; the half turn about x is taken. The result never has
+/// a vertical part (q3 = 0), and it is unit within the type's tolerance for every input, also
+/// when |v| is 1 only to the rounding of the caller's normalization.
+pub(crate) fn arc_to_up<F: Real, M: Math<F>>(v: [F; 3]) -> UnitQuaternion<F> {
+    // q ∝ (1 + v·z, v × z) = (1 + v_z, v_y, −v_x, 0), normalized. Near upside down 1 + v_z
+    // cancels: a rounding δ of |v|² = 1 would become a relative error δ/(1 + v_z) of the
+    // scalar part, so there it is taken as h²/(1 − v_z) (h² = v_x² + v_y², equal for |v| = 1),
+    // which has no cancellation. Normalizing the result, rather than scaling by 1/√(2(1 + v_z)),
+    // keeps |q| = 1 whatever |v| is.
+    let h2 = v[0] * v[0] + v[1] * v[1];
+    let scalar = if v[2] >= F::ZERO {
+        F::ONE + v[2]
+    } else {
+        h2 / (F::ONE - v[2])
+    };
+    Quaternion::new(scalar, v[1], -v[0], F::ZERO)
+        .with_math::<M>()
+        .try_normalize()
+        .unwrap_or(UnitQuaternion::new_unchecked(Quaternion::new(
+            F::ZERO,
+            F::ONE,
+            F::ZERO,
+            F::ZERO,
+        )))
 }
 
 /// The rotation by π about a unit axis perpendicular to the unit vector `a`.
@@ -97,7 +108,16 @@ fn half_turn_perpendicular_to<F: Real, M: Math<F>>(a: [F; 3]) -> UnitQuaternion<
     } else {
         [F::ZERO, F::ZERO, F::ONE]
     };
-    // |a × e| ≥ √(2/3) for the least-aligned axis, so this normalization cannot fail.
-    let axis = try_unit::<F, M>(cross(a, e)).unwrap_or([e[1], e[2], e[0]]);
-    UnitQuaternion::new_unchecked(Quaternion::new(F::ZERO, axis[0], axis[1], axis[2]))
+    // |a × e| ≥ √(2/3) for the least-aligned axis, so this normalization cannot fail; the
+    // fallback, exactly unit, only answers rather than panics.
+    let axis = cross(a, e);
+    Quaternion::new(F::ZERO, axis[0], axis[1], axis[2])
+        .with_math::<M>()
+        .try_normalize()
+        .unwrap_or(UnitQuaternion::new_unchecked(Quaternion::new(
+            F::ZERO,
+            e[1],
+            e[2],
+            e[0],
+        )))
 }

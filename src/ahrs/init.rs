@@ -81,5 +81,5 @@ pub(crate) fn attitude_from_directions<F: Real, M: Math<F>>(
     });
     // Without a heading: the shortest arc that takes the sensor's up (a unit vector the gate
     // accepted) to ENU up, so no turn about the vertical is invented.
-    with_heading.unwrap_or_else(|| UnitQuaternion::new_unchecked(arc_to_up::<F, M>(up_b)))
+    with_heading.unwrap_or_else(|| arc_to_up::<F, M>(up_b))
 }
