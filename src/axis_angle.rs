@@ -51,9 +51,30 @@ pub(crate) fn axis_angle<F: Real, M: Math<F>>(q: &Quaternion<F>) -> ([F; 3], F) 
             // |v| as v·u: the normalization is accurate with every backend, an approximate
             // backend's sqrt need not be.
             let v_norm = v.dot(&u);
-            let angle_rad = F::TWO * M::atan2(v_norm, q.q0 * sign);
-            ([u.q1, u.q2, u.q3], angle_rad)
+            (
+                [u.q1, u.q2, u.q3],
+                angle_of_half::<F, M>(v_norm, q.q0 * sign),
+            )
         }
         Err(_) => ([F::ONE, F::ZERO, F::ZERO], F::ZERO),
+    }
+}
+
+/// 2·atan2(y, x) for y > 0 and x ≥ 0 (the rotation angle from the vector part's norm and |q0|),
+/// relatively accurate for small angles with every backend: the backends' atan2 errors are
+/// absolute (a few 1e-7 rad for `Fast`, more for `Micromath`), which is all of a 1e-7 rad
+/// angle, so below t = y/x ≈ 0.063 in f32 (angles below 0.126 rad; 2.8e-3 in f64) the series
+/// t − t³/3 + t⁵/5 takes over, accurate to rounding there. A half turn (x = 0) makes t infinite
+/// and goes to atan2.
+#[inline]
+fn angle_of_half<F: Real, M: Math<F>>(y: F, x: F) -> F {
+    let t = y / x;
+    let t2 = t * t;
+    if t2 < F::ATAN_SERIES_MAX_SQUARED {
+        let five = F::from_u32(5);
+        let three = F::from_u32(3);
+        F::TWO * t * (F::ONE - t2 / three + t2 * t2 / five)
+    } else {
+        F::TWO * M::atan2(y, x)
     }
 }

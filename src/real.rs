@@ -36,6 +36,9 @@ pub(crate) mod sealed {
         /// The θ² below which the rotation-vector exponential uses its series: where the first
         /// omitted terms (θ⁸/10321920 and θ⁶/322560 relative) stay below ε/2.
         const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self;
+        /// The t² below which the rotation angle 2·atan(t) uses the series t − t³/3 + t⁵/5:
+        /// where the first omitted term (t⁶/7 relative) stays below ε/2.
+        const ATAN_SERIES_MAX_SQUARED: Self;
     }
 }
 
@@ -182,6 +185,7 @@ macro_rules! same_in_both_precisions {
 impl sealed::Sealed for f32 {
     same_in_both_precisions!();
     const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self = 0.25; // θ < 0.5 rad
+    const ATAN_SERIES_MAX_SQUARED: Self = 4e-3; // t < 0.063: angles below 0.126 rad
     #[inline]
     fn recip_pow2(m: Self) -> Option<Self> {
         let exp = ((m.to_bits() >> 23) & 0xff) as i32;
@@ -255,6 +259,7 @@ impl Real for f64 {
 impl sealed::Sealed for f64 {
     same_in_both_precisions!();
     const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self = 3e-4;
+    const ATAN_SERIES_MAX_SQUARED: Self = 8e-6; // t < 2.8e-3: angles below 5.6e-3 rad
     #[inline]
     fn recip_pow2(m: Self) -> Option<Self> {
         let exp = ((m.to_bits() >> 52) & 0x7ff) as i64;

@@ -39,9 +39,11 @@ impl<F: Real> UnitQuaternion<F> {
     /// `from_rotation_vector_rad(q.to_rotation_vector_rad())` is `q` (or `-q`) to rounding.
     ///
     /// It is [`to_axis_angle`](UnitQuaternion::to_axis_angle)'s axis times its angle, an atan2
-    /// of the vector part's norm and |q0| that is accurate for every angle (an `acos(q0)` loses
-    /// half its digits near 0 and π). With another backend:
-    /// [`WithMath::to_rotation_vector_rad`].
+    /// of the vector part's norm and |q0| (an `acos(q0)` loses half its digits near 0 and π).
+    /// Below 0.126 rad in f32 (5.6e-3 rad in f64) a series replaces the atan2, so small angles
+    /// are accurate to rounding relative to their size with every backend (down to the
+    /// smallest normal vector part); above, the angle carries the backend's absolute atan2
+    /// error (docs/accuracy.md). With another backend: [`WithMath::to_rotation_vector_rad`].
     ///
     /// ```
     /// use attitude::UnitQuaternion;

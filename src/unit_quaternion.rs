@@ -3,6 +3,7 @@
 
 use core::ops::{Deref, Neg};
 
+use crate::axis_angle::axis_angle;
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
@@ -134,9 +135,15 @@ impl<F: Real> UnitQuaternion<F> {
     }
 
     /// The angle in [0, π] radians of the rotation that takes `self` to `other`; 0 for q and −q.
+    /// It is the angle of [`to_axis_angle`](UnitQuaternion::to_axis_angle) of `self* ⊗ other`,
+    /// so small angles are accurate relative to their size with every backend (against the
+    /// identity down to 1e-10 rad and below; between two arbitrary attitudes the product's
+    /// rounding, about ε, is the floor).
     ///
     /// ```
     /// use attitude::UnitQuaternion;
+    /// let tiny = UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 1e-10);
+    /// assert!((tiny.angle_to(&UnitQuaternion::IDENTITY) / 1e-10 - 1.0).abs() < 1e-6);
     /// let q = UnitQuaternion::<f64>::from_axis_angle([0.0, 1.0, 0.0], 0.25);
     /// assert!((q.angle_to(&UnitQuaternion::IDENTITY) - 0.25).abs() < 1e-15);
     /// assert_eq!(q.angle_to(&-q), 0.0);
@@ -174,9 +181,10 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
     /// As [`UnitQuaternion::angle_to`], with the backend `M`.
     #[must_use]
     pub fn angle_to(self, other: &UnitQuaternion<F>) -> F {
-        let d = self.into_inner().conjugate() * **other;
-        let v = M::sqrt(d.q1 * d.q1 + d.q2 * d.q2 + d.q3 * d.q3);
-        F::TWO * M::atan2(v, d.q0.abs())
+        // The angle of the log map: a normalization, not a square root (an approximate
+        // backend's sqrt is off by its full error for tiny vector parts), and a small-angle
+        // series that keeps tiny angles relatively accurate with every backend.
+        axis_angle::<F, M>(&(self.into_inner().conjugate() * **other)).1
     }
 }
 

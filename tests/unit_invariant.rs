@@ -98,6 +98,12 @@ impl Worst {
     }
 
     fn check(&self, label: &str) {
+        let worst = self
+            .0
+            .iter()
+            .cloned()
+            .fold(("", 0.0), |a, b| if b.1 > a.1 { b } else { a });
+        println!("{label}: worst ||q| - 1| {:.2e} ({})", worst.1, worst.0);
         let bad: Vec<_> = self.0.iter().filter(|(_, w)| *w > TOL).collect();
         assert!(bad.is_empty(), "{label}: ||q| - 1| above {TOL}: {bad:?}");
     }
@@ -372,5 +378,8 @@ fn initial_attitude_near_upside_down_is_unit_and_points_up() {
             assert!((up[2] - 1.0).abs() < 1e-6, "{d:?}: {up:?}");
         }
     }
+    println!(
+        "initial_attitude, f32 default, within 5° of upside down: worst ||q| - 1| {worst:.2e}"
+    );
     assert!(worst <= TOL, "worst ||q| - 1| {worst}");
 }
