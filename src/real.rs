@@ -39,6 +39,9 @@ pub(crate) mod sealed {
         /// The t² below which the rotation angle 2·atan(t) uses the series t − t³/3 + t⁵/5:
         /// where the first omitted term (t⁶/7 relative) stays below ε/2.
         const ATAN_SERIES_MAX_SQUARED: Self;
+        /// 1e-6: a stored quaternion with ||q|² − 1| within this (||q| − 1| ≤ 5e-7, inside
+        /// `UnitQuaternion::NORM_TOLERANCE`) is read back as it is.
+        const STORED_UNIT_NORM_SQUARED_TOLERANCE: Self;
     }
 }
 
@@ -179,6 +182,7 @@ macro_rules! same_in_both_precisions {
         const FULL_TURN_DEG: Self = 360.0;
         const HALF_TURN_DEG: Self = 180.0;
         const ROTATION_TOLERANCE: Self = 1e-3;
+        const STORED_UNIT_NORM_SQUARED_TOLERANCE: Self = 1e-6;
     };
 }
 

@@ -67,3 +67,67 @@ fn a_unit_quaternion_is_normalized_on_the_way_in_and_rejects_zero_and_nan() {
     assert!((u.q0 - 0.6).abs() < 1e-6 && (u.q2 - 0.8).abs() < 1e-6);
     assert!(serde_json::from_str::<Quaternion<f32>>(r#"{"q0":1,"q1":0}"#).is_err());
 }
+
+mod bit_stability {
+    use attitude::{Fast, Libm, Math, Micromath, Quaternion, Real, UnitQuaternion, WithMath};
+    use proptest::prelude::*;
+
+    fn bits<F: Real>(u: &UnitQuaternion<F>) -> [u64; 4] {
+        u.to_array().map(|c| c.to_f64().to_bits())
+    }
+
+    /// Every unit quaternion the crate builds from `c` with the backend `M` (a normalization,
+    /// an axis-angle rotation, a product, a slerp), written and read back twice: the bits stay.
+    fn written_values_read_back_bit_for_bit<F, M>(c: [f64; 4]) -> Result<(), TestCaseError>
+    where
+        F: Real + serde::Serialize + serde::de::DeserializeOwned,
+        M: Math<F>,
+    {
+        let q = Quaternion::from_array(c.map(F::from_f64));
+        let Ok(u) = q.with_math::<M>().try_normalize() else {
+            return Ok(());
+        };
+        let axis = [c[1], c[2], c[3]].map(F::from_f64);
+        let r = WithMath::<UnitQuaternion<F>, M>::from_axis_angle(axis, F::from_f64(c[0] * 3.0));
+        for v in [u, r, u * r, u.with_math::<M>().slerp(&r, F::from_f64(0.3))] {
+            let once = super::round_trip(&v);
+            prop_assert_eq!(bits(&once), bits(&v), "{:?} came back as {:?}", v, once);
+            prop_assert_eq!(bits(&super::round_trip(&once)), bits(&v));
+        }
+        Ok(())
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(3000))]
+
+        #[test]
+        fn f32_values_the_crate_wrote_are_read_back_bit_for_bit(
+            c in prop::array::uniform4(-10.0f64..10.0)
+        ) {
+            written_values_read_back_bit_for_bit::<f32, Fast>(c)?;
+            written_values_read_back_bit_for_bit::<f32, Libm>(c)?;
+            written_values_read_back_bit_for_bit::<f32, Micromath>(c)?;
+        }
+
+        #[test]
+        fn f64_values_the_crate_wrote_are_read_back_bit_for_bit(
+            c in prop::array::uniform4(-10.0f64..10.0)
+        ) {
+            written_values_read_back_bit_for_bit::<f64, Libm>(c)?;
+        }
+
+        /// A stored quaternion outside the unit tolerance is still normalized on the way in.
+        #[test]
+        fn a_value_off_the_unit_sphere_is_normalized(
+            c in prop::array::uniform4(-1.0f64..1.0), k in 1.0001f64..10.0
+        ) {
+            let u = Quaternion::from_array(c.map(|x| x as f32)).try_normalize();
+            let Ok(u) = u else { return Ok(()); };
+            let scaled = Quaternion::from_array(u.to_array().map(|x| x * k as f32));
+            let json = serde_json::to_string(&scaled).unwrap();
+            let back: UnitQuaternion<f32> = serde_json::from_str(&json).unwrap();
+            prop_assert!((back.norm_squared() - 1.0).abs() < 1e-6);
+            prop_assert!(back.angle_to(&u) < 1e-3);
+        }
+    }
+}

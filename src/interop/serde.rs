@@ -2,10 +2,11 @@
 //! self-describing format (JSON, YAML) reads `{"q0": 1.0, "q1": 0.0, ...}`.
 //!
 //! The impls go through private mirror structs, so the public types carry no serde attributes.
-//! A [`UnitQuaternion`] is written as its four components, like a [`Quaternion`], and read back
-//! through [`Quaternion::try_normalize`]: any finite nonzero quaternion is accepted and
-//! normalized (a text format's rounding leaves |q| a few ulp off 1), while the zero quaternion
-//! and NaN or infinite components are a deserialization error.
+//! A [`UnitQuaternion`] is written as its four components, like a [`Quaternion`]. Read back, a
+//! quaternion with ||q|² − 1| ≤ 1e-6 (every value the crate builds) is taken as it is, so a save
+//! and load — or a hundred — keeps its bits; any other finite nonzero quaternion is normalized
+//! ([`Quaternion::try_normalize`]: another writer's rounding, a scaled value), while the zero
+//! quaternion and NaN or infinite components are a deserialization error.
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
@@ -101,8 +102,7 @@ impl<F: Real + Serialize> Serialize for UnitQuaternion<F> {
 
 impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for UnitQuaternion<F> {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        Quaternion::<F>::deserialize(deserializer)?
-            .try_normalize()
+        crate::unit_quaternion::from_stored(Quaternion::<F>::deserialize(deserializer)?)
             .map_err(serde::de::Error::custom)
     }
 }
