@@ -41,22 +41,23 @@
 #![deny(missing_docs)]
 
 pub mod ahrs;
-mod axis_angle;
 mod dcm;
 mod dcm_ops;
 mod error;
 pub mod euler;
 mod frames;
 pub mod interop;
-mod interpolate;
 mod math;
-mod ops;
 mod quaternion;
 mod real;
-mod rotation_arc;
-mod rotation_vector;
 mod unit_quaternion;
 mod vec3;
+
+/// The path the recommended filter (`ahrs/decoupled/`, being rewritten on another branch)
+/// imports the arc kernel from; its home is `unit_quaternion/construction.rs`.
+mod rotation_arc {
+    pub(crate) use crate::unit_quaternion::construction::arc_to_up;
+}
 
 pub use dcm::Dcm;
 pub use error::AttitudeError;

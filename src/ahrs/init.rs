@@ -17,7 +17,7 @@ use crate::ahrs::sample_gate::SampleGate;
 use crate::dcm::Dcm;
 use crate::math::{Math, WithMath};
 use crate::real::Real;
-use crate::rotation_arc::arc_to_up;
+use crate::unit_quaternion::construction::arc_to_up;
 use crate::unit_quaternion::UnitQuaternion;
 use crate::vec3;
 

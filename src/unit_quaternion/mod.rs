@@ -1,13 +1,19 @@
 //! The unit quaternion: a [`Quaternion`] whose norm is 1 by construction, so its extractions
 //! need no validation or rescaling.
 
+pub(crate) mod construction;
+pub(crate) mod conversion;
+mod interpolation;
+mod ops;
+mod rotation_vector;
+
 use core::ops::{Deref, Neg};
 
-use crate::axis_angle::axis_angle;
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::conversion::axis_angle;
 
 /// A rotation: a [`Quaternion`] with |q| = 1 within [`UnitQuaternion::NORM_TOLERANCE`].
 ///

@@ -1,10 +1,10 @@
 //! Interpolation between two attitudes: slerp (constant angular rate along the shorter great
 //! arc) and nlerp (the same path at a non-uniform rate, cheaper).
 
-use crate::axis_angle::axis_angle;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::conversion::axis_angle;
 use crate::unit_quaternion::UnitQuaternion;
 
 impl<F: Real> UnitQuaternion<F> {

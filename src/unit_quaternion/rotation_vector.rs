@@ -5,11 +5,11 @@
 //! integrators ([`exponential`](crate::ahrs::integrate::exponential) and the others in
 //! `ahrs::integrate`) and the filters apply the forward one.
 
-use crate::axis_angle::axis_angle;
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::conversion::axis_angle;
 use crate::unit_quaternion::{unit_from_sin_cos, UnitQuaternion};
 use crate::vec3;
 
