@@ -314,31 +314,3 @@ impl<F: Real, M: Math<F>> WithMath<Dcm<F>, M> {
         self.try_to_quaternion().unwrap_or(UnitQuaternion::IDENTITY)
     }
 }
-
-impl<F: Real> Quaternion<F> {
-    /// C_b^n by eq. 9.2.34 (the homogeneous form, |q|² times a rotation); see
-    /// [`Dcm::from_quaternion`] and, for how this differs from
-    /// [`Quaternion::rotate_body_to_nav`] on a non-unit q, its documentation.
-    #[must_use]
-    #[inline]
-    pub fn to_dcm(&self) -> Dcm<F> {
-        Dcm::from_quaternion(self)
-    }
-
-    /// C_b^n by eq. 9.2.33 (the 1 − 2(…) form); see [`Dcm::from_quaternion_unit_form`]. For
-    /// every q, `to_dcm_unit_form().mul_vec(v)` is [`Quaternion::rotate_body_to_nav`]`(v)`.
-    #[must_use]
-    #[inline]
-    pub fn to_dcm_unit_form(&self) -> Dcm<F> {
-        Dcm::from_quaternion_unit_form(self)
-    }
-}
-
-impl<F: Real> UnitQuaternion<F> {
-    /// C_b^n, a rotation matrix (eq. 9.2.34; for a unit q equal to eq. 9.2.33 up to rounding).
-    #[must_use]
-    #[inline]
-    pub fn to_dcm(&self) -> Dcm<F> {
-        Dcm::from_quaternion(self)
-    }
-}

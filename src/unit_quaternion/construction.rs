@@ -1,11 +1,119 @@
-//! The shortest-arc rotation that turns one direction into another.
+//! Building a [`UnitQuaternion`] from a rotation: an axis and an angle, a rotation vector (the
+//! exponential map, whose kernel the gyro integrators of `ahrs::integrate` and the filters
+//! apply), and the shortest arc that turns one direction into another (with `arc_to_up`, the
+//! tilt kernel of the filters and of a tilt-only start).
+//!
+//! A rotation vector φ has the rotation axis as its direction and the angle in radians as its
+//! length: q = exp(φ/2) = (cos(|φ|/2), φ/|φ|·sin(|φ|/2)); its inverse, the logarithm, is in
+//! `conversion.rs`.
 
 use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
-use crate::unit_quaternion::UnitQuaternion;
-use crate::vec3::{cross, try_unit};
+use crate::unit_quaternion::{unit_from_sin_cos, UnitQuaternion};
+use crate::vec3::{self, cross, try_unit};
+
+impl<F: Real> UnitQuaternion<F> {
+    /// The rotation by `angle_rad` about `axis` (eq. 9.2.31), the axis given in the navigation
+    /// frame. The axis need not be unit length.
+    ///
+    /// A zero or non-finite axis, or a non-finite angle, gives [`UnitQuaternion::IDENTITY`].
+    /// With another backend: [`WithMath::<UnitQuaternion<F>, M>::from_axis_angle`](WithMath::from_axis_angle).
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
+    /// let q = UnitQuaternion::<f64>::from_axis_angle([0.0, 0.0, 2.0], core::f64::consts::PI);
+    /// assert!((q.q0).abs() < 1e-15 && (q.q3 - 1.0).abs() < 1e-15);
+    /// ```
+    #[must_use]
+    #[inline(always)]
+    pub fn from_axis_angle(axis: [F; 3], angle_rad: F) -> Self {
+        WithMath::<Self, F::DefaultMath>::from_axis_angle(axis, angle_rad)
+    }
+
+    /// exp: the rotation by the rotation vector `phi_rad` (axis φ/|φ|, angle |φ| radians, any
+    /// length), [`from_axis_angle`](UnitQuaternion::from_axis_angle)`(φ, |φ|)`. The axis has the
+    /// same coordinates in both frames, as the rotation leaves it fixed. Exact at φ = 0 and
+    /// accurate to rounding for small angles (a series replaces sin/cos there).
+    ///
+    /// Errors: [`AttitudeError::NonFinite`] when a component is NaN or infinite, or |φ|²
+    /// overflows. With another backend:
+    /// [`WithMath::<UnitQuaternion<F>, M>::from_rotation_vector_rad`](WithMath::from_rotation_vector_rad).
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
+    /// let q = UnitQuaternion::<f64>::from_rotation_vector_rad([0.0, 0.0, 0.5]).unwrap();
+    /// let same = UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], 0.5);
+    /// assert!(q.angle_to(&same) < 1e-15);
+    /// ```
+    #[inline(always)]
+    pub fn from_rotation_vector_rad(phi_rad: [F; 3]) -> Result<Self, AttitudeError> {
+        WithMath::<Self, F::DefaultMath>::from_rotation_vector_rad(phi_rad)
+    }
+}
+
+impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
+    /// As [`UnitQuaternion::from_axis_angle`], with the backend `M`.
+    #[must_use]
+    pub fn from_axis_angle(axis: [F; 3], angle_rad: F) -> UnitQuaternion<F> {
+        let Ok(u) = Quaternion::new(F::ZERO, axis[0], axis[1], axis[2])
+            .with_math::<M>()
+            .try_normalize()
+        else {
+            return UnitQuaternion::IDENTITY;
+        };
+        if !angle_rad.is_finite() {
+            return UnitQuaternion::IDENTITY;
+        }
+        let (s, c) = M::sin_cos(angle_rad * F::HALF);
+        unit_from_sin_cos::<F, M>(Quaternion::new(c, u.q1 * s, u.q2 * s, u.q3 * s))
+    }
+
+    /// As [`UnitQuaternion::from_rotation_vector_rad`], with the backend `M`.
+    #[inline]
+    pub fn from_rotation_vector_rad(phi_rad: [F; 3]) -> Result<UnitQuaternion<F>, AttitudeError> {
+        Self::rotation_vector_to_quaternion(phi_rad)
+    }
+
+    /// The kernel of [`UnitQuaternion::from_rotation_vector_rad`] (exp(φ/2)), which the
+    /// integrators of `ahrs::integrate` and the filters apply: a series replaces sin/cos below
+    /// 0.5 rad in f32 and 0.017 rad in f64 (accurate to rounding, exact identity at φ = 0, and
+    /// no sin_cos call for ordinary gyro steps); `Err` when φ is not finite or |φ|² overflows.
+    pub(crate) fn rotation_vector_to_quaternion(
+        phi_rad: [F; 3],
+    ) -> Result<UnitQuaternion<F>, AttitudeError> {
+        let theta2 = vec3::dot(phi_rad, phi_rad);
+        if !theta2.is_finite() {
+            return Err(AttitudeError::NonFinite);
+        }
+        // cos(θ/2) and sin(θ/2)/θ by their series below a type-dependent angle: no division by
+        // a tiny θ, exact at 0, and no sin_cos call for the small steps a fast loop takes.
+        let (c, sinc_half, from_sin_cos) = if theta2 < F::ROTATION_VECTOR_SERIES_MAX_SQUARED {
+            let t4 = theta2 * theta2;
+            let c = F::ONE - theta2 / F::from_u32(8) + t4 / F::from_u32(384)
+                - t4 * theta2 / F::from_u32(46080);
+            let s = F::HALF - theta2 / F::from_u32(48) + t4 / F::from_u32(3840);
+            (c, s, false)
+        } else {
+            let theta = M::sqrt(theta2);
+            let (s, c) = M::sin_cos(theta * F::HALF);
+            (c, s / theta, true)
+        };
+        let q = Quaternion::new(
+            c,
+            phi_rad[0] * sinc_half,
+            phi_rad[1] * sinc_half,
+            phi_rad[2] * sinc_half,
+        );
+        Ok(if from_sin_cos {
+            unit_from_sin_cos::<F, M>(q)
+        } else {
+            // The series is unit to rounding by construction.
+            UnitQuaternion::new_unchecked(q)
+        })
+    }
+}
 
 impl<F: Real> UnitQuaternion<F> {
     /// The smallest rotation that turns the direction `from` into the direction `to` (any

@@ -1,6 +1,9 @@
-//! A unit quaternion as a rotation axis and angle: the inverse of
-//! [`UnitQuaternion::from_axis_angle`].
+//! A [`UnitQuaternion`] as other forms of its rotation: an axis and an angle (the inverse of
+//! [`UnitQuaternion::from_axis_angle`]), a rotation vector (the logarithm, the inverse of
+//! [`UnitQuaternion::from_rotation_vector_rad`]) and C_b^n (the Euler extractions are generated
+//! per order in `src/euler/mod.rs`).
 
+use crate::dcm::Dcm;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -28,6 +31,36 @@ impl<F: Real> UnitQuaternion<F> {
     pub fn to_axis_angle(&self) -> ([F; 3], F) {
         self.with_math::<F::DefaultMath>().to_axis_angle()
     }
+
+    /// log: the rotation vector φ of this rotation, the shorter way round (|φ| ∈ [0, π]), so
+    /// `q` and `-q` give the same φ; a half turn (q0 = 0) gives the φ along +(q1, q2, q3).
+    /// `from_rotation_vector_rad(q.to_rotation_vector_rad())` is `q` (or `-q`) to rounding.
+    ///
+    /// It is [`to_axis_angle`](UnitQuaternion::to_axis_angle)'s axis times its angle, an atan2
+    /// of the vector part's norm and |q0| (an `acos(q0)` loses half its digits near 0 and π).
+    /// Below 0.126 rad in f32 (5.6e-3 rad in f64) a series replaces the atan2, so small angles
+    /// are accurate to rounding relative to their size with every backend (down to the
+    /// smallest normal vector part); above, the angle carries the backend's absolute atan2
+    /// error (docs/accuracy.md). With another backend: [`WithMath::to_rotation_vector_rad`].
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
+    /// let q = UnitQuaternion::<f64>::from_axis_angle([0.0, 1.0, 0.0], -0.75);
+    /// let phi = q.to_rotation_vector_rad();
+    /// assert!(phi[0].abs() < 1e-15 && (phi[1] + 0.75).abs() < 1e-15 && phi[2].abs() < 1e-15);
+    /// ```
+    #[must_use]
+    #[inline(always)]
+    pub fn to_rotation_vector_rad(&self) -> [F; 3] {
+        self.with_math::<F::DefaultMath>().to_rotation_vector_rad()
+    }
+
+    /// C_b^n, a rotation matrix (eq. 9.2.34; for a unit q equal to eq. 9.2.33 up to rounding).
+    #[must_use]
+    #[inline]
+    pub fn to_dcm(&self) -> Dcm<F> {
+        Dcm::from_quaternion(self)
+    }
 }
 
 impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
@@ -36,6 +69,14 @@ impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
     #[inline]
     pub fn to_axis_angle(self) -> ([F; 3], F) {
         axis_angle::<F, M>(self.get())
+    }
+
+    /// As [`UnitQuaternion::to_rotation_vector_rad`], with the backend `M`.
+    #[must_use]
+    #[inline]
+    pub fn to_rotation_vector_rad(self) -> [F; 3] {
+        let (axis, angle_rad) = axis_angle::<F, M>(self.get());
+        axis.map(|c| c * angle_rad)
     }
 }
 

@@ -5,7 +5,6 @@ pub(crate) mod construction;
 pub(crate) mod conversion;
 mod interpolation;
 mod ops;
-mod rotation_vector;
 
 use core::ops::{Deref, Neg};
 
@@ -13,7 +12,6 @@ use crate::error::AttitudeError;
 use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
-use crate::unit_quaternion::conversion::axis_angle;
 
 /// A rotation: a [`Quaternion`] with |q| = 1 within [`UnitQuaternion::NORM_TOLERANCE`].
 ///
@@ -94,103 +92,10 @@ impl<F: Real> UnitQuaternion<F> {
         &self.q
     }
 
-    /// The rotation by `angle_rad` about `axis` (eq. 9.2.31), the axis given in the navigation
-    /// frame. The axis need not be unit length.
-    ///
-    /// A zero or non-finite axis, or a non-finite angle, gives [`UnitQuaternion::IDENTITY`].
-    /// With another backend: [`WithMath::<UnitQuaternion<F>, M>::from_axis_angle`](WithMath::from_axis_angle).
-    ///
-    /// ```
-    /// use attitude::UnitQuaternion;
-    /// let q = UnitQuaternion::<f64>::from_axis_angle([0.0, 0.0, 2.0], core::f64::consts::PI);
-    /// assert!((q.q0).abs() < 1e-15 && (q.q3 - 1.0).abs() < 1e-15);
-    /// ```
-    #[must_use]
-    #[inline(always)]
-    pub fn from_axis_angle(axis: [F; 3], angle_rad: F) -> Self {
-        WithMath::<Self, F::DefaultMath>::from_axis_angle(axis, angle_rad)
-    }
-
-    /// The inverse rotation, q* (for a unit quaternion the conjugate is the inverse); its DCM
-    /// is C_n^b.
-    #[must_use]
-    #[inline]
-    pub fn inverse(&self) -> Self {
-        Self::new_unchecked(self.q.conjugate())
-    }
-
-    /// The same rotation with q0 ≥ 0; see [`Quaternion::canonical`].
-    #[must_use]
-    #[inline]
-    pub fn canonical(&self) -> Self {
-        Self::new_unchecked(self.q.canonical())
-    }
-
-    /// Rotates a body-frame vector into the navigation frame: v_n = C_b^n · v_b = q ⊗ v_b ⊗ q*.
-    #[must_use]
-    #[inline]
-    pub fn rotate_body_to_nav(&self, v_b: [F; 3]) -> [F; 3] {
-        self.q.rotate_body_to_nav(v_b)
-    }
-
-    /// Rotates a navigation-frame vector into the body frame: v_b = C_n^b · v_n.
-    #[must_use]
-    #[inline]
-    pub fn rotate_nav_to_body(&self, v_n: [F; 3]) -> [F; 3] {
-        self.q.rotate_nav_to_body(v_n)
-    }
-
-    /// The angle in [0, π] radians of the rotation that takes `self` to `other`; 0 for q and −q.
-    /// It is the angle of [`to_axis_angle`](UnitQuaternion::to_axis_angle) of `self* ⊗ other`,
-    /// so small angles are accurate relative to their size with every backend (against the
-    /// identity down to 1e-10 rad and below; between two arbitrary attitudes the product's
-    /// rounding, about ε, is the floor).
-    ///
-    /// ```
-    /// use attitude::UnitQuaternion;
-    /// let tiny = UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 1e-10);
-    /// assert!((tiny.angle_to(&UnitQuaternion::IDENTITY) / 1e-10 - 1.0).abs() < 1e-6);
-    /// let q = UnitQuaternion::<f64>::from_axis_angle([0.0, 1.0, 0.0], 0.25);
-    /// assert!((q.angle_to(&UnitQuaternion::IDENTITY) - 0.25).abs() < 1e-15);
-    /// assert_eq!(q.angle_to(&-q), 0.0);
-    /// ```
-    #[must_use]
-    #[inline(always)]
-    pub fn angle_to(&self, other: &Self) -> F {
-        self.with_math::<F::DefaultMath>().angle_to(other)
-    }
-
     /// This unit quaternion seen through the math backend `M` (see [`WithMath`]).
     #[inline(always)]
     pub const fn with_math<M: Math<F>>(self) -> WithMath<Self, M> {
         WithMath::new(self)
-    }
-}
-
-impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
-    /// As [`UnitQuaternion::from_axis_angle`], with the backend `M`.
-    #[must_use]
-    pub fn from_axis_angle(axis: [F; 3], angle_rad: F) -> UnitQuaternion<F> {
-        let Ok(u) = Quaternion::new(F::ZERO, axis[0], axis[1], axis[2])
-            .with_math::<M>()
-            .try_normalize()
-        else {
-            return UnitQuaternion::IDENTITY;
-        };
-        if !angle_rad.is_finite() {
-            return UnitQuaternion::IDENTITY;
-        }
-        let (s, c) = M::sin_cos(angle_rad * F::HALF);
-        unit_from_sin_cos::<F, M>(Quaternion::new(c, u.q1 * s, u.q2 * s, u.q3 * s))
-    }
-
-    /// As [`UnitQuaternion::angle_to`], with the backend `M`.
-    #[must_use]
-    pub fn angle_to(self, other: &UnitQuaternion<F>) -> F {
-        // The angle of the log map: a normalization, not a square root (an approximate
-        // backend's sqrt is off by its full error for tiny vector parts), and a small-angle
-        // series that keeps tiny angles relatively accurate with every backend.
-        axis_angle::<F, M>(&(self.into_inner().conjugate() * **other)).1
     }
 }
 
@@ -219,16 +124,6 @@ pub(crate) fn unit_from_sin_cos<F: Real, M: Math<F>>(q: Quaternion<F>) -> UnitQu
     }
 }
 
-impl<F: Real> Neg for UnitQuaternion<F> {
-    type Output = Self;
-
-    /// All four components negated: the same rotation.
-    #[inline]
-    fn neg(self) -> Self {
-        Self::new_unchecked(-self.q)
-    }
-}
-
 impl<F: Real> From<UnitQuaternion<F>> for Quaternion<F> {
     fn from(u: UnitQuaternion<F>) -> Self {
         u.into_inner()
@@ -241,5 +136,15 @@ impl<F: Real> TryFrom<Quaternion<F>> for UnitQuaternion<F> {
     /// [`Quaternion::try_normalize`].
     fn try_from(q: Quaternion<F>) -> Result<Self, AttitudeError> {
         q.try_normalize()
+    }
+}
+
+impl<F: Real> Neg for UnitQuaternion<F> {
+    type Output = Self;
+
+    /// All four components negated: the same rotation.
+    #[inline]
+    fn neg(self) -> Self {
+        Self::new_unchecked(-self.q)
     }
 }

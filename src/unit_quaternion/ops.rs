@@ -1,12 +1,75 @@
-//! Operators on unit quaternions (composing rotations, rotating a vector) and the inverse of
-//! an arbitrary quaternion.
+//! Operations on unit quaternions: composing rotations, the inverse, the canonical sign,
+//! rotating a vector and the angle between two attitudes.
 
 use core::ops::{Mul, MulAssign};
 
-use crate::error::AttitudeError;
+use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
+use crate::unit_quaternion::conversion::axis_angle;
 use crate::unit_quaternion::UnitQuaternion;
+
+impl<F: Real> UnitQuaternion<F> {
+    /// The inverse rotation, q* (for a unit quaternion the conjugate is the inverse); its DCM
+    /// is C_n^b.
+    #[must_use]
+    #[inline]
+    pub fn inverse(&self) -> Self {
+        Self::new_unchecked(self.q.conjugate())
+    }
+
+    /// The same rotation with q0 ≥ 0; see [`Quaternion::canonical`].
+    #[must_use]
+    #[inline]
+    pub fn canonical(&self) -> Self {
+        Self::new_unchecked(self.q.canonical())
+    }
+
+    /// Rotates a body-frame vector into the navigation frame: v_n = C_b^n · v_b = q ⊗ v_b ⊗ q*.
+    #[must_use]
+    #[inline]
+    pub fn rotate_body_to_nav(&self, v_b: [F; 3]) -> [F; 3] {
+        self.q.rotate_body_to_nav(v_b)
+    }
+
+    /// Rotates a navigation-frame vector into the body frame: v_b = C_n^b · v_n.
+    #[must_use]
+    #[inline]
+    pub fn rotate_nav_to_body(&self, v_n: [F; 3]) -> [F; 3] {
+        self.q.rotate_nav_to_body(v_n)
+    }
+
+    /// The angle in [0, π] radians of the rotation that takes `self` to `other`; 0 for q and −q.
+    /// It is the angle of [`to_axis_angle`](UnitQuaternion::to_axis_angle) of `self* ⊗ other`,
+    /// so small angles are accurate relative to their size with every backend (against the
+    /// identity down to 1e-10 rad and below; between two arbitrary attitudes the product's
+    /// rounding, about ε, is the floor).
+    ///
+    /// ```
+    /// use attitude::UnitQuaternion;
+    /// let tiny = UnitQuaternion::<f32>::from_axis_angle([0.0, 0.0, 1.0], 1e-10);
+    /// assert!((tiny.angle_to(&UnitQuaternion::IDENTITY) / 1e-10 - 1.0).abs() < 1e-6);
+    /// let q = UnitQuaternion::<f64>::from_axis_angle([0.0, 1.0, 0.0], 0.25);
+    /// assert!((q.angle_to(&UnitQuaternion::IDENTITY) - 0.25).abs() < 1e-15);
+    /// assert_eq!(q.angle_to(&-q), 0.0);
+    /// ```
+    #[must_use]
+    #[inline(always)]
+    pub fn angle_to(&self, other: &Self) -> F {
+        self.with_math::<F::DefaultMath>().angle_to(other)
+    }
+}
+
+impl<F: Real, M: Math<F>> WithMath<UnitQuaternion<F>, M> {
+    /// As [`UnitQuaternion::angle_to`], with the backend `M`.
+    #[must_use]
+    pub fn angle_to(self, other: &UnitQuaternion<F>) -> F {
+        // The angle of the log map: a normalization, not a square root (an approximate
+        // backend's sqrt is off by its full error for tiny vector parts), and a small-angle
+        // series that keeps tiny angles relatively accurate with every backend.
+        axis_angle::<F, M>(&(self.into_inner().conjugate() * **other)).1
+    }
+}
 
 impl<F: Real> Mul for UnitQuaternion<F> {
     type Output = Self;
@@ -56,33 +119,5 @@ impl<F: Real> Mul<[F; 3]> for UnitQuaternion<F> {
     #[inline]
     fn mul(self, v_b: [F; 3]) -> [F; 3] {
         self.rotate_body_to_nav(v_b)
-    }
-}
-
-impl<F: Real> Quaternion<F> {
-    /// The multiplicative inverse q*/|q|², so that q ⊗ q⁻¹ = q⁻¹ ⊗ q = 1; for a unit quaternion
-    /// it is the conjugate ([`UnitQuaternion::inverse`]).
-    ///
-    /// Errors: [`AttitudeError::Zero`] for the zero quaternion, [`AttitudeError::NonFinite`]
-    /// for a NaN or infinite component or when the inverse itself overflows (|q| below about
-    /// 3e-39 in `f32`, 6e-309 in `f64`, where 1/|q| passes the largest finite value). Tiny and
-    /// huge inputs are rescaled exactly first, so |q|² never overflows on the way.
-    ///
-    /// ```
-    /// use attitude::Quaternion;
-    /// let q = Quaternion::new(0.0f64, 2.0, 0.0, 0.0);
-    /// assert_eq!(q.try_inverse(), Ok(Quaternion::new(0.0, -0.5, 0.0, 0.0)));
-    /// assert!(Quaternion::new(0.0f64, 0.0, 0.0, 0.0).try_inverse().is_err());
-    /// ```
-    pub fn try_inverse(&self) -> Result<Self, AttitudeError> {
-        // q = self·s with |q|² in a safe range, so self⁻¹ = s·q*/|q|².
-        let (q, s) = self.scaled_into_safe_range()?;
-        let k = s / q.norm_squared();
-        let inv = Self::new(q.q0 * k, -q.q1 * k, -q.q2 * k, -q.q3 * k);
-        if inv.to_array().iter().all(|x| x.is_finite()) {
-            Ok(inv)
-        } else {
-            Err(AttitudeError::NonFinite)
-        }
     }
 }
