@@ -202,7 +202,7 @@ fn sweep<F: Real, M: Math<F>>(label: &str) {
         let mut rows = c.rows;
         for row in rows.iter_mut() {
             for x in row.iter_mut() {
-                *x = *x + F::from_f64(rng.next_f64() * 1e-4);
+                *x += F::from_f64(rng.next_f64() * 1e-4);
             }
         }
         if let Ok(u) = Dcm::from_rows(rows).with_math::<M>().try_to_quaternion() {
@@ -258,7 +258,7 @@ fn sweep<F: Real, M: Math<F>>(label: &str) {
     for _ in 0..3000 {
         let a = random_unit::<F>(&mut rng);
         let b = random_unit::<F>(&mut rng);
-        chain = chain * a;
+        chain *= a;
         w.see("product chain", &chain);
         w.see("product", &(a * b));
         w.see("inverse", &a.inverse());

@@ -11,6 +11,7 @@
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::dcm::Dcm;
+use crate::error::AttitudeError;
 use crate::euler::{AnoEuler, TextbookEuler, ZyxEuler};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -102,7 +103,18 @@ impl<F: Real + Serialize> Serialize for UnitQuaternion<F> {
 
 impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for UnitQuaternion<F> {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        crate::unit_quaternion::from_stored(Quaternion::<F>::deserialize(deserializer)?)
-            .map_err(serde::de::Error::custom)
+        from_stored(Quaternion::<F>::deserialize(deserializer)?).map_err(serde::de::Error::custom)
+    }
+}
+
+/// A stored unit quaternion read back: as it is when ||q|² − 1| ≤ 1e-6 (every value the crate
+/// builds, so a save and load keeps its bits), normalized otherwise (another writer's
+/// rounding); `Err` for zero or NaN/±∞ components, as [`Quaternion::try_normalize`].
+fn from_stored<F: Real>(q: Quaternion<F>) -> Result<UnitQuaternion<F>, AttitudeError> {
+    let q = q.check()?;
+    if (q.norm_squared() - F::ONE).abs() <= F::STORED_UNIT_NORM_SQUARED_TOLERANCE {
+        Ok(UnitQuaternion::new_unchecked(q))
+    } else {
+        q.try_normalize()
     }
 }

@@ -99,19 +99,6 @@ impl<F: Real> UnitQuaternion<F> {
     }
 }
 
-/// A stored unit quaternion read back: as it is when ||q|² − 1| is within the stored-value
-/// tolerance (every value the crate builds, so a save and load keeps its bits), normalized
-/// otherwise (another writer's rounding); `Err` for zero or NaN/±∞ components, as
-/// [`Quaternion::try_normalize`].
-pub(crate) fn from_stored<F: Real>(q: Quaternion<F>) -> Result<UnitQuaternion<F>, AttitudeError> {
-    let q = q.check()?;
-    if (q.norm_squared() - F::ONE).abs() <= F::STORED_UNIT_NORM_SQUARED_TOLERANCE {
-        Ok(UnitQuaternion::new_unchecked(q))
-    } else {
-        q.try_normalize()
-    }
-}
-
 /// A quaternion built from products of `M::sin_cos` values, unit when sin² + cos² = 1: wrapped
 /// as it is for the backends whose sin_cos keeps that to rounding, normalized for the others
 /// (a compile-time choice, so it costs the first kind nothing).
