@@ -1,4 +1,7 @@
 //! The attitude quaternion: Hamilton convention, scalar first, body frame relative to navigation frame.
+//!
+//! The type and its construction; its norm and normalization are in `normalize.rs`, its
+//! operations in `ops.rs`, its conversions in `conversion.rs` (docs/README.md maps every method).
 
 mod conversion;
 mod normalize;

@@ -1,5 +1,9 @@
 //! The unit quaternion: a [`Quaternion`] whose norm is 1 by construction, so its extractions
 //! need no validation or rescaling.
+//!
+//! The type and its invariant; building one is in `construction.rs`, its other forms in
+//! `conversion.rs`, its operations in `ops.rs`, slerp and nlerp in `interpolation.rs`
+//! (docs/README.md maps every method).
 
 pub(crate) mod construction;
 pub(crate) mod conversion;
