@@ -36,6 +36,12 @@ pub(crate) mod sealed {
         /// The θ² below which the rotation-vector exponential uses its series: where the first
         /// omitted terms (θ⁸/10321920 and θ⁶/322560 relative) stay below ε/2.
         const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self;
+        /// The t² below which the rotation angle 2·atan(t) uses the series t − t³/3 + t⁵/5:
+        /// where the first omitted term (t⁶/7 relative) stays below ε/2.
+        const ATAN_SERIES_MAX_SQUARED: Self;
+        /// 1e-6: a stored quaternion with ||q|² − 1| within this (||q| − 1| ≤ 5e-7, inside
+        /// `UnitQuaternion::NORM_TOLERANCE`) is read back as it is.
+        const STORED_UNIT_NORM_SQUARED_TOLERANCE: Self;
     }
 }
 
@@ -176,12 +182,14 @@ macro_rules! same_in_both_precisions {
         const FULL_TURN_DEG: Self = 360.0;
         const HALF_TURN_DEG: Self = 180.0;
         const ROTATION_TOLERANCE: Self = 1e-3;
+        const STORED_UNIT_NORM_SQUARED_TOLERANCE: Self = 1e-6;
     };
 }
 
 impl sealed::Sealed for f32 {
     same_in_both_precisions!();
     const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self = 0.25; // θ < 0.5 rad
+    const ATAN_SERIES_MAX_SQUARED: Self = 4e-3; // t < 0.063: angles below 0.126 rad
     #[inline]
     fn recip_pow2(m: Self) -> Option<Self> {
         let exp = ((m.to_bits() >> 23) & 0xff) as i32;
@@ -255,6 +263,7 @@ impl Real for f64 {
 impl sealed::Sealed for f64 {
     same_in_both_precisions!();
     const ROTATION_VECTOR_SERIES_MAX_SQUARED: Self = 3e-4;
+    const ATAN_SERIES_MAX_SQUARED: Self = 8e-6; // t < 2.8e-3: angles below 5.6e-3 rad
     #[inline]
     fn recip_pow2(m: Self) -> Option<Self> {
         let exp = ((m.to_bits() >> 52) & 0x7ff) as i64;

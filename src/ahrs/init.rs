@@ -17,7 +17,7 @@ use crate::ahrs::sample_gate::SampleGate;
 use crate::dcm::Dcm;
 use crate::math::{Math, WithMath};
 use crate::real::Real;
-use crate::rotation_arc::arc_to_up;
+use crate::unit_quaternion::construction::arc_to_up;
 use crate::unit_quaternion::UnitQuaternion;
 use crate::vec3;
 
@@ -81,5 +81,5 @@ pub(crate) fn attitude_from_directions<F: Real, M: Math<F>>(
     });
     // Without a heading: the shortest arc that takes the sensor's up (a unit vector the gate
     // accepted) to ENU up, so no turn about the vertical is invented.
-    with_heading.unwrap_or_else(|| UnitQuaternion::new_unchecked(arc_to_up::<F, M>(up_b)))
+    with_heading.unwrap_or_else(|| arc_to_up::<F, M>(up_b))
 }

@@ -2,14 +2,16 @@
 //! self-describing format (JSON, YAML) reads `{"q0": 1.0, "q1": 0.0, ...}`.
 //!
 //! The impls go through private mirror structs, so the public types carry no serde attributes.
-//! A [`UnitQuaternion`] is written as its four components, like a [`Quaternion`], and read back
-//! through [`Quaternion::try_normalize`]: any finite nonzero quaternion is accepted and
-//! normalized (a text format's rounding leaves |q| a few ulp off 1), while the zero quaternion
-//! and NaN or infinite components are a deserialization error.
+//! A [`UnitQuaternion`] is written as its four components, like a [`Quaternion`]. Read back, a
+//! quaternion with ||q|² − 1| ≤ 1e-6 (every value the crate builds) is taken as it is, so a save
+//! and load — or a hundred — keeps its bits; any other finite nonzero quaternion is normalized
+//! ([`Quaternion::try_normalize`]: another writer's rounding, a scaled value), while the zero
+//! quaternion and NaN or infinite components are a deserialization error.
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
 use crate::dcm::Dcm;
+use crate::error::AttitudeError;
 use crate::euler::{AnoEuler, TextbookEuler, ZyxEuler};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -101,8 +103,18 @@ impl<F: Real + Serialize> Serialize for UnitQuaternion<F> {
 
 impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for UnitQuaternion<F> {
     fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
-        Quaternion::<F>::deserialize(deserializer)?
-            .try_normalize()
-            .map_err(serde::de::Error::custom)
+        from_stored(Quaternion::<F>::deserialize(deserializer)?).map_err(serde::de::Error::custom)
+    }
+}
+
+/// A stored unit quaternion read back: as it is when ||q|² − 1| ≤ 1e-6 (every value the crate
+/// builds, so a save and load keeps its bits), normalized otherwise (another writer's
+/// rounding); `Err` for zero or NaN/±∞ components, as [`Quaternion::try_normalize`].
+fn from_stored<F: Real>(q: Quaternion<F>) -> Result<UnitQuaternion<F>, AttitudeError> {
+    let q = q.check()?;
+    if (q.norm_squared() - F::ONE).abs() <= F::STORED_UNIT_NORM_SQUARED_TOLERANCE {
+        Ok(UnitQuaternion::new_unchecked(q))
+    } else {
+        q.try_normalize()
     }
 }
