@@ -46,7 +46,7 @@ mod dcm;
 mod dcm_ops;
 mod error;
 pub mod euler;
-mod frames;
+pub mod frames;
 pub mod interop;
 mod interpolate;
 mod math;

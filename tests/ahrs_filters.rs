@@ -2,8 +2,8 @@
 //! bad samples, shared with the decoupled filter, are in `filter_contract.rs`.
 
 use attitude::ahrs::{
-    initial_attitude, nav_frame, AccelStatus, AttitudeFilter, ConfigError, Madgwick,
-    MadgwickConfig, MagStatus, Mahony, MahonyConfig, SampleGate,
+    initial_attitude, AccelStatus, AttitudeFilter, ConfigError, Madgwick, MadgwickConfig,
+    MagStatus, Mahony, MahonyConfig, SampleGate,
 };
 use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
 use attitude::UnitQuaternion;
@@ -287,28 +287,6 @@ fn madgwick_reference_field_factor_two_changes_the_estimate() {
 }
 
 #[test]
-fn nav_frame_relabels_keep_the_sensor_frame() {
-    for q in attitudes() {
-        let v_b = [0.3, -0.7, 0.2];
-        let enu = q.rotate_body_to_nav(v_b);
-        let ned = nav_frame::enu_to_ned(&q).rotate_body_to_nav(v_b);
-        let nwu = nav_frame::enu_to_nwu(&q).rotate_body_to_nav(v_b);
-        for (x, y) in [
-            (ned[0], enu[1]),
-            (ned[1], enu[0]),
-            (ned[2], -enu[2]),
-            (nwu[0], enu[1]),
-            (nwu[1], -enu[0]),
-            (nwu[2], enu[2]),
-        ] {
-            assert!((x - y).abs() < 1e-12);
-        }
-        assert!(nav_frame::ned_to_enu(&nav_frame::enu_to_ned(&q)).angle_to(&q) < 1e-12);
-        assert!(nav_frame::nwu_to_enu(&nav_frame::enu_to_nwu(&q)).angle_to(&q) < 1e-12);
-    }
-}
-
-#[test]
 fn f32_filters_run_and_match_f64_closely() {
     let truth =
         TextbookEuler::<f64>::from_degrees(HeadingDeg(-70.0), PitchDeg(15.0), RollDeg(25.0))
@@ -396,7 +374,7 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
     let (a0, m0) = measure(&truth0);
     enu.initialize(a0, Some(m0)).unwrap();
     let mut nwu = MahonyNwu {
-        q: nav_frame::enu_to_nwu(&enu.quaternion()),
+        q: turn_z(-core::f64::consts::FRAC_PI_2) * enu.quaternion().into_inner(),
         integral: [0.0; 3],
         kp: 0.74,
         ki: 0.0012,
@@ -415,7 +393,7 @@ fn mahony_in_enu_equals_the_nwu_formulation_turned_by_90_degrees() {
         worst = worst.max(
             enu.quaternion()
                 .into_inner()
-                .angle_to(&nav_frame::nwu_to_enu(&nwu.q)),
+                .angle_to(&(turn_z(core::f64::consts::FRAC_PI_2) * nwu.q)),
         );
     }
     assert!(worst < 1e-9, "{worst}");
@@ -453,4 +431,9 @@ fn mahony_heading_only_magnetometer_never_tilts_the_estimate() {
     );
     assert!(worst_tilt[0].to_degrees() > 1.0, "{worst_tilt:?}");
     assert!(worst_tilt[1].to_degrees() < 1e-4, "{worst_tilt:?}");
+}
+
+/// The navigation frame turned about its z axis by `angle` (the sensor frame kept).
+fn turn_z(angle: f64) -> Quaternion<f64> {
+    UnitQuaternion::from_axis_angle([0.0, 0.0, 1.0], angle).into_inner()
 }

@@ -3,11 +3,20 @@
 mod common;
 
 use attitude::euler::{HeadingDeg, PitchDeg, RollDeg};
+use attitude::frames::{Attitude, EnuRfu, NwuFlu};
+use attitude::AnoEuler;
 use attitude::UnitQuaternion;
 use attitude::{Quaternion, TextbookEuler, ZyxEuler};
 use common::strategies::{angle_deg, unit_quaternion};
 use common::{angle_diff, to_f32};
 use proptest::prelude::*;
+
+/// ANO's angles of the ENU/RFU attitude `q` relabelled to NWU/FLU (the same physical attitude).
+fn ano_of(q: &UnitQuaternion<f64>) -> AnoEuler<f64> {
+    Attitude::<f64, EnuRfu>::from_quaternion(*q)
+        .relabel::<NwuFlu>()
+        .to_euler()
+}
 
 fn about(axis: usize, angle: f64) -> Quaternion<f64> {
     let mut a = [0.0; 3];
@@ -39,7 +48,7 @@ proptest! {
     fn relabelled_ano_roll_and_pitch_are_textbook_roll_and_minus_pitch(q in unit_quaternion()) {
         let t = q.to_textbook_euler();
         prop_assume!(t.pitch_rad.abs() < 89f64.to_radians());
-        let a = q.enu_rfu_to_nwu_flu().to_ano_euler();
+        let a = ano_of(&UnitQuaternion::new_unchecked(q));
         prop_assert!(angle_diff(a.roll_rad, t.roll_rad) < 1e-9, "{a:?} {t:?}");
         prop_assert!((a.pitch_rad + t.pitch_rad).abs() < 1e-9, "{a:?} {t:?}");
     }
@@ -60,7 +69,7 @@ proptest! {
         let q = ZyxEuler::<f64> { roll_rad: 0.0, pitch_rad: 0.0, yaw_rad: yaw }.to_quaternion();
         prop_assert!(angle_diff(q.to_ano_euler().yaw_rad, -yaw) < 1e-12);
         let heading = TextbookEuler::<f64> { heading_rad: yaw, pitch_rad: 0.0, roll_rad: 0.0 };
-        let relabelled = heading.to_quaternion().enu_rfu_to_nwu_flu().to_ano_euler();
+        let relabelled = ano_of(&heading.to_quaternion());
         prop_assert!(angle_diff(relabelled.yaw_rad, yaw) < 1e-12);
     }
 }
@@ -93,7 +102,7 @@ fn relabelled_ano_yaw_follows_heading_within_the_tilt_bounds() {
                         PitchDeg(pitch),
                         RollDeg(roll),
                     );
-                    let a = t.to_quaternion().enu_rfu_to_nwu_flu().to_ano_euler();
+                    let a = ano_of(&t.to_quaternion());
                     worst = worst.max(angle_diff(a.yaw_rad, t.heading_rad).to_degrees());
                 }
             }

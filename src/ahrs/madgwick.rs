@@ -27,7 +27,7 @@
 //!
 //! Frames. The report's earth frame puts magnetic north on x and up on z (north-west-up), the
 //! reference field in the x–z plane: b = (√(hx² + hy²), 0, hz). The filter keeps its state
-//! in that frame and reports q_ENU = Rz(+90°) ⊗ q_NWU ([`nav_frame::nwu_to_enu`]), exactly as
+//! in that frame and reports q_ENU = Rz(+90°) ⊗ q_NWU (a crate-internal turn), exactly as
 //! BROAD post-processes its copy. This is not a cosmetic choice: the report writes the rows of
 //! C in the unit form (½ − q² …), which differs from the rotation matrix off the unit sphere,
 //! so the gradient has a component along q that depends on where north lies in the navigation
@@ -41,12 +41,12 @@ use crate::ahrs::config_error::{check_gain, ConfigError};
 use crate::ahrs::heading::turn_to_heading;
 use crate::ahrs::init::attitude_from_directions;
 use crate::ahrs::init_error::InitError;
-use crate::ahrs::nav_frame;
 use crate::ahrs::phase::Phase;
 use crate::ahrs::report::{GyroStatus, UpdateReport};
 use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::AttitudeFilter;
 use crate::error::AttitudeError;
+use crate::frames::nav_turn;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -124,7 +124,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         config.validate()?;
         Ok(Self {
             config,
-            q_nwu: nav_frame::enu_to_nwu(&Quaternion::IDENTITY),
+            q_nwu: nav_turn::enu_to_nwu(&Quaternion::IDENTITY),
             phase: Phase::new(),
             recovery_beta: config.beta.max(F::from_f64(RECOVERY_BETA)),
             _math: PhantomData,
@@ -173,7 +173,7 @@ impl<F: Real, M: Math<F>> Madgwick<F, M> {
         let mag_b = report.used_mag::<F, M>(mag);
         if start_now {
             if let Some(up_b) = accel_b {
-                q = nav_frame::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, mag_b));
+                q = nav_turn::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, mag_b));
             }
         }
         let w = phase.recovery_weight(&c.gate);
@@ -278,7 +278,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
     /// judged by this filter's gate). On error the state is unchanged.
     fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
         let (up_b, mag_b) = self.config.gate.judge_start::<M>(accel_m_s2, mag)?;
-        self.q_nwu = nav_frame::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, mag_b));
+        self.q_nwu = nav_turn::enu_to_nwu(&attitude_from_directions::<F, M>(up_b, mag_b));
         self.phase.start();
         Ok(())
     }
@@ -295,16 +295,16 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
 
     fn quaternion(&self) -> UnitQuaternion<F> {
         // Every assignment to q_nwu is a normalization or its exact relabel.
-        UnitQuaternion::new_unchecked(nav_frame::nwu_to_enu(&self.q_nwu))
+        UnitQuaternion::new_unchecked(nav_turn::nwu_to_enu(&self.q_nwu))
     }
 
     fn reset(&mut self) {
-        self.q_nwu = nav_frame::enu_to_nwu(&Quaternion::IDENTITY);
+        self.q_nwu = nav_turn::enu_to_nwu(&Quaternion::IDENTITY);
         self.phase = Phase::new();
     }
 
     fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
-        self.q_nwu = nav_frame::enu_to_nwu(&q.with_math::<M>().try_normalize()?.into_inner());
+        self.q_nwu = nav_turn::enu_to_nwu(&q.with_math::<M>().try_normalize()?.into_inner());
         self.phase.start();
         Ok(())
     }
@@ -313,7 +313,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for Madgwick<F, M> {
         let q = self.quaternion();
         let turn = turn_to_heading::<F, M>(&q, heading_rad)?;
         let turned = (turn * *q).with_math::<M>().normalize_or(q);
-        self.q_nwu = nav_frame::enu_to_nwu(&turned);
+        self.q_nwu = nav_turn::enu_to_nwu(&turned);
         Ok(())
     }
 

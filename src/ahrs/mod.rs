@@ -1,9 +1,13 @@
 //! Attitude estimation: computing the quaternion from gyroscope, accelerometer and magnetometer.
 //!
-//! Every estimator here implements [`AttitudeFilter`]. The estimate is the sensor (body) frame
-//! relative to ENU (x east, y north, z up); the sensor convention is that the accelerometer
-//! reads +g on its z axis when the sensor lies flat (it measures the specific force, the
-//! reaction to gravity, so "up" in the sensor frame).
+//! Every estimator here implements [`AttitudeFilter`]. Used as it is, the estimate is the
+//! sensor frame relative to ENU (x east, y north, z up), and a flat sensor's accelerometer
+//! reads +g on z (it measures the specific force, the reaction to gravity: "up").
+//! [`AttitudeFilter::framed`] picks the convention once — [`EnuRfu`](crate::frames::EnuRfu),
+//! [`NedFrd`](crate::frames::NedFrd) (PX4, ArduPilot: FRD samples, a flat accelerometer reads
+//! −g on z, raw samples go in unchanged), [`NwuFlu`](crate::frames::NwuFlu) (ANO, Fusion) —
+//! and the board rotation ([`Mounting`]); everything then goes in and comes out in it
+//! ([`Framed`]).
 //!
 //! - [`integrate`]: the gyro step q ← q ⊗ Δq (first order, RK2, RK4, exponential map, delta
 //!   angles with coning correction), with each method's error order and cost.
@@ -13,7 +17,7 @@
 //! - [`sample_gate`]: the one policy for bad samples (NaN, zero vectors, bad dt, gyro
 //!   saturation) shared by the filters, and the [`UpdateReport`] each update returns; no
 //!   input turns the state into NaN.
-//! - [`nav_frame`]: the same estimate relative to NED or NWU (sensor frame unchanged).
+//! - [`Framed`]: any of them in a frame convention with a board mounting.
 //!
 //! Frames. Madgwick's and Mahony's papers (and the x-io codes) use an "earth" frame with
 //! magnetic north on x and up on z (north-west-up). These filters put the reference field
@@ -21,8 +25,8 @@
 //! correction is the same (rotating the navigation frame about the vertical maps one
 //! formulation onto the other). Magnetic north, no declination. The sensor frame is whatever
 //! the IMU's axes are; when those axes are right-forward-up the textbook Euler angles
-//! ([`Quaternion::to_textbook_euler`]) apply directly; for NED/FRD relabel both frames with
-//! [`Quaternion::enu_rfu_to_ned_frd`].
+//! ([`Quaternion::to_textbook_euler`]) apply directly; for any other convention build the
+//! filter [`framed`](AttitudeFilter::framed) for it.
 //!
 //! Firmware use (f32, no allocation, no panic):
 //!
@@ -30,7 +34,7 @@
 //! use attitude::ahrs::{AttitudeFilter, Mahony, MahonyConfig};
 //! // Once, at start-up (configuration errors are caught here, not in flight).
 //! let mut config = MahonyConfig::default();
-//! config.gate.gyro_range_rad_s = Some(34.9); // a ±2000 °/s gyro: detect saturation
+//! config.gate.gyro_range_rad_s = Some(17.1); // a ±1000 °/s gyro (the default is ±2000 °/s)
 //! let mut ahrs = Mahony::<f32>::new(config).unwrap();
 //! let (acc, mag) = ([0.1f32, -0.2, 9.8], [0.0f32, 20.0, -40.0]);
 //! ahrs.initialize(acc, Some(mag)).unwrap();
@@ -40,7 +44,9 @@
 //! if report.is_rejected() {
 //!     // count it; re-initialize after a long gap
 //! } else if !report.is_reliable() {
-//!     // saturated or recovering: e.g. hold the last trusted attitude for the controller
+//!     // saturated, recovering or a faulty sensor: e.g. hold the last trusted attitude
+//! } else if !report.tilt_corrected() {
+//!     // gyro only this step (accelerating, or the accelerometer refused)
 //! }
 //! let heading_deg = ahrs.quaternion().to_textbook_euler().heading_deg();
 //! assert!(heading_deg.is_finite());
@@ -49,6 +55,7 @@
 //! ```
 
 use crate::error::AttitudeError;
+use crate::frames::{Convention, Mounting};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
@@ -123,24 +130,35 @@ pub trait AttitudeFilter<F: Real> {
         let a_n = self.quaternion().rotate_body_to_nav(accel_m_s2);
         Some([a_n[0], a_n[1], a_n[2] - self.sample_gate().gravity])
     }
+
+    /// This filter in the frame convention `C` with the board rotation `mounting`: samples in
+    /// `C`'s sensor axes, attitude and outputs in `C` (see [`Framed`]). Choose once, at
+    /// construction: `DecoupledFilter::new(p)?.framed::<NedFrd>(Mounting::NONE)`.
+    fn framed<C: Convention>(self, mounting: Mounting<F>) -> Framed<F, Self, C>
+    where
+        Self: Sized,
+    {
+        Framed::new(self, mounting)
+    }
 }
 
 pub mod decoupled;
 pub use decoupled::{DecoupledFilter, DecoupledParams};
 
 mod config_error;
+mod framed;
 mod heading;
 pub mod init;
 mod init_error;
 pub mod integrate;
 pub mod madgwick;
 pub mod mahony;
-pub mod nav_frame;
 mod phase;
 pub mod report;
 pub mod sample_gate;
 
 pub use config_error::ConfigError;
+pub use framed::Framed;
 pub use init::initial_attitude;
 pub use init_error::InitError;
 pub use madgwick::{Madgwick, MadgwickConfig};

@@ -150,17 +150,43 @@ impl UpdateReport {
             || !matches!(self.gyro, GyroStatus::Integrated | GyroStatus::Saturated)
     }
 
-    /// `true` when the accelerometer or the magnetometer corrected the estimate.
+    /// `true` when this sample's accelerometer corrected the inclination (tilt): `accel` is
+    /// `Used`.
+    pub fn tilt_corrected(&self) -> bool {
+        self.accel == AccelStatus::Used
+    }
+
+    /// `true` when this sample's magnetometer corrected the heading: `mag` is `Used`.
+    pub fn heading_corrected(&self) -> bool {
+        self.mag == MagStatus::Used
+    }
+
+    /// `true` when every sensor given corrected the estimate: the tilt was corrected, and the
+    /// heading too unless no magnetometer was given (`mag: Absent`). A sample whose
+    /// accelerometer was refused is not corrected, whatever the magnetometer did.
     pub fn is_corrected(&self) -> bool {
-        self.accel == AccelStatus::Used || self.mag == MagStatus::Used
+        self.tilt_corrected() && (self.heading_corrected() || self.mag == MagStatus::Absent)
+    }
+
+    /// `true` when no sensor read garbage: the accelerometer is not `NonFinite`, `Zero` or
+    /// `OverRange`, and the magnetometer (when given) not `NonFinite` or `Zero`. Motion
+    /// (`OutsideBand`) and a field the filter judged disturbed are not faults.
+    pub fn sensors_sane(&self) -> bool {
+        let accel_fault = matches!(
+            self.accel,
+            AccelStatus::NonFinite | AccelStatus::Zero | AccelStatus::OverRange
+        );
+        let mag_fault = matches!(self.mag, MagStatus::NonFinite | MagStatus::Zero);
+        !accel_fault && !mag_fault
     }
 
     /// `true` when this step's estimate can be trusted: not rejected, gyro not saturated,
-    /// neither initialising nor recovering.
+    /// neither initialising nor recovering, and no sensor read garbage ([`Self::sensors_sane`]).
     pub fn is_reliable(&self) -> bool {
         !self.is_rejected()
             && self.gyro != GyroStatus::Saturated
             && !self.initialising
             && !self.recovering
+            && self.sensors_sane()
     }
 }

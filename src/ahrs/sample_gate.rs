@@ -54,6 +54,12 @@ use crate::vec3;
 /// Standard gravity, m/s² (the accelerometer norm of a sensor at rest).
 pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
 
+/// The default [`SampleGate::gyro_range_rad_s`]: 98 % of ±2000 °/s (34.2 rad/s), the full
+/// scale flight-controller IMUs run at (MPU-6000, ICM-20602, ICM-42688-P, BMI088 all top out
+/// there), a little short of it because a clipped axis reads a few counts below the nominal
+/// scale (32767 / 16.4 LSB = 1998 °/s) and calibration moves it further.
+pub const DEFAULT_GYRO_RANGE_RAD_S: f64 = 0.98 * 2000.0 * core::f64::consts::PI / 180.0;
+
 /// The acceptance rules for one sample (see the module docs for the table of answers).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SampleGate<F: Real> {
@@ -71,11 +77,13 @@ pub struct SampleGate<F: Real> {
     /// The largest believable rate on any gyro axis, rad/s (default 100 rad/s ≈ 5700 °/s,
     /// above any MEMS gyro's range): larger readings are garbage, and the sample is rejected.
     pub max_rate_rad_s: F,
-    /// The gyro's measurement range, rad/s (`None`, the default: not known, saturation is not
-    /// detected). A sample with any axis at or above it is `Saturated`: the sensor clipped.
-    /// Set it to the full scale (e.g. 2000 °/s = 34.9 rad/s), or a little below when the
-    /// sensor clips a few counts short of it. `max_rate_rad_s` is checked first: a reading
-    /// above that is `OverRange` (rejected), not `Saturated`.
+    /// The gyro's measurement range, rad/s: a sample with any axis at or above it is
+    /// `Saturated` (the sensor clipped). **Default [`DEFAULT_GYRO_RANGE_RAD_S`] (34.2 rad/s,
+    /// for a ±2000 °/s gyro). Set it for any other full scale**: a ±250/500/1000 °/s gyro clips
+    /// unseen below the default (use 0.98 × its range), a ±4000 °/s gyro turning faster than
+    /// 1960 °/s would be flagged wrongly (use 68.4). `None`: saturation is not detected.
+    /// `max_rate_rad_s` is checked first: a reading above that is `OverRange` (rejected), not
+    /// `Saturated`.
     pub gyro_range_rad_s: Option<F>,
     /// How long the filter recovers after a saturated gyro sample, seconds (default 3 s:
     /// several inclination time constants of the fast gains).
@@ -88,7 +96,7 @@ pub struct SampleGate<F: Real> {
 
 impl<F: Real> Default for SampleGate<F> {
     /// m/s², no accelerometer band (classic behaviour), at most 100 g, steps up to 0.5 s,
-    /// rates up to 100 rad/s, gyro range unknown, 3 s recovery, fields within 0.57° of the
+    /// rates up to 100 rad/s, gyro range ±2000 °/s (saturation at 34.2 rad/s), 3 s recovery, fields within 0.57° of the
     /// vertical refused.
     fn default() -> Self {
         Self {
@@ -97,7 +105,7 @@ impl<F: Real> Default for SampleGate<F> {
             max_accel_g: F::from_f64(100.0),
             max_dt_s: F::HALF,
             max_rate_rad_s: F::from_f64(100.0),
-            gyro_range_rad_s: None,
+            gyro_range_rad_s: Some(F::from_f64(DEFAULT_GYRO_RANGE_RAD_S)),
             recovery_s: F::from_f64(3.0),
             mag_min_horizontal: F::from_f64(0.01),
         }

@@ -1,0 +1,170 @@
+//! A filter in the frame convention and with the board mounting chosen once, at construction.
+
+use core::marker::PhantomData;
+
+use crate::ahrs::{AttitudeFilter, InitError, UpdateReport};
+use crate::error::AttitudeError;
+use crate::frames::sensor_map::SensorMap;
+use crate::frames::{Attitude, Convention, EnuRfu, Mounting};
+use crate::real::Real;
+
+/// Any [`AttitudeFilter`] speaking the convention `C` ([`EnuRfu`], [`NedFrd`](crate::frames::NedFrd),
+/// [`NwuFlu`](crate::frames::NwuFlu)) with the board rotation `mounting`: samples go in in the
+/// sensor's axes labelled as `C` labels them (NED/FRD: a flat sensor's accelerometer reads
+/// −g on z, as PX4's and ArduPilot's do), and every output is the body of `C` relative to the
+/// navigation frame of `C`: [`Framed::attitude`], [`Framed::euler`] (the convention's own Euler
+/// order), the bias and the linear acceleration. Built with [`AttitudeFilter::framed`].
+///
+/// Cost: the relabelling is a permutation with signs, fixed by the type (free on the target);
+/// the mounting is applied to the estimate when it is read (one quaternion product), not to
+/// each sample. The filters' corrections are the same in any body axes, so rotating every
+/// sample by R or the estimate by R gives the same attitude up to rounding, and the gyro's
+/// clipping ([`SampleGate::gyro_range_rad_s`](crate::ahrs::SampleGate::gyro_range_rad_s)) stays
+/// judged on the sensor's own axes, where it happens. One difference is made up for: a start
+/// without a magnetometer takes the shortest arc for the body's axes, as without a mounting.
+///
+/// ```
+/// use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
+/// use attitude::frames::{BoardRotation, Mounting, NedFrd};
+/// // A PX4 board, the IMU turned 90° about z: FRD samples, NED attitude, Z-Y-X angles out.
+/// let mut ahrs = DecoupledFilter::<f32>::new(DecoupledParams::default())
+///     .unwrap()
+///     .framed::<NedFrd>(Mounting::named(BoardRotation::Yaw90));
+/// // Flat and still, body nose north: the sensor's x axis points east, its y axis south.
+/// let (acc_frd, mag_frd) = ([0.0f32, 0.0, -9.81], [0.0f32, -20.0, 40.0]);
+/// ahrs.initialize(acc_frd, Some(mag_frd)).unwrap();
+/// let r = ahrs.update([0.0; 3], acc_frd, Some(mag_frd), 0.005);
+/// assert!(r.tilt_corrected() && r.heading_corrected());
+/// let e = ahrs.euler(); // ZyxEuler: PX4's roll, pitch, yaw
+/// assert!(e.roll_deg().abs() < 0.1 && e.pitch_deg().abs() < 0.1 && e.yaw_deg().abs() < 0.1);
+/// ```
+#[derive(Clone, Copy, Debug)]
+pub struct Framed<F: Real, Fi, C: Convention = EnuRfu> {
+    filter: Fi,
+    map: SensorMap<F, C>,
+    _real: PhantomData<fn() -> F>,
+}
+
+impl<F: Real, Fi: AttitudeFilter<F>, C: Convention> Framed<F, Fi, C> {
+    /// `filter` (its state kept as it is) read in the convention `C` with `mounting`.
+    pub fn new(filter: Fi, mounting: Mounting<F>) -> Self {
+        Self {
+            filter,
+            map: SensorMap::new(mounting),
+            _real: PhantomData,
+        }
+    }
+
+    /// The filter inside, for its own getters (they speak its terms: sensor axes relabelled
+    /// to RFU, relative to ENU).
+    pub fn inner(&self) -> &Fi {
+        &self.filter
+    }
+
+    /// The mounting in use (in `C`'s axes).
+    pub fn mounting(&self) -> Mounting<F> {
+        self.map.mounting()
+    }
+
+    /// [`AttitudeFilter::initialize`] from samples in `C`'s sensor axes.
+    pub fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
+        let accel = SensorMap::<F, C>::sample_in(accel_m_s2);
+        self.filter
+            .initialize(accel, mag.map(SensorMap::<F, C>::sample_in))?;
+        if mag.is_none() {
+            self.level_start(accel);
+        }
+        Ok(())
+    }
+
+    /// [`AttitudeFilter::update`] from samples in `C`'s sensor axes (gyro rad/s,
+    /// accelerometer m/s², magnetometer any unit, dt s).
+    #[inline]
+    pub fn update(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateReport {
+        let accel = SensorMap::<F, C>::sample_in(accel_m_s2);
+        let report = self.filter.update(
+            SensorMap::<F, C>::sample_in(gyro_rad_s),
+            accel,
+            mag.map(SensorMap::<F, C>::sample_in),
+            dt_s,
+        );
+        if report.initialising && report.tilt_corrected() && !report.heading_corrected() {
+            self.level_start(accel);
+        }
+        report
+    }
+
+    fn level_start(&mut self, accel_int: [F; 3]) {
+        if let Some(h) = self.map.level_start_heading::<F::DefaultMath>(accel_int) {
+            // A finite heading of a unit attitude: set_heading cannot refuse it.
+            let _ = self.set_heading(h);
+        }
+    }
+
+    /// The body of `C` relative to the navigation frame of `C`.
+    #[inline]
+    pub fn attitude(&self) -> Attitude<F, C> {
+        self.map.estimate_out(self.filter.quaternion())
+    }
+
+    /// The Euler angles of `C`'s users (see [`Attitude::to_euler`]), in one call.
+    #[inline]
+    pub fn euler(&self) -> C::Euler<F> {
+        self.attitude().to_euler()
+    }
+
+    /// The heading of the nose, clockwise from north ([`Attitude::heading_rad`]).
+    pub fn heading_rad(&self) -> F {
+        self.attitude().heading_rad()
+    }
+
+    /// Sets the body attitude (see [`AttitudeFilter::set_quaternion`]; the bias estimate is kept).
+    pub fn set_attitude(&mut self, attitude: Attitude<F, C>) -> Result<(), AttitudeError> {
+        self.filter.set_quaternion(self.map.estimate_in(&attitude))
+    }
+
+    /// Turns the estimate about the vertical so that the nose points `heading_rad` clockwise
+    /// from north ([`Attitude::heading_rad`]), tilt unchanged; `Err(NonFinite)` for NaN or ±∞,
+    /// state unchanged (see [`AttitudeFilter::set_heading`]).
+    pub fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError> {
+        if !heading_rad.is_finite() {
+            return Err(AttitudeError::NonFinite);
+        }
+        let h = self
+            .map
+            .heading_in::<F::DefaultMath>(self.filter.quaternion(), heading_rad);
+        self.filter.set_heading(h)
+    }
+
+    /// Back to the filter's `new` state (see [`AttitudeFilter::reset`]); mounting kept.
+    pub fn reset(&mut self) {
+        self.filter.reset();
+    }
+
+    /// The gyro bias estimate, rad/s, in `C`'s body axes.
+    pub fn gyro_bias_body_rad_s(&self) -> [F; 3] {
+        self.map.sensor_vector_out(self.filter.gyro_bias_rad_s())
+    }
+
+    /// The linear acceleration (gravity removed) in `C`'s body axes, from the accelerometer
+    /// sample (sensor axes) of the last update; `None` for NaN or ±∞.
+    pub fn linear_accel_body_m_s2(&self, accel_m_s2: [F; 3]) -> Option<[F; 3]> {
+        let a = SensorMap::<F, C>::sample_in(accel_m_s2);
+        let v = self.filter.linear_accel_sensor_m_s2(a)?;
+        Some(self.map.sensor_vector_out(v))
+    }
+
+    /// The linear acceleration (gravity removed) in `C`'s navigation axes (NED: z down, so
+    /// a climb is negative z); `None` for NaN or ±∞.
+    pub fn linear_accel_nav_m_s2(&self, accel_m_s2: [F; 3]) -> Option<[F; 3]> {
+        let a = SensorMap::<F, C>::sample_in(accel_m_s2);
+        let v = self.filter.linear_accel_enu_m_s2(a)?;
+        Some(SensorMap::<F, C>::nav_vector_out(v))
+    }
+}

@@ -1,0 +1,148 @@
+//! How the sensor sits on the board: the rotation from sensor axes to body axes.
+
+use super::board_rotation::BoardRotation;
+use crate::error::AttitudeError;
+use crate::euler::{PitchDeg, RollDeg, YawDeg};
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+use crate::unit_quaternion::UnitQuaternion;
+use crate::ZyxEuler;
+
+/// The board rotation R from the sensor's axes to the body's: v_body = R·v_sensor, both in
+/// the axes of the chosen [`Convention`](super::Convention) (PX4's `SENS_BOARD_ROT` semantics:
+/// R = Rz(yaw)·Ry(pitch)·Rx(roll) of the named angles about the body's own axes).
+///
+/// [`Framed`](crate::ahrs::Framed) applies it to the estimate, not to each sample (see there):
+/// the filters run on the sensor's own axes.
+///
+/// ```
+/// use attitude::frames::{BoardRotation, Mounting};
+/// // Sensor turned 90° clockwise (seen from above, z down) on an FRD board: its x axis
+/// // points along the body's right wing (y).
+/// let m = Mounting::<f64>::named(BoardRotation::Yaw90);
+/// let body = m.sensor_to_body([1.0, 0.0, 0.0]);
+/// assert!(body[0].abs() < 1e-15 && (body[1] - 1.0).abs() < 1e-15 && body[2].abs() < 1e-15);
+/// assert!(Mounting::<f64>::NONE.is_identity());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Mounting<F: Real> {
+    body_from_sensor: UnitQuaternion<F>,
+    identity: bool,
+}
+
+impl<F: Real> Default for Mounting<F> {
+    /// [`Mounting::NONE`].
+    fn default() -> Self {
+        Self::NONE
+    }
+}
+
+impl<F: Real> Mounting<F> {
+    /// The sensor axes are the body axes.
+    pub const NONE: Self = Self {
+        body_from_sensor: UnitQuaternion::IDENTITY,
+        identity: true,
+    };
+
+    /// One of PX4's named rotations. Multiples of 45° use exact half-angle constants (no
+    /// trigonometry at run time), so the axis-aligned ones have components in {0, ±½, ±√½, ±1}.
+    #[must_use]
+    pub fn named(rotation: BoardRotation) -> Self {
+        let (roll, pitch, yaw) = rotation.angles_deg();
+        let (cr, sr) = half_angle_cos_sin::<F>(roll);
+        let (cp, sp) = half_angle_cos_sin::<F>(pitch);
+        let (cy, sy) = half_angle_cos_sin::<F>(yaw);
+        let z = UnitQuaternion::new_unchecked(Quaternion::new(cy, F::ZERO, F::ZERO, sy));
+        let y = UnitQuaternion::new_unchecked(Quaternion::new(cp, F::ZERO, sp, F::ZERO));
+        let x = UnitQuaternion::new_unchecked(Quaternion::new(cr, sr, F::ZERO, F::ZERO));
+        Self {
+            body_from_sensor: z * y * x,
+            identity: rotation == BoardRotation::None,
+        }
+    }
+
+    /// An arbitrary rotation R = Rz(yaw)·Ry(pitch)·Rx(roll) (ArduPilot's custom orientation),
+    /// or `Err(NonFinite)` for a NaN or ±∞ angle.
+    pub fn from_angles(
+        roll: RollDeg<F>,
+        pitch: PitchDeg<F>,
+        yaw: YawDeg<F>,
+    ) -> Result<Self, AttitudeError> {
+        let q = ZyxEuler::from_degrees(roll, pitch, yaw).try_to_quaternion()?;
+        Ok(Self::from_quaternion(q))
+    }
+
+    /// The rotation of the unit quaternion `body_from_sensor` (v_body = q ⊗ v_sensor ⊗ q*).
+    #[must_use]
+    pub fn from_quaternion(body_from_sensor: UnitQuaternion<F>) -> Self {
+        let q = body_from_sensor;
+        let identity = q.q1 == F::ZERO && q.q2 == F::ZERO && q.q3 == F::ZERO;
+        Self {
+            body_from_sensor: q,
+            identity,
+        }
+    }
+
+    /// R as a unit quaternion (body from sensor).
+    #[must_use]
+    pub const fn quaternion(&self) -> UnitQuaternion<F> {
+        self.body_from_sensor
+    }
+
+    /// `true` for no rotation (then nothing is computed for it).
+    #[must_use]
+    pub const fn is_identity(&self) -> bool {
+        self.identity
+    }
+
+    /// R·v_sensor.
+    #[must_use]
+    pub fn sensor_to_body(&self, v_sensor: [F; 3]) -> [F; 3] {
+        self.body_from_sensor.rotate_body_to_nav(v_sensor)
+    }
+
+    /// Rᵀ·v_body.
+    #[must_use]
+    pub fn body_to_sensor(&self, v_body: [F; 3]) -> [F; 3] {
+        self.body_from_sensor.rotate_nav_to_body(v_body)
+    }
+}
+
+impl<F: Real> From<BoardRotation> for Mounting<F> {
+    fn from(rotation: BoardRotation) -> Self {
+        Self::named(rotation)
+    }
+}
+
+/// (cos, sin) of half of each angle in PX4's table, as constants: each arm folds to a literal
+/// on the target (no conversion or trigonometry at run time).
+fn half_angle_cos_sin<F: Real>(deg: u16) -> (F, F) {
+    const C22: f64 = 0.923_879_532_511_286_7; // cos 22.5°
+    const S22: f64 = 0.382_683_432_365_089_8; // sin 22.5°
+    const R2: f64 = core::f64::consts::FRAC_1_SQRT_2;
+    let (c, s) = match deg {
+        45 => (F::from_f64(C22), F::from_f64(S22)),
+        90 => (F::from_f64(R2), F::from_f64(R2)),
+        135 => (F::from_f64(S22), F::from_f64(C22)),
+        180 => (F::ZERO, F::ONE),
+        225 => (F::from_f64(-S22), F::from_f64(C22)),
+        270 => (F::from_f64(-R2), F::from_f64(R2)),
+        315 => (F::from_f64(-C22), F::from_f64(S22)),
+        9 => (
+            F::from_f64(0.996_917_333_733_128),
+            F::from_f64(0.078_459_095_727_844_94),
+        ),
+        68 => (
+            F::from_f64(0.829_037_572_555_041_6),
+            F::from_f64(0.559_192_903_470_746_9),
+        ),
+        293 => (
+            F::from_f64(-0.833_885_822_067_168_1),
+            F::from_f64(0.551_936_985_312_058_3),
+        ),
+        // 0° (and, unreachable, any angle not in the table: the test of every named rotation
+        // against `from_angles` would catch a missing one).
+        _ => (F::ONE, F::ZERO),
+    };
+    (c, s)
+}
