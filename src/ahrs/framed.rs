@@ -15,13 +15,13 @@ use crate::real::Real;
 /// navigation frame of `C`: [`Framed::attitude`], [`Framed::euler`] (the convention's own Euler
 /// order), the bias and the linear acceleration. Built with [`AttitudeFilter::framed`].
 ///
-/// Cost: the relabelling is a permutation with signs, fixed by the type (free on the target);
-/// the mounting is applied to the estimate when it is read (one quaternion product), not to
-/// each sample. The filters' corrections are the same in any body axes, so rotating every
-/// sample by R or the estimate by R gives the same attitude up to rounding, and the gyro's
-/// clipping ([`SampleGate::gyro_range_rad_s`](crate::ahrs::SampleGate::gyro_range_rad_s)) stays
-/// judged on the sensor's own axes, where it happens. One difference is made up for: a start
-/// without a magnetometer takes the shortest arc for the body's axes, as without a mounting.
+/// Cost: the relabelling is a permutation with signs fixed by the type (free on the target);
+/// an axis-aligned mounting is a permutation with signs chosen at run time (exact), any other
+/// one rotation per vector. Every sample is turned into the body frame before the filter, so
+/// the filter runs as it would on an unmounted sensor; the gyro's clipping
+/// ([`SampleGate::gyro_range_rad_s`](crate::ahrs::SampleGate::gyro_range_rad_s)) is then judged
+/// on the body's axes, which for an axis-aligned mounting are the sensor's axes renamed, and
+/// for any other mixes two sensor axes (set the range lower by the factor cos 45° to be safe).
 ///
 /// ```
 /// use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
@@ -55,8 +55,8 @@ impl<F: Real, Fi: AttitudeFilter<F>, C: Convention> Framed<F, Fi, C> {
         }
     }
 
-    /// The filter inside, for its own getters (they speak its terms: sensor axes relabelled
-    /// to RFU, relative to ENU).
+    /// The filter inside, for its own getters (they speak its terms: the body relabelled to
+    /// RFU, relative to ENU).
     pub fn inner(&self) -> &Fi {
         &self.filter
     }
@@ -68,13 +68,8 @@ impl<F: Real, Fi: AttitudeFilter<F>, C: Convention> Framed<F, Fi, C> {
 
     /// [`AttitudeFilter::initialize`] from samples in `C`'s sensor axes.
     pub fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
-        let accel = SensorMap::<F, C>::sample_in(accel_m_s2);
-        self.filter
-            .initialize(accel, mag.map(SensorMap::<F, C>::sample_in))?;
-        if mag.is_none() {
-            self.level_start(accel);
-        }
-        Ok(())
+        let mag = mag.map(|m| self.map.sample_in(m));
+        self.filter.initialize(self.map.sample_in(accel_m_s2), mag)
     }
 
     /// [`AttitudeFilter::update`] from samples in `C`'s sensor axes (gyro rad/s,
@@ -87,30 +82,16 @@ impl<F: Real, Fi: AttitudeFilter<F>, C: Convention> Framed<F, Fi, C> {
         mag: Option<[F; 3]>,
         dt_s: F,
     ) -> UpdateReport {
-        let accel = SensorMap::<F, C>::sample_in(accel_m_s2);
-        let report = self.filter.update(
-            SensorMap::<F, C>::sample_in(gyro_rad_s),
-            accel,
-            mag.map(SensorMap::<F, C>::sample_in),
-            dt_s,
-        );
-        if report.initialising && report.tilt_corrected() && !report.heading_corrected() {
-            self.level_start(accel);
-        }
-        report
-    }
-
-    fn level_start(&mut self, accel_int: [F; 3]) {
-        if let Some(h) = self.map.level_start_heading::<F::DefaultMath>(accel_int) {
-            // A finite heading of a unit attitude: set_heading cannot refuse it.
-            let _ = self.set_heading(h);
-        }
+        let gyro = self.map.sample_in(gyro_rad_s);
+        let accel = self.map.sample_in(accel_m_s2);
+        let mag = mag.map(|m| self.map.sample_in(m));
+        self.filter.update(gyro, accel, mag, dt_s)
     }
 
     /// The body of `C` relative to the navigation frame of `C`.
     #[inline]
     pub fn attitude(&self) -> Attitude<F, C> {
-        self.map.estimate_out(self.filter.quaternion())
+        SensorMap::<F, C>::estimate_out(self.filter.quaternion())
     }
 
     /// The Euler angles of `C`'s users (see [`Attitude::to_euler`]), in one call.
@@ -126,20 +107,16 @@ impl<F: Real, Fi: AttitudeFilter<F>, C: Convention> Framed<F, Fi, C> {
 
     /// Sets the body attitude (see [`AttitudeFilter::set_quaternion`]; the bias estimate is kept).
     pub fn set_attitude(&mut self, attitude: Attitude<F, C>) -> Result<(), AttitudeError> {
-        self.filter.set_quaternion(self.map.estimate_in(&attitude))
+        self.filter
+            .set_quaternion(SensorMap::<F, C>::estimate_in(&attitude))
     }
 
     /// Turns the estimate about the vertical so that the nose points `heading_rad` clockwise
     /// from north ([`Attitude::heading_rad`]), tilt unchanged; `Err(NonFinite)` for NaN or ±∞,
     /// state unchanged (see [`AttitudeFilter::set_heading`]).
     pub fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError> {
-        if !heading_rad.is_finite() {
-            return Err(AttitudeError::NonFinite);
-        }
-        let h = self
-            .map
-            .heading_in::<F::DefaultMath>(self.filter.quaternion(), heading_rad);
-        self.filter.set_heading(h)
+        // The filter's body is `C`'s relabelled to RFU: its nose (y) is `C`'s nose.
+        self.filter.set_heading(heading_rad)
     }
 
     /// Back to the filter's `new` state (see [`AttitudeFilter::reset`]); mounting kept.
@@ -149,22 +126,24 @@ impl<F: Real, Fi: AttitudeFilter<F>, C: Convention> Framed<F, Fi, C> {
 
     /// The gyro bias estimate, rad/s, in `C`'s body axes.
     pub fn gyro_bias_body_rad_s(&self) -> [F; 3] {
-        self.map.sensor_vector_out(self.filter.gyro_bias_rad_s())
+        SensorMap::<F, C>::vector_out(self.filter.gyro_bias_rad_s())
     }
 
     /// The linear acceleration (gravity removed) in `C`'s body axes, from the accelerometer
     /// sample (sensor axes) of the last update; `None` for NaN or ±∞.
     pub fn linear_accel_body_m_s2(&self, accel_m_s2: [F; 3]) -> Option<[F; 3]> {
-        let a = SensorMap::<F, C>::sample_in(accel_m_s2);
-        let v = self.filter.linear_accel_sensor_m_s2(a)?;
-        Some(self.map.sensor_vector_out(v))
+        let v = self
+            .filter
+            .linear_accel_sensor_m_s2(self.map.sample_in(accel_m_s2))?;
+        Some(SensorMap::<F, C>::vector_out(v))
     }
 
     /// The linear acceleration (gravity removed) in `C`'s navigation axes (NED: z down, so
     /// a climb is negative z); `None` for NaN or ±∞.
     pub fn linear_accel_nav_m_s2(&self, accel_m_s2: [F; 3]) -> Option<[F; 3]> {
-        let a = SensorMap::<F, C>::sample_in(accel_m_s2);
-        let v = self.filter.linear_accel_enu_m_s2(a)?;
-        Some(SensorMap::<F, C>::nav_vector_out(v))
+        let v = self
+            .filter
+            .linear_accel_enu_m_s2(self.map.sample_in(accel_m_s2))?;
+        Some(SensorMap::<F, C>::vector_out(v))
     }
 }

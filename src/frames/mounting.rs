@@ -12,8 +12,11 @@ use crate::ZyxEuler;
 /// the axes of the chosen [`Convention`](super::Convention) (PX4's `SENS_BOARD_ROT` semantics:
 /// R = Rz(yaw)·Ry(pitch)·Rx(roll) of the named angles about the body's own axes).
 ///
-/// [`Framed`](crate::ahrs::Framed) applies it to the estimate, not to each sample (see there):
-/// the filters run on the sensor's own axes.
+/// [`Framed`](crate::ahrs::Framed) applies it to every sample before the filter. An
+/// axis-aligned R (every PX4 rotation whose angles are multiples of 90°, or any rotation
+/// within 1e-6 of one) is applied by permuting and negating components only: exact, so the
+/// filter sees bit for bit the samples an unmounted sensor would give. Any other R costs one
+/// rotation per vector.
 ///
 /// ```
 /// use attitude::frames::{BoardRotation, Mounting};
@@ -27,7 +30,45 @@ use crate::ZyxEuler;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Mounting<F: Real> {
     body_from_sensor: UnitQuaternion<F>,
-    identity: bool,
+    apply: Apply<F>,
+}
+
+/// How R is applied to a vector.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Apply<F: Real> {
+    Identity,
+    /// body[i] = sign[i]·sensor[from[i]].
+    Axes {
+        from: [Axis; 3],
+        sign: [F; 3],
+    },
+    Rotation,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Axis {
+    X,
+    Y,
+    Z,
+}
+
+impl Axis {
+    #[inline(always)]
+    fn pick<F: Real>(self, v: [F; 3]) -> F {
+        match self {
+            Axis::X => v[0],
+            Axis::Y => v[1],
+            Axis::Z => v[2],
+        }
+    }
+
+    fn slot<F>(self, v: &mut [F; 3]) -> &mut F {
+        match self {
+            Axis::X => &mut v[0],
+            Axis::Y => &mut v[1],
+            Axis::Z => &mut v[2],
+        }
+    }
 }
 
 impl<F: Real> Default for Mounting<F> {
@@ -41,7 +82,7 @@ impl<F: Real> Mounting<F> {
     /// The sensor axes are the body axes.
     pub const NONE: Self = Self {
         body_from_sensor: UnitQuaternion::IDENTITY,
-        identity: true,
+        apply: Apply::Identity,
     };
 
     /// One of PX4's named rotations. Multiples of 45° use exact half-angle constants (no
@@ -55,10 +96,7 @@ impl<F: Real> Mounting<F> {
         let z = UnitQuaternion::new_unchecked(Quaternion::new(cy, F::ZERO, F::ZERO, sy));
         let y = UnitQuaternion::new_unchecked(Quaternion::new(cp, F::ZERO, sp, F::ZERO));
         let x = UnitQuaternion::new_unchecked(Quaternion::new(cr, sr, F::ZERO, F::ZERO));
-        Self {
-            body_from_sensor: z * y * x,
-            identity: rotation == BoardRotation::None,
-        }
+        Self::from_quaternion(z * y * x)
     }
 
     /// An arbitrary rotation R = Rz(yaw)·Ry(pitch)·Rx(roll) (ArduPilot's custom orientation),
@@ -73,13 +111,18 @@ impl<F: Real> Mounting<F> {
     }
 
     /// The rotation of the unit quaternion `body_from_sensor` (v_body = q ⊗ v_sensor ⊗ q*).
+    /// Within 1e-6 of an axis-aligned rotation it is taken as that one (see the type's docs).
     #[must_use]
     pub fn from_quaternion(body_from_sensor: UnitQuaternion<F>) -> Self {
         let q = body_from_sensor;
-        let identity = q.q1 == F::ZERO && q.q2 == F::ZERO && q.q3 == F::ZERO;
+        let columns = [
+            q.rotate_body_to_nav([F::ONE, F::ZERO, F::ZERO]),
+            q.rotate_body_to_nav([F::ZERO, F::ONE, F::ZERO]),
+            q.rotate_body_to_nav([F::ZERO, F::ZERO, F::ONE]),
+        ];
         Self {
             body_from_sensor: q,
-            identity,
+            apply: axes_of(columns).unwrap_or(Apply::Rotation),
         }
     }
 
@@ -92,19 +135,44 @@ impl<F: Real> Mounting<F> {
     /// `true` for no rotation (then nothing is computed for it).
     #[must_use]
     pub const fn is_identity(&self) -> bool {
-        self.identity
+        matches!(self.apply, Apply::Identity)
+    }
+
+    /// `true` when R only permutes and negates axes (applied exactly).
+    #[must_use]
+    pub const fn is_axis_aligned(&self) -> bool {
+        !matches!(self.apply, Apply::Rotation)
     }
 
     /// R·v_sensor.
     #[must_use]
+    #[inline]
     pub fn sensor_to_body(&self, v_sensor: [F; 3]) -> [F; 3] {
-        self.body_from_sensor.rotate_body_to_nav(v_sensor)
+        match self.apply {
+            Apply::Identity => v_sensor,
+            Apply::Axes { from, sign } => [
+                sign[0] * from[0].pick(v_sensor),
+                sign[1] * from[1].pick(v_sensor),
+                sign[2] * from[2].pick(v_sensor),
+            ],
+            Apply::Rotation => self.body_from_sensor.rotate_body_to_nav(v_sensor),
+        }
     }
 
-    /// Rᵀ·v_body.
+    /// Rᵀ·v_body (exact too for an axis-aligned R).
     #[must_use]
     pub fn body_to_sensor(&self, v_body: [F; 3]) -> [F; 3] {
-        self.body_from_sensor.rotate_nav_to_body(v_body)
+        match self.apply {
+            Apply::Identity => v_body,
+            Apply::Axes { from, sign } => {
+                let mut out = [F::ZERO; 3];
+                for i in 0..3 {
+                    *from[i].slot(&mut out) = sign[i] * v_body[i];
+                }
+                out
+            }
+            Apply::Rotation => self.body_from_sensor.rotate_nav_to_body(v_body),
+        }
     }
 }
 
@@ -112,6 +180,37 @@ impl<F: Real> From<BoardRotation> for Mounting<F> {
     fn from(rotation: BoardRotation) -> Self {
         Self::named(rotation)
     }
+}
+
+/// The signed permutation within 1e-6 of the matrix with these columns (R·e_j), if any.
+fn axes_of<F: Real>(columns: [[F; 3]; 3]) -> Option<Apply<F>> {
+    let tolerance = F::from_f64(1e-6);
+    let near = |x: F, target: F| (x - target).abs() <= tolerance;
+    let mut from = [Axis::X; 3];
+    let mut sign = [F::ONE; 3];
+    let mut identity = true;
+    for (row, (f, s)) in from.iter_mut().zip(sign.iter_mut()).enumerate() {
+        let mut found = false;
+        for (col, axis) in [Axis::X, Axis::Y, Axis::Z].into_iter().enumerate() {
+            let x = columns[col][row];
+            if near(x.abs(), F::ONE) {
+                *f = axis;
+                *s = if x > F::ZERO { F::ONE } else { -F::ONE };
+                found = true;
+                identity &= col == row && x > F::ZERO;
+            } else if !near(x, F::ZERO) {
+                return None;
+            }
+        }
+        if !found {
+            return None;
+        }
+    }
+    Some(if identity {
+        Apply::Identity
+    } else {
+        Apply::Axes { from, sign }
+    })
 }
 
 /// (cos, sin) of half of each angle in PX4's table, as constants: each arm folds to a literal
