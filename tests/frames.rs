@@ -175,7 +175,7 @@ fn motion(n: usize) -> Motion {
         m.acc.push(q.rotate_nav_to_body([0.0, 0.0, 9.80665]));
         m.mag.push(q.rotate_nav_to_body(field_enu));
         let dq = q_of(w, DT * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt());
-        q = q * dq;
+        q *= dq;
     }
     m
 }
@@ -324,10 +324,7 @@ fn set_heading_and_set_attitude_speak_the_convention() {
     assert!((0..3).all(|i| (up_before[i] - up_after[i]).abs() < 1e-9));
     assert!(f.set_heading(f64::NAN).is_err());
     assert!((f.heading_rad() - 0.5).abs() < 1e-9);
-    assert_eq!(
-        f.mounting().quaternion().angle_to(&mounting.quaternion()) < 1e-12,
-        true
-    );
+    assert!(f.mounting().quaternion().angle_to(&mounting.quaternion()) < 1e-12);
 }
 
 #[test]
