@@ -17,6 +17,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
+use attitude::frames::{Attitude, EnuRfu, NedFrd, NwuFlu};
 use attitude::Quaternion;
 
 const SAMPLE: &str = "examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
@@ -48,14 +49,19 @@ fn main() -> ExitCode {
     }
     let dt_s = (1.0 / trial.rate_hz) as f32;
     println!(
-        "{}: {} samples at {:.1} Hz, filter `decoupled` in f32; sensor relative to ENU, degrees",
+        "{}: {} samples at {:.1} Hz, filter `decoupled` in f32; the sensor taken as right-forward-up \
+         (nose = sensor y) relative to ENU, each order in its own frames, degrees",
         trial.name,
         trial.samples.len(),
         trial.rate_hz
     );
     println!(
         "{:>6} | {:>25} | {:>25} | {:>25} | {:>25}",
-        "t/s", "textbook Ψ, θ, γ", "ANO roll, pitch, yaw", "Z-Y-X φ, θ, ψ", "reference (textbook)"
+        "t/s",
+        "ENU/RFU textbook Ψ, θ, γ",
+        "NWU/FLU ANO roll, pitch, yaw",
+        "NED/FRD Z-Y-X φ, θ, ψ",
+        "reference ENU/RFU textbook"
     );
     let every = (trial.rate_hz * 5.0).round() as usize;
     let mut scored = Vec::new();
@@ -77,9 +83,11 @@ fn main() -> ExitCode {
             scored.push((est, r));
         }
         if i % every == 0 {
-            let t = q.to_textbook_euler();
-            let a = q.to_ano_euler();
-            let z = q.to_zyx_euler();
+            // One physical attitude, read by each user group in its own frames.
+            let enu = Attitude::<f32, EnuRfu>::from_quaternion(q);
+            let t = enu.to_euler();
+            let a = enu.relabel::<NwuFlu>().to_euler();
+            let z = enu.relabel::<NedFrd>().to_euler();
             let reference = s.opt.map_or("(markers lost)".to_string(), |r| {
                 let e = Quaternion::from_array(r).to_textbook_euler();
                 triple(e.heading_deg(), e.pitch_deg(), e.roll_deg())
@@ -114,7 +122,7 @@ fn main() -> ExitCode {
         None => println!("no movement samples with a reference: nothing to score"),
     }
     println!(
-        "{unreliable} of {} updates reported unreliable (rejected, saturated, initialising or recovering)",
+        "{unreliable} of {} updates reported unreliable (rejected, saturated, initialising, recovering or a faulty sample)",
         trial.samples.len()
     );
     ExitCode::SUCCESS

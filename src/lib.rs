@@ -28,8 +28,9 @@
 //! samples (gyro integration, Mahony, Madgwick, and the recommended
 //! [`ahrs::DecoupledFilter`]).
 //!
-//! Frames, signs and the gimbal-lock and bad-input policies: see [`euler`], `docs/frames.md`
-//! and `docs/accuracy.md`.
+//! Frames, signs and the gimbal-lock and bad-input policies: see [`frames`] (one convention
+//! chosen once: ENU/RFU, NED/FRD or NWU/FLU, and the board mounting), [`euler`],
+//! `docs/frames.md` and `docs/accuracy.md`.
 #![no_std]
 // Two opt-in exceptions, each confined to one module that allows it: `math::hw_sqrt` (feature
 // `hw-sqrt`, one FPU instruction) and `interop::bytemuck` (feature `bytemuck`, the Pod impls).
@@ -119,6 +120,24 @@ pub use unit_quaternion::UnitQuaternion;
 /// let u = attitude::UnitQuaternion { q: attitude::Quaternion::new(2.0f32, 0.0, 0.0, 0.0) };
 /// ```
 ///
+/// An attitude of one convention is not one of another: the only way across is `relabel`,
+/// which renames both frames (the removed `Quaternion::enu_rfu_to_ned_frd` lookalike is gone).
+///
+/// ```
+/// use attitude::frames::{Attitude, EnuRfu, NedFrd};
+/// let enu = Attitude::<f32, EnuRfu>::default();
+/// let ned: Attitude<f32, NedFrd> = enu.relabel();
+/// ```
+/// ```compile_fail
+/// use attitude::frames::{Attitude, EnuRfu, NedFrd};
+/// let enu = Attitude::<f32, EnuRfu>::default();
+/// let ned: Attitude<f32, NedFrd> = enu;
+/// ```
+/// ```compile_fail
+/// let q = attitude::Quaternion::new(1.0f32, 0.0, 0.0, 0.0);
+/// let _ = q.enu_rfu_to_ned_frd();
+/// ```
+///
 /// The backend hooks are not public:
 ///
 /// ```compile_fail
@@ -137,4 +156,5 @@ struct ReadmeDoctests;
 #[cfg(doctest)]
 #[doc = include_str!("../docs/accuracy.md")]
 #[doc = include_str!("../docs/estimation.md")]
+#[doc = include_str!("../docs/frames.md")]
 struct DocsDoctests;

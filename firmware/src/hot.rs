@@ -5,7 +5,10 @@
 //! bench calls it through a function pointer against an empty function of the same signature.
 //! Everything takes and returns by reference or value exactly as firmware would.
 
-use attitude::ahrs::{AttitudeFilter, DecoupledFilter, InitError, Madgwick, Mahony, UpdateReport};
+use attitude::ahrs::{
+    AttitudeFilter, DecoupledFilter, Framed, InitError, Madgwick, Mahony, UpdateReport,
+};
+use attitude::frames::NedFrd;
 use attitude::{
     AnoEuler, AttitudeError, Dcm, Math, Quaternion, Real, TextbookEuler, UnitQuaternion, WithMath,
     ZyxEuler,
@@ -98,6 +101,16 @@ pub struct ImuSample<F> {
 #[inline(always)]
 fn step<F: Real, A: AttitudeFilter<F>>(filter: &mut A, s: &ImuSample<F>) -> UpdateReport {
     filter.update(s.gyro_rad_s, s.accel_m_s2, s.mag, s.dt_s)
+}
+
+/// `Framed::<_, DecoupledFilter, NedFrd>::update` (FRD samples, an axis-aligned or any
+/// mounting): the convention and the mounting applied to every sample.
+#[inline(never)]
+pub fn framed_decoupled_update<F: Real, M: Math<F>>(
+    f: &mut Framed<F, DecoupledFilter<F, M>, NedFrd>,
+    s: &ImuSample<F>,
+) -> UpdateReport {
+    f.update(s.gyro_rad_s, s.accel_m_s2, s.mag, s.dt_s)
 }
 
 /// `Mahony::update`.

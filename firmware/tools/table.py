@@ -24,6 +24,8 @@ ROWS = [
     ("madgwick_marg", "`Madgwick` update, MARG"),
     ("decoupled_imu", "`DecoupledFilter` update, IMU"),
     ("decoupled_marg", "`DecoupledFilter` update, MARG"),
+    ("decoupled_marg_ned_mounted", "`DecoupledFilter` MARG, `framed::<NedFrd>`, `roll_180_yaw_90`"),
+    ("decoupled_marg_ned_yaw45", "`DecoupledFilter` MARG, `framed::<NedFrd>`, `yaw_45`"),
     ("naive_ano_asinf", "naive ANO port with `libm::asinf` (not the crate)"),
     ("all f32 hot functions", "all of the crate's functions above, together"),
 ]
@@ -32,6 +34,8 @@ SYMBOL = {
     "mahony_imu": "mahony_update", "mahony_marg": "mahony_update",
     "madgwick_imu": "madgwick_update", "madgwick_marg": "madgwick_update",
     "decoupled_imu": "decoupled_update", "decoupled_marg": "decoupled_update",
+    "decoupled_marg_ned_mounted": "framed_decoupled_update",
+    "decoupled_marg_ned_yaw45": "framed_decoupled_update",
 }
 
 

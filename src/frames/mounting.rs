@@ -6,6 +6,7 @@ use crate::euler::{PitchDeg, RollDeg, YawDeg};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
+use crate::vec3;
 use crate::ZyxEuler;
 
 /// The board rotation R from the sensor's axes to the body's: v_body = R·v_sensor, both in
@@ -37,38 +38,12 @@ pub struct Mounting<F: Real> {
 #[derive(Clone, Copy, Debug, PartialEq)]
 enum Apply<F: Real> {
     Identity,
-    /// body[i] = sign[i]·sensor[from[i]].
-    Axes {
-        from: [Axis; 3],
-        sign: [F; 3],
+    /// The rows of R; for an axis-aligned R exactly 0 and ±1, so the product only permutes
+    /// and negates (x·0 = ±0 and ±0 added change nothing). One branch-free product either way.
+    Matrix {
+        rows: [[F; 3]; 3],
+        axis_aligned: bool,
     },
-    Rotation,
-}
-
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-enum Axis {
-    X,
-    Y,
-    Z,
-}
-
-impl Axis {
-    #[inline(always)]
-    fn pick<F: Real>(self, v: [F; 3]) -> F {
-        match self {
-            Axis::X => v[0],
-            Axis::Y => v[1],
-            Axis::Z => v[2],
-        }
-    }
-
-    fn slot<F>(self, v: &mut [F; 3]) -> &mut F {
-        match self {
-            Axis::X => &mut v[0],
-            Axis::Y => &mut v[1],
-            Axis::Z => &mut v[2],
-        }
-    }
 }
 
 impl<F: Real> Default for Mounting<F> {
@@ -120,9 +95,21 @@ impl<F: Real> Mounting<F> {
             q.rotate_body_to_nav([F::ZERO, F::ONE, F::ZERO]),
             q.rotate_body_to_nav([F::ZERO, F::ZERO, F::ONE]),
         ];
+        let rows = [0, 1, 2].map(|i| [columns[0][i], columns[1][i], columns[2][i]]);
+        let apply = match snap_to_axes(rows) {
+            Some(exact) if exact == IDENTITY_ROWS.map(|r| r.map(F::from_f64)) => Apply::Identity,
+            Some(exact) => Apply::Matrix {
+                rows: exact,
+                axis_aligned: true,
+            },
+            None => Apply::Matrix {
+                rows,
+                axis_aligned: false,
+            },
+        };
         Self {
             body_from_sensor: q,
-            apply: axes_of(columns).unwrap_or(Apply::Rotation),
+            apply,
         }
     }
 
@@ -141,7 +128,10 @@ impl<F: Real> Mounting<F> {
     /// `true` when R only permutes and negates axes (applied exactly).
     #[must_use]
     pub const fn is_axis_aligned(&self) -> bool {
-        !matches!(self.apply, Apply::Rotation)
+        match self.apply {
+            Apply::Identity => true,
+            Apply::Matrix { axis_aligned, .. } => axis_aligned,
+        }
     }
 
     /// R·v_sensor.
@@ -150,12 +140,7 @@ impl<F: Real> Mounting<F> {
     pub fn sensor_to_body(&self, v_sensor: [F; 3]) -> [F; 3] {
         match self.apply {
             Apply::Identity => v_sensor,
-            Apply::Axes { from, sign } => [
-                sign[0] * from[0].pick(v_sensor),
-                sign[1] * from[1].pick(v_sensor),
-                sign[2] * from[2].pick(v_sensor),
-            ],
-            Apply::Rotation => self.body_from_sensor.rotate_body_to_nav(v_sensor),
+            Apply::Matrix { rows, .. } => rows.map(|r| vec3::dot(r, v_sensor)),
         }
     }
 
@@ -164,14 +149,10 @@ impl<F: Real> Mounting<F> {
     pub fn body_to_sensor(&self, v_body: [F; 3]) -> [F; 3] {
         match self.apply {
             Apply::Identity => v_body,
-            Apply::Axes { from, sign } => {
-                let mut out = [F::ZERO; 3];
-                for i in 0..3 {
-                    *from[i].slot(&mut out) = sign[i] * v_body[i];
-                }
-                out
+            Apply::Matrix { rows: r, .. } => {
+                let column = |j: usize| [r[0][j], r[1][j], r[2][j]];
+                [0, 1, 2].map(|j| vec3::dot(column(j), v_body))
             }
-            Apply::Rotation => self.body_from_sensor.rotate_nav_to_body(v_body),
         }
     }
 }
@@ -182,35 +163,25 @@ impl<F: Real> From<BoardRotation> for Mounting<F> {
     }
 }
 
-/// The signed permutation within 1e-6 of the matrix with these columns (R·e_j), if any.
-fn axes_of<F: Real>(columns: [[F; 3]; 3]) -> Option<Apply<F>> {
+const IDENTITY_ROWS: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+
+/// The rows with every entry within 1e-6 of 0 or ±1 set to it exactly, or `None` if some
+/// entry is near neither (a rotation matrix so snapped is a signed permutation).
+fn snap_to_axes<F: Real>(rows: [[F; 3]; 3]) -> Option<[[F; 3]; 3]> {
     let tolerance = F::from_f64(1e-6);
-    let near = |x: F, target: F| (x - target).abs() <= tolerance;
-    let mut from = [Axis::X; 3];
-    let mut sign = [F::ONE; 3];
-    let mut identity = true;
-    for (row, (f, s)) in from.iter_mut().zip(sign.iter_mut()).enumerate() {
-        let mut found = false;
-        for (col, axis) in [Axis::X, Axis::Y, Axis::Z].into_iter().enumerate() {
-            let x = columns[col][row];
-            if near(x.abs(), F::ONE) {
-                *f = axis;
-                *s = if x > F::ZERO { F::ONE } else { -F::ONE };
-                found = true;
-                identity &= col == row && x > F::ZERO;
-            } else if !near(x, F::ZERO) {
-                return None;
-            }
-        }
-        if !found {
+    let mut out = rows;
+    for x in out.iter_mut().flatten() {
+        *x = if x.abs() <= tolerance {
+            F::ZERO
+        } else if (*x - F::ONE).abs() <= tolerance {
+            F::ONE
+        } else if (*x + F::ONE).abs() <= tolerance {
+            -F::ONE
+        } else {
             return None;
-        }
+        };
     }
-    Some(if identity {
-        Apply::Identity
-    } else {
-        Apply::Axes { from, sign }
-    })
+    Some(out)
 }
 
 /// (cos, sin) of half of each angle in PX4's table, as constants: each arm folds to a literal

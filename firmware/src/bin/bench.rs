@@ -10,9 +10,10 @@
 #![no_main]
 
 use attitude::ahrs::{
-    AccelStatus, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError, Madgwick,
-    MadgwickConfig, MagStatus, Mahony, MahonyConfig, UpdateReport,
+    AccelStatus, AttitudeFilter, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError,
+    Madgwick, MadgwickConfig, MagStatus, Mahony, MahonyConfig, UpdateReport,
 };
+use attitude::frames::{BoardRotation, Mounting, NedFrd};
 use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
 use core::hint::black_box;
@@ -232,6 +233,10 @@ fn main() -> ! {
         quats.map(|q| Quaternion::new(q.q0 * 1.001, q.q1 * 1.001, q.q2 * 1.001, q.q3 * 1.001));
     let dcms = quats.map(|q| q.to_dcm());
     let marg = samples(true);
+    // ENU/RFU samples relabelled to FRD and rotated into a roll_180_yaw_90 sensor, which
+    // gives the body back exactly: x_sensor = y_frd = x_rfu, y_sensor = x_frd = y_rfu,
+    // z_sensor = −z_frd = z_rfu. The same numbers.
+    let marg_frd = &marg;
     let imu = samples(false);
 
     bench.report("-", "to_dcm", &quats, hot::to_dcm::<f32>);
@@ -360,6 +365,28 @@ fn main() -> ! {
                         &warm,
                         &marg,
                         hot::decoupled_update::<f32, $backend>,
+                    );
+                    // The same filter fed FRD samples of a board mounted roll_180_yaw_90
+                    // (x ↔ y, z negated: the ENU/RFU samples above, relabelled and mounted).
+                    let framed = f
+                        .clone()
+                        .framed::<NedFrd>(Mounting::named(BoardRotation::Roll180Yaw90));
+                    bench.report_mut(
+                        $name,
+                        "decoupled_marg_ned_mounted",
+                        &framed,
+                        marg_frd,
+                        hot::framed_decoupled_update::<f32, $backend>,
+                    );
+                    let framed45 = f
+                        .clone()
+                        .framed::<NedFrd>(Mounting::named(BoardRotation::Yaw45));
+                    bench.report_mut(
+                        $name,
+                        "decoupled_marg_ned_yaw45",
+                        &framed45,
+                        marg_frd,
+                        hot::framed_decoupled_update::<f32, $backend>,
                     );
                 }
                 Err(_) => hprintln!("bench {} decoupled: default params rejected", $name),

@@ -9,10 +9,11 @@
 #![no_main]
 
 use attitude::ahrs::{
-    self, integrate, nav_frame, AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick,
-    MadgwickConfig, Mahony, MahonyConfig, SampleGate,
+    self, integrate, AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick, MadgwickConfig,
+    Mahony, MahonyConfig, SampleGate,
 };
 use attitude::euler::{HeadingDeg, PitchDeg, RollDeg, YawDeg};
+use attitude::frames::{Attitude, BoardRotation, EnuRfu, Mounting, NedFrd, NwuFlu};
 use attitude::UnitQuaternion;
 use attitude::{AnoEuler, Dcm, Math, Quaternion, Real, TextbookEuler, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot};
@@ -87,10 +88,17 @@ fn exercise<F: Real, M: Math<F>>() {
         [input(0.0), input(0.6), input(0.8)],
         input(1.2),
     ));
-    keep(q.enu_rfu_to_nwu_flu());
-    keep(q.nwu_flu_to_enu_rfu());
-    keep(q.nwu_flu_to_ned_frd());
-    keep(q.enu_rfu_to_ned_frd());
+    let enu = Attitude::<F, EnuRfu>::from_quaternion(q.normalize_or_identity());
+    keep(enu.relabel::<NedFrd>());
+    keep(enu.relabel::<NwuFlu>());
+    keep(
+        enu.relabel::<NedFrd>()
+            .relabel::<NwuFlu>()
+            .relabel::<EnuRfu>(),
+    );
+    keep(enu.heading_rad());
+    keep(enu.relabel::<NedFrd>().to_euler());
+    keep(enu.relabel::<NwuFlu>().to_euler());
     keep(q.to_array());
     keep(Quaternion::from_array([
         input::<F>(1.0),
@@ -247,10 +255,30 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(integrate::two_sample_rotation_vector(gyro, mag));
     keep(ahrs::initial_attitude(accel, Some(mag)));
 
-    keep(nav_frame::enu_to_ned(&q));
-    keep(nav_frame::enu_to_nwu(&q));
-    keep(nav_frame::ned_to_enu(&q));
-    keep(nav_frame::nwu_to_enu(&q));
+    for rotation in BoardRotation::ALL {
+        let m = Mounting::<F>::named(black_box(rotation));
+        keep(m.sensor_to_body(gyro));
+        keep(m.body_to_sensor(gyro));
+    }
+    keep(BoardRotation::from_name(black_box("roll_180_yaw_90")));
+    keep(Mounting::<F>::from_angles(
+        RollDeg(input(1.0)),
+        PitchDeg(input(2.0)),
+        YawDeg(input(3.0)),
+    ));
+    if let Ok(f) = DecoupledFilter::<F, M>::new(DecoupledParams::default()) {
+        let mut framed = f.framed::<NedFrd>(Mounting::named(black_box(BoardRotation::Yaw45)));
+        keep(framed.initialize(accel, Some(mag)));
+        keep(framed.update(gyro, accel, Some(mag), dt));
+        keep(framed.euler());
+        keep(framed.set_heading(input(0.3)));
+        keep(framed.set_attitude(Attitude::<F, NedFrd>::from_quaternion(
+            framed.attitude().quaternion(),
+        )));
+        keep(framed.gyro_bias_body_rad_s());
+        keep(framed.linear_accel_nav_m_s2(accel));
+        keep(framed.linear_accel_body_m_s2(accel));
+    }
 
     let gate = black_box(SampleGate::<F>::default());
     keep(gate.validate());
