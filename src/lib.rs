@@ -41,6 +41,7 @@
 #![deny(missing_docs)]
 
 pub mod ahrs;
+pub mod calibration;
 mod axis_angle;
 mod dcm;
 mod dcm_ops;

@@ -128,7 +128,7 @@ pub trait AttitudeFilter<F: Real> {
 pub mod decoupled;
 pub use decoupled::{DecoupledFilter, DecoupledParams};
 
-mod config_error;
+pub(crate) mod config_error;
 mod heading;
 pub mod init;
 mod init_error;
