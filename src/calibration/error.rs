@@ -113,6 +113,8 @@ pub enum CalibrationError<F: Real> {
     },
     /// The fit did not reach a finite minimum.
     NoConvergence,
+    /// A stored value read back (e.g. from flash) is NaN, infinite, or beyond its limit.
+    InvalidStoredValue,
     /// An accelerometer pose was never held still.
     MissingPose(Pose),
     /// Two still periods were in the same pose, and the later one disagrees with the first by
@@ -153,6 +155,9 @@ impl<F: Real> fmt::Display for CalibrationError<F> {
                 write!(f, "scale_not_physical: axis ratio {axis_ratio:.3}")
             }
             CalibrationError::NoConvergence => f.write_str("no_convergence"),
+            CalibrationError::InvalidStoredValue => {
+                f.write_str("invalid_stored_value: NaN, infinite or beyond its limit")
+            }
             CalibrationError::MissingPose(p) => {
                 write!(f, "missing_pose: no still period with {}", p.name())
             }

@@ -32,8 +32,9 @@ pub struct MagCalibratorConfig<F: Real> {
     /// geometric mean of the ellipsoid's semi-axes (M of determinant 1: the calibration
     /// keeps the volume of the measured ellipsoid).
     pub field_ut: Option<F>,
-    /// The sphere coverage a fit needs, percent (default 50 %: every band of directions,
-    /// not a single plane of turns; see docs/calibration.md for what the BROAD trials reach).
+    /// The sphere coverage a fit needs, percent (default 40 %, 32 of the 80 sections: turns
+    /// about more than one axis, well beyond the one band that turns about a single axis
+    /// sweep; docs/calibration.md gives what the BROAD trials reach and fit).
     pub min_coverage_pct: F,
     /// The largest RMS residual accepted, percent of the field (default 5 %: ArduPilot's
     /// 16 mG is 3–6 % of Earth's field; a field that stays put fits to 1–2 %).
@@ -55,7 +56,7 @@ impl<F: Real> Default for MagCalibratorConfig<F> {
             min_separation_ut: F::from_u32(5),
             saturation_ut: None,
             field_ut: None,
-            min_coverage_pct: F::from_u32(50),
+            min_coverage_pct: F::from_u32(40),
             max_residual_pct: F::from_u32(5),
             max_condition: F::from_u32(10_000),
             max_offset_fields: F::from_u32(4),
@@ -256,10 +257,10 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
     /// [`SaturatedSamples`](CalibrationError::SaturatedSamples)); fewer than 12 distinct
     /// readings ([`AtRest`](CalibrationError::AtRest)); coverage below `min_coverage_pct`
     /// ([`TooLittleRotation`](CalibrationError::TooLittleRotation)); the condition
-    /// ([`IllConditioned`](CalibrationError::IllConditioned)); a matrix not positive definite
-    /// or too anisotropic ([`ScaleNotPhysical`](CalibrationError::ScaleNotPhysical)); the
-    /// offset ([`OffsetNotPhysical`](CalibrationError::OffsetNotPhysical)); the residual
-    /// ([`ResidualTooLarge`](CalibrationError::ResidualTooLarge)).
+    /// ([`IllConditioned`](CalibrationError::IllConditioned)); the residual
+    /// ([`ResidualTooLarge`](CalibrationError::ResidualTooLarge)); a matrix not positive
+    /// definite or too anisotropic ([`ScaleNotPhysical`](CalibrationError::ScaleNotPhysical));
+    /// the offset ([`OffsetNotPhysical`](CalibrationError::OffsetNotPhysical)).
     ///
     /// Cost: at most 40 Levenberg–Marquardt iterations of two passes over the stored readings
     /// (measured figures in `docs/calibration.md`).
@@ -292,9 +293,7 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
             }
             Err(FitFailure::NoConvergence) => return Err(CalibrationError::NoConvergence),
         };
-        // Both views of the directions must cover the sphere: a degenerate ellipsoid can
-        // spread readings of one plane of turns over many sections.
-        let coverage_pct = sphere_pct.min(e.mask.percent::<F>());
+        let coverage_pct = sphere_pct;
         if !(coverage_pct >= c.min_coverage_pct) {
             return Err(CalibrationError::TooLittleRotation { coverage_pct });
         }
@@ -302,6 +301,10 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
             return Err(CalibrationError::IllConditioned {
                 condition: e.condition,
             });
+        }
+        let residual_pct = e.residual * F::from_u32(100);
+        if !(residual_pct <= c.max_residual_pct) {
+            return Err(CalibrationError::ResidualTooLarge { residual_pct });
         }
         let eig = symmetric_eigenvalues(&e.matrix);
         let (lo, hi) = min_max(&eig);
@@ -319,10 +322,6 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
         let offset_over_field = sqrt(dot(e.offset, e.offset)) / measured_ut;
         if !(offset_over_field <= c.max_offset_fields) {
             return Err(CalibrationError::OffsetNotPhysical { offset_over_field });
-        }
-        let residual_pct = e.residual * F::from_u32(100);
-        if !(residual_pct <= c.max_residual_pct) {
-            return Err(CalibrationError::ResidualTooLarge { residual_pct });
         }
         let field_ut = c.field_ut.unwrap_or(measured_ut);
         let mut matrix = e.matrix;

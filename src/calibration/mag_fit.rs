@@ -30,8 +30,6 @@ pub(crate) struct Ellipsoid<F: Real> {
     /// λmax/λmin of the normal matrix of the fit scaled to unit diagonal: how well the readings
     /// pin all nine parameters (large for readings on a circle).
     pub(crate) condition: F,
-    /// The sections of the sphere the corrected readings M·(m_i − b) fall in.
-    pub(crate) mask: SphereMask,
 }
 
 /// Why no ellipsoid came out.
@@ -223,10 +221,6 @@ pub(crate) fn fit_ellipsoid<F: Real>(samples: &[[F; 3]]) -> Result<Ellipsoid<F>,
     }
     let m_u = matrix_of(&p);
     let b_u = [p[0], p[1], p[2]];
-    let mut mask = SphereMask::default();
-    for s in samples {
-        mask.mark(mat_vec(&m_u, sub(scale(sub(*s, mean), F::ONE / spread), b_u)));
-    }
     let inv_spread = F::ONE / spread;
     let mut matrix = m_u;
     for row in matrix.iter_mut() {
@@ -245,7 +239,6 @@ pub(crate) fn fit_ellipsoid<F: Real>(samples: &[[F; 3]]) -> Result<Ellipsoid<F>,
         matrix,
         residual,
         condition: condition(&h),
-        mask,
     })
 }
 

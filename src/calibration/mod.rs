@@ -16,14 +16,18 @@
 //! Offsets here are, like the decoupled filter's online hard-iron estimate, the value
 //! *subtracted* from the raw reading in the sensor frame.
 
+mod accel;
 mod apply;
 mod coverage;
 mod error;
+mod gyro_offset;
 mod linalg;
 mod mag;
 mod mag_fit;
 
+pub use accel::{AccelCalibration, AccelCalibrator, AccelCalibratorConfig};
 pub use apply::MagCalibration;
 pub use coverage::SECTIONS as SPHERE_SECTIONS;
 pub use error::{CalibrationError, Pose};
+pub use gyro_offset::{GyroOffset, GyroOffsetConfig};
 pub use mag::{MagCalibrator, MagCalibratorConfig, MagProgress, MagSample, DEFAULT_MAG_SAMPLES};
