@@ -41,8 +41,8 @@
 #![deny(missing_docs)]
 
 pub mod ahrs;
-pub mod calibration;
 mod axis_angle;
+pub mod calibration;
 mod dcm;
 mod dcm_ops;
 mod error;

@@ -104,8 +104,8 @@ struct PoseMean<F: Real> {
 
 /// Six-position accelerometer calibration, fed one reading at a time; 1/4 KB in `f32`.
 ///
-/// A still period (every reading within `still_m_s2` of a 0.5 s low-pass for `still_min_s`)
-/// ends at the first reading that moves; its mean is assigned to the pose whose axis it lies
+/// A still period (every reading within `still_m_s2` of a 0.5 s low-pass, restarted at each
+/// reading that moves, for `still_min_s`) ends at the first reading that moves; its mean is assigned to the pose whose axis it lies
 /// along. [`fit`](Self::fit) needs all six poses.
 ///
 /// ```
@@ -179,6 +179,9 @@ impl<F: Real> AccelCalibrator<F> {
         let d = sub(acc_raw_m_s2, self.lowpass_m_s2);
         let th = self.config.still_m_s2;
         if dot(d, d) >= th * th {
+            // Restart the low-pass at a moving reading, so that a new pose is measured from
+            // its own readings and not after the old pose's value has decayed.
+            self.lowpass_m_s2 = acc_raw_m_s2;
             return self.end_period();
         }
         self.still_s = (self.still_s + dt_s).min(self.config.still_min_s + self.config.still_min_s);

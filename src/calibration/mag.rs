@@ -245,8 +245,7 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
     pub fn progress(&self) -> MagProgress<F> {
         MagProgress {
             stored: self.len as u32,
-            coverage_pct: sphere_coverage(self.samples())
-                .map_or(F::ZERO, |m| m.percent::<F>()),
+            coverage_pct: sphere_coverage(self.samples()).map_or(F::ZERO, |m| m.percent::<F>()),
         }
     }
 

@@ -176,7 +176,17 @@ pub(crate) fn fit_ellipsoid<F: Real>(samples: &[[F; 3]]) -> Result<Ellipsoid<F>,
     let (mean, spread) = normalisation(samples).ok_or(FitFailure::Singular)?;
     let (c, r) = sphere(samples, mean, spread).ok_or(FitFailure::Singular)?;
     let inv_r = F::ONE / r;
-    let mut p = [c[0], c[1], c[2], inv_r, inv_r, inv_r, F::ZERO, F::ZERO, F::ZERO];
+    let mut p = [
+        c[0],
+        c[1],
+        c[2],
+        inv_r,
+        inv_r,
+        inv_r,
+        F::ZERO,
+        F::ZERO,
+        F::ZERO,
+    ];
     let mut h = [[F::ZERO; P]; P];
     let mut g = [F::ZERO; P];
     let mut cost = evaluate(samples, mean, spread, &p, Some((&mut h, &mut g)));
