@@ -56,3 +56,21 @@ fn a_unit_quaternion_casts_to_bytes() {
     let q: Quaternion<f32> = bytemuck::pod_read_unaligned(bytes);
     assert_eq!(q.try_normalize().unwrap().angle_to(&u), 0.0);
 }
+
+#[test]
+fn calibrations_cast_to_and_from_flash_words() {
+    use attitude::calibration::{AccelCalibration, MagCalibration};
+    let mut cal = MagCalibration::<f32>::identity();
+    cal.offset_ut = [12.5, -3.0, 40.0];
+    cal.field_ut = 48.0;
+    let words: [f32; 16] = bytemuck::cast(cal);
+    assert_eq!(&words[..4], &[12.5, -3.0, 40.0, 1.0]);
+    assert_eq!(bytemuck::cast::<[f32; 16], MagCalibration<f32>>(words), cal);
+    let a = AccelCalibration::<f64> {
+        offset_m_s2: [0.1, 0.2, 0.3],
+        matrix: [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]],
+        residual_m_s2: 0.01,
+    };
+    let back: AccelCalibration<f64> = bytemuck::pod_read_unaligned(bytemuck::bytes_of(&a));
+    assert_eq!(back, a);
+}

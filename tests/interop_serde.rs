@@ -67,3 +67,24 @@ fn a_unit_quaternion_is_normalized_on_the_way_in_and_rejects_zero_and_nan() {
     assert!((u.q0 - 0.6).abs() < 1e-6 && (u.q2 - 0.8).abs() < 1e-6);
     assert!(serde_json::from_str::<Quaternion<f32>>(r#"{"q0":1,"q1":0}"#).is_err());
 }
+
+#[test]
+fn calibrations_round_trip_with_named_fields() {
+    use attitude::calibration::{AccelCalibration, MagCalibration};
+    let mut cal = MagCalibration::<f32>::identity();
+    cal.offset_ut = [12.5, -3.0, 40.0];
+    cal.residual_pct = 1.5;
+    let json = serde_json::to_string(&cal).unwrap();
+    assert!(
+        json.starts_with(r#"{"offset_ut":[12.5,-3.0,40.0],"matrix":[[1.0,0.0,0.0]"#),
+        "{json}"
+    );
+    assert_eq!(round_trip(&cal), cal);
+    let a = AccelCalibration::<f64> {
+        offset_m_s2: [0.1, 0.2, 0.3],
+        matrix: [[1.01, 0.0, 0.0], [0.0, 0.99, 0.0], [0.0, 0.0, 1.0]],
+        residual_m_s2: 0.01,
+    };
+    assert_eq!(round_trip(&a), a);
+    assert!(serde_json::from_str::<MagCalibration<f32>>(r#"{"offset_ut":[1,2]}"#).is_err());
+}

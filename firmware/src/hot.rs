@@ -206,3 +206,64 @@ pub fn from_rotation_arc<F: Real, M: Math<F>>(
 ) -> Result<UnitQuaternion<F>, AttitudeError> {
     attitude::WithMath::<UnitQuaternion<F>, M>::from_rotation_arc(from, to)
 }
+
+/// `MagCalibrator::push` (f32, the default 200 readings).
+#[inline(never)]
+pub fn mag_push(
+    c: &mut attitude::calibration::MagCalibrator<f32>,
+    m: &[f32; 3],
+) -> attitude::calibration::MagSample {
+    c.push(*m)
+}
+
+/// `MagCalibrator::fit` (f32, the default 200 readings).
+#[inline(never)]
+pub fn mag_fit(
+    c: &attitude::calibration::MagCalibrator<f32>,
+) -> Result<attitude::calibration::MagCalibration<f32>, attitude::calibration::CalibrationError<f32>>
+{
+    c.fit()
+}
+
+/// `MagCalibration::apply`.
+#[inline(never)]
+pub fn mag_apply(c: &attitude::calibration::MagCalibration<f32>, m: &[f32; 3]) -> Option<[f32; 3]> {
+    c.apply(*m)
+}
+
+/// `GyroOffset::update`.
+#[inline(never)]
+pub fn gyro_offset_update(
+    g: &mut attitude::calibration::GyroOffset<f32>,
+    s: &ImuSample<f32>,
+) -> Option<[f32; 3]> {
+    g.update(s.gyro_rad_s, s.dt_s)
+}
+
+/// `AccelCalibrator::update`.
+#[inline(never)]
+pub fn accel_update(
+    a: &mut attitude::calibration::AccelCalibrator<f32>,
+    s: &ImuSample<f32>,
+) -> Option<attitude::calibration::Pose> {
+    a.update(s.accel_m_s2, s.dt_s)
+}
+
+/// A calibrator filled with `count` readings of a 50 µT field offset by (20, −10, 5) µT, on a
+/// spiral from pole to pole: what a recording leaves in it (`None` only if the default config
+/// were refused).
+pub fn filled_mag_calibrator(count: usize) -> Option<attitude::calibration::MagCalibrator<f32>> {
+    let mut c = attitude::calibration::MagCalibrator::new(Default::default()).ok()?;
+    let n = count as f32;
+    for i in 0..count {
+        let z = -1.0 + 2.0 * (i as f32 + 0.5) / n;
+        let lon = i as f32 * 2.4;
+        let r = libm::sqrtf(1.0 - z * z);
+        let _ = c.push([
+            20.0 + 50.0 * r * libm::cosf(lon),
+            -10.0 + 50.0 * r * libm::sinf(lon),
+            5.0 + 50.0 * z,
+        ]);
+    }
+    Some(c)
+}

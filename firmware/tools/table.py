@@ -24,6 +24,11 @@ ROWS = [
     ("madgwick_marg", "`Madgwick` update, MARG"),
     ("decoupled_imu", "`DecoupledFilter` update, IMU"),
     ("decoupled_marg", "`DecoupledFilter` update, MARG"),
+    ("mag_push", "`MagCalibrator::push`, 200 stored (scan, then too close)"),
+    ("mag_fit", "`MagCalibrator::fit`, 200 readings"),
+    ("mag_apply", "`MagCalibration::apply`"),
+    ("gyro_offset_update", "`GyroOffset::update`"),
+    ("accel_update", "`AccelCalibrator::update`"),
     ("naive_ano_asinf", "naive ANO port with `libm::asinf` (not the crate)"),
     ("all f32 hot functions", "all of the crate's functions above, together"),
 ]

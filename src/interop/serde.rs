@@ -9,6 +9,7 @@
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use crate::calibration::{AccelCalibration, MagCalibration};
 use crate::dcm::Dcm;
 use crate::euler::{AnoEuler, TextbookEuler, ZyxEuler};
 use crate::quaternion::Quaternion;
@@ -106,3 +107,50 @@ impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for UnitQuaternion<F> {
             .map_err(serde::de::Error::custom)
     }
 }
+
+/// Serialize and Deserialize through a mirror struct of the same fields (vectors and matrices
+/// as nested arrays): the calibrations kept in flash or a file.
+macro_rules! through_mirror {
+    ($ty:ident, $name:literal, $mirror:ident { $($field:ident: $t:ty),+ }) => {
+        #[derive(Serialize, Deserialize)]
+        #[serde(rename = $name)]
+        struct $mirror<F> {
+            $($field: $t),+
+        }
+
+        impl<F: Real + Serialize> Serialize for $ty<F> {
+            fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+                $mirror { $($field: self.$field),+ }.serialize(serializer)
+            }
+        }
+
+        impl<'de, F: Real + Deserialize<'de>> Deserialize<'de> for $ty<F> {
+            fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+                let m = $mirror::<F>::deserialize(deserializer)?;
+                Ok($ty { $($field: m.$field),+ })
+            }
+        }
+    };
+}
+
+through_mirror!(
+    MagCalibration,
+    "MagCalibration",
+    MagCalibrationFields {
+        offset_ut: [F; 3],
+        matrix: [[F; 3]; 3],
+        field_ut: F,
+        residual_pct: F,
+        coverage_pct: F,
+        condition: F
+    }
+);
+through_mirror!(
+    AccelCalibration,
+    "AccelCalibration",
+    AccelCalibrationFields {
+        offset_m_s2: [F; 3],
+        matrix: [[F; 3]; 3],
+        residual_m_s2: F
+    }
+);

@@ -13,6 +13,10 @@ use attitude::ahrs::{
     AccelStatus, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError, Madgwick,
     MadgwickConfig, MagStatus, Mahony, MahonyConfig, UpdateReport,
 };
+#[cfg(target_abi = "eabihf")]
+use attitude::calibration::{
+    AccelCalibrator, CalibrationError, GyroOffset, MagCalibration, MagSample, Pose,
+};
 use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
 use core::hint::black_box;
@@ -38,8 +42,27 @@ blank_default!(
     TextbookEuler<f32>,
     ZyxEuler<f32>,
     AnoEuler<f32>,
-    [f32; 3]
+    [f32; 3],
+    Option<[f32; 3]>
 );
+#[cfg(target_abi = "eabihf")]
+impl Blank for Option<Pose> {
+    fn blank() -> Self {
+        None
+    }
+}
+#[cfg(target_abi = "eabihf")]
+impl Blank for MagSample {
+    fn blank() -> Self {
+        MagSample::TooClose
+    }
+}
+#[cfg(target_abi = "eabihf")]
+impl Blank for Result<MagCalibration<f32>, CalibrationError<f32>> {
+    fn blank() -> Self {
+        Err(CalibrationError::NoConvergence)
+    }
+}
 impl Blank for Dcm<f32> {
     fn blank() -> Self {
         Dcm::IDENTITY
@@ -237,6 +260,8 @@ fn main() -> ! {
     bench.report("-", "to_dcm", &quats, hot::to_dcm::<f32>);
     bench.report("-", "naive_ano_asinf", &quats, naive::ano_with_asinf);
 
+    bench_calibration(&mut bench, &marg);
+
     macro_rules! bench_backend {
         ($backend:ty, $name:expr) => {{
             bench.report(
@@ -369,6 +394,59 @@ fn main() -> ! {
     for_each_backend!(bench_backend);
     hprintln!("bench done");
     attitude_firmware::exit(true)
+}
+
+/// The calibration rows (f32 through its default backend, so one column "-"). Cortex-M4F only:
+/// the Cortex-M0's 256 KiB of flash holds the bench's other rows but not the soft-float fit.
+#[cfg(target_abi = "eabihf")]
+fn bench_calibration(bench: &mut Bench, marg: &[hot::ImuSample<f32>; INPUTS]) {
+    let marg = *marg;
+    match hot::filled_mag_calibrator(200) {
+        Some(full) => {
+            // Next to the newest stored reading: a scan of all 200, then refused as too close,
+            // the cost of nearly every reading once the buffer has filled.
+            let newest = full.samples().last().copied().unwrap_or([0.0; 3]);
+            let near = marg.map(|s| {
+                let w = s.accel_m_s2[0];
+                [newest[0] + w, newest[1] - w, newest[2] + 0.5 * w]
+            });
+            bench.report_mut("-", "mag_push", &full, &near, hot::mag_push);
+            hprintln!("bench - mag_stored {}", full.samples().len());
+            bench.report("-", "mag_fit", core::slice::from_ref(&full), hot::mag_fit);
+            match full.fit() {
+                Ok(cal) => bench.report_mut("-", "mag_apply", &cal, &near, apply_step),
+                Err(_) => hprintln!("bench - mag_fit: refused"),
+            }
+        }
+        None => hprintln!("bench - mag calibrator: default config rejected"),
+    }
+    match GyroOffset::<f32>::new(Default::default()) {
+        Ok(g) => bench.report_mut(
+            "-",
+            "gyro_offset_update",
+            &g,
+            &marg,
+            hot::gyro_offset_update,
+        ),
+        Err(_) => hprintln!("bench - gyro offset: default config rejected"),
+    }
+    match AccelCalibrator::<f32>::new(Default::default()) {
+        Ok(a) => bench.report_mut("-", "accel_update", &a, &marg, hot::accel_update),
+        Err(_) => hprintln!("bench - accel calibrator: default config rejected"),
+    }
+    hprintln!(
+        "bench - mag_calibrator_bytes {}",
+        core::mem::size_of::<attitude::calibration::MagCalibrator<f32>>()
+    );
+}
+
+#[cfg(not(target_abi = "eabihf"))]
+fn bench_calibration(_: &mut Bench, _: &[hot::ImuSample<f32>; INPUTS]) {}
+
+/// `MagCalibration::apply` in the shape `report_mut` times.
+#[cfg(target_abi = "eabihf")]
+fn apply_step(c: &mut MagCalibration<f32>, m: &[f32; 3]) -> Option<[f32; 3]> {
+    hot::mag_apply(c, m)
 }
 
 /// A slowly turning, nearly level sensor at 1 kHz: gyro, accelerometer (+g on z when flat) and

@@ -259,6 +259,46 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(gate.judge_accel(accel));
     keep(gate.judge_mag(Some(mag), || accel));
     keep(gate.judge_start::<M>(accel, Some(mag)));
+
+    calibration::<F>(gyro, accel, mag, dt);
+}
+
+/// The calibration API (it picks its backend from `F`, so once per scalar type is enough; it
+/// runs with every backend's `exercise` anyway).
+fn calibration<F: Real>(gyro: [F; 3], accel: [F; 3], mag: [F; 3], dt: F) {
+    use attitude::calibration::{
+        AccelCalibrator, GyroOffset, MagCalibration, MagCalibrator, MagCalibratorConfig,
+    };
+    let config = black_box(MagCalibratorConfig::<F>::default());
+    if let Ok(mut c) = MagCalibrator::<F>::new(config) {
+        for i in 0..black_box(300u32) {
+            let k = F::from_u32(i);
+            keep(c.push([mag[0] + k, mag[1] - k, mag[2] * k]));
+        }
+        keep(c.progress());
+        let fitted = c.fit();
+        if let Ok(cal) = fitted {
+            keep(cal.apply(mag));
+        }
+        keep(fitted);
+        c.reset();
+    }
+    keep(black_box(MagCalibration::<F>::identity()).apply(mag));
+    if let Ok(mut a) = AccelCalibrator::<F>::new(Default::default()) {
+        keep(a.update(accel, dt));
+        keep(a.poses_seen());
+        let fitted = a.fit();
+        if let Ok(cal) = fitted {
+            keep(cal.apply(accel));
+        }
+        keep(fitted);
+    }
+    if let Ok(mut g) = GyroOffset::<F>::new(Default::default()) {
+        keep(g.update(gyro, dt));
+        keep(g.set_offset_rad_s(gyro));
+        keep(g.offset_rad_s());
+        keep(g.is_still());
+    }
 }
 
 #[panic_handler]
