@@ -42,6 +42,7 @@
 #![deny(missing_docs)]
 
 pub mod ahrs;
+pub mod calibration;
 mod dcm;
 mod dcm_ops;
 mod error;

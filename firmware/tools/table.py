@@ -26,6 +26,11 @@ ROWS = [
     ("decoupled_marg", "`DecoupledFilter` update, MARG"),
     ("decoupled_marg_ned_mounted", "`DecoupledFilter` MARG, `framed::<NedFrd>`, `roll_180_yaw_90`"),
     ("decoupled_marg_ned_yaw45", "`DecoupledFilter` MARG, `framed::<NedFrd>`, `yaw_45`"),
+    ("mag_push", "`MagCalibrator::push`, 200 stored (scan, then too close)"),
+    ("mag_fit", "`MagCalibrator::fit`, 200 readings"),
+    ("mag_apply", "`MagCalibration::apply`"),
+    ("gyro_offset_update", "`GyroOffset::update`"),
+    ("accel_update", "`AccelCalibrator::update`"),
     ("naive_ano_asinf", "naive ANO port with `libm::asinf` (not the crate)"),
     ("all f32 hot functions", "all of the crate's functions above, together"),
 ]

@@ -145,7 +145,7 @@ pub trait AttitudeFilter<F: Real> {
 pub mod decoupled;
 pub use decoupled::{DecoupledFilter, DecoupledParams};
 
-mod config_error;
+pub(crate) mod config_error;
 mod framed;
 mod heading;
 pub mod init;
