@@ -148,7 +148,9 @@ pub fn record(motion: &dyn Motion, spec: &SensorSpec, seconds: f64, rng: &mut Rn
         *p = rng.uniform(0.0, core::f64::consts::TAU);
     }
     let m_enu = earth_enu_ut();
-    let mut q_prev: UnitQuaternion<f64> = motion.at(-dt).q_enu;
+    let before = motion.at(-dt);
+    let mut q_prev: UnitQuaternion<f64> = before.q_enu;
+    let mut throttle_prev = before.throttle;
     let mut rows = Vec::with_capacity(n);
     let mut biases = Vec::with_capacity(n);
     for k in 0..n {
@@ -158,12 +160,10 @@ pub fn record(motion: &dyn Motion, spec: &SensorSpec, seconds: f64, rng: &mut Rn
         let mut vib_gyro = [0.0; 3];
         if let Some(vib) = &spec.vibration {
             for j in 1..=sub {
-                let tj = t - dt + j as f64 * h;
-                let throttle = if j == sub {
-                    kin.throttle
-                } else {
-                    motion.at(tj).throttle
-                };
+                // The throttle changes at the motion's pace, far slower than the sample rate:
+                // linear between samples is exact enough and spares a truth evaluation.
+                let u = j as f64 / sub as f64;
+                let throttle = throttle_prev + (kin.throttle - throttle_prev) * u;
                 let f = vib.hover_hz * throttle.max(0.0).sqrt();
                 for (r, (df, a, g)) in vib.rotors.iter().enumerate() {
                     phases[r] += core::f64::consts::TAU * f * (1.0 + df) * h;
@@ -205,6 +205,7 @@ pub fn record(motion: &dyn Motion, spec: &SensorSpec, seconds: f64, rng: &mut Rn
         });
         biases.push(bias);
         q_prev = kin.q_enu;
+        throttle_prev = kin.throttle;
     }
     Recording {
         rate_hz: rate,

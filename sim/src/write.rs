@@ -52,7 +52,7 @@ pub fn write_csv(mut w: impl Write, rec: &Recording, title: &str) -> io::Result<
 /// Writes `rec` to `path` as gzip-compressed BROAD CSV.
 pub fn write_gz(path: &Path, rec: &Recording, title: &str) -> io::Result<()> {
     let file = io::BufWriter::new(std::fs::File::create(path)?);
-    let mut gz = GzEncoder::new(file, Compression::new(6));
+    let mut gz = GzEncoder::new(file, Compression::fast());
     write_csv(&mut gz, rec, title)?;
     gz.finish()?.flush()
 }

@@ -102,7 +102,7 @@ impl Car {
             heading,
             grade,
             rolling,
-            bump_z: Sines::random(rng, 3, (0.003, 0.012), (0.3, 1.0)),
+            bump_z: Sines::random(rng, 3, (0.002, 0.006), (0.3, 1.0)),
             bump_pitch: Sines::random(rng, 2, (0.002, 0.008), (0.4, 1.5)),
             bump_roll: Sines::random(rng, 2, (0.002, 0.008), (0.4, 1.5)),
         }
