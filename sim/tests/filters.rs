@@ -30,7 +30,10 @@ fn inclination(filter: &mut dyn AttitudeFilter<f32>, s: &Scenario) -> f64 {
 
 #[test]
 fn working_filters_hold_the_inclination_of_a_biased_steady_turn() {
-    for seed in [1, 2] {
+    // Seeds whose bias has a large component along the turn axis: that component is what an
+    // uncorrected filter integrates (the rest turns with the body and averages out), so on
+    // these a broken filter cannot pass by luck.
+    for seed in [2, 3] {
         let s = Scenario {
             seconds: 120.0,
             rate_hz: 100.0,
@@ -50,6 +53,39 @@ fn working_filters_hold_the_inclination_of_a_biased_steady_turn() {
         assert!(
             broken > TURNING_INCLINATION_BOUND_DEG,
             "gyro only seed {seed}: {broken}°"
+        );
+    }
+}
+
+/// In flight the accelerometer reads thrust plus rotor drag, never gravity: a filter that takes
+/// it for gravity tilts by atan(k·v/g) (k = 0.15 1/s: 5° at 6 m/s, 9° at 10 m/s), and a bias of
+/// up to 1 °/s per axis that it has not learnt adds b·τ ≈ 3° (τ = 3 s). The bound is the sum at
+/// a typical speed, 10°. The gyro alone drifts past it within two minutes on these seeds.
+const FLIGHT_INCLINATION_BOUND_DEG: f64 = 10.0;
+
+#[test]
+fn working_filters_hold_the_inclination_of_a_multicopter_flight() {
+    for (in_air, seed) in [(false, 1), (true, 2), (true, 4)] {
+        let s = Scenario {
+            seconds: 120.0,
+            rate_hz: 200.0,
+            ..Scenario::new(Profile::Flight { in_air }, seed)
+        };
+        let d = inclination(&mut decoupled(), &s);
+        let m = inclination(&mut mahony(0.74, 0.0012), &s);
+        let broken = inclination(&mut mahony(0.0, 0.0), &s);
+        let name = s.profile.name();
+        assert!(
+            d < FLIGHT_INCLINATION_BOUND_DEG,
+            "decoupled {name} {seed}: {d}°"
+        );
+        assert!(
+            m < FLIGHT_INCLINATION_BOUND_DEG,
+            "mahony {name} {seed}: {m}°"
+        );
+        assert!(
+            broken > FLIGHT_INCLINATION_BOUND_DEG,
+            "gyro only {name} {seed}: {broken}°"
         );
     }
 }
