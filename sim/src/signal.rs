@@ -2,6 +2,8 @@
 //! truth's velocity is the exact derivative of its position and its acceleration the exact
 //! derivative of its velocity, so the specific force is consistent with the motion.
 
+use core::ops::{Add, Mul};
+
 use crate::rng::Rng;
 
 /// Value and first two time derivatives of a signal at one instant.
@@ -24,18 +26,25 @@ impl Jet {
             d2: 0.0,
         }
     }
+}
+
+impl Mul for Jet {
+    type Output = Jet;
 
     /// The product rule up to the second derivative.
-    pub fn mul(self, o: Jet) -> Jet {
+    fn mul(self, o: Jet) -> Jet {
         Jet {
             x: self.x * o.x,
             d1: self.d1 * o.x + self.x * o.d1,
             d2: self.d2 * o.x + 2.0 * self.d1 * o.d1 + self.x * o.d2,
         }
     }
+}
 
-    /// The sum.
-    pub fn add(self, o: Jet) -> Jet {
+impl Add for Jet {
+    type Output = Jet;
+
+    fn add(self, o: Jet) -> Jet {
         Jet {
             x: self.x + o.x,
             d1: self.d1 + o.d1,

@@ -47,7 +47,7 @@ fn integrating_the_ideal_gyro_reproduces_the_truth() {
             for r in &rec.rows[1..] {
                 let step = UnitQuaternion::from_rotation_vector_rad(v3::scale(r.gyro_rad_s, dt))
                     .expect("finite gyro");
-                est = est * step;
+                est *= step;
                 worst = worst.max(est.angle_to(&q(r.truth)));
             }
             assert!(worst < 1e-8, "{} at {rate} Hz drifts {worst} rad", p.name());

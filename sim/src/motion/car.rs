@@ -7,6 +7,8 @@
 //! derivative. The body pitches with the grade and with the longitudinal acceleration (squat and
 //! dive), rolls with the lateral acceleration, and both wobble with the bumps.
 
+use core::ops::Mul;
+
 use crate::motion::textbook_q;
 use crate::rng::Rng;
 use crate::signal::{Jet, Sines, Steps};

@@ -8,6 +8,8 @@
 //! then reads thrust and drag only: in the body it sees no horizontal acceleration but the drag,
 //! which is why tilt from the accelerometer is wrong in flight.
 
+use core::ops::{Add, Mul};
+
 use crate::motion::thrust_q;
 use crate::rng::Rng;
 use crate::signal::{Jet, Sines, Steps};

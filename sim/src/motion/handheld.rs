@@ -6,6 +6,8 @@
 //! vertical), or a translation p = w(t)·Σ sinusoids under a smooth window w, with v and a its
 //! exact derivatives. Position returns to the start after each shake.
 
+use core::ops::Mul;
+
 use attitude::UnitQuaternion;
 
 use crate::rng::Rng;

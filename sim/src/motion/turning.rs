@@ -8,9 +8,9 @@ use crate::rng::Rng;
 use crate::truth::{Kinematics, Motion};
 
 /// The turn rate, rad/s (30 °/s).
-pub const RATE_RAD_S: f64 = 0.523_598_775_598_298_9;
+pub const RATE_RAD_S: f64 = core::f64::consts::FRAC_PI_6;
 /// Range of the axis tilt from the vertical, rad (30°–60°).
-pub const TILT_RAD: (f64, f64) = (0.523_598_775_598_298_9, 1.047_197_551_196_597_7);
+pub const TILT_RAD: (f64, f64) = (core::f64::consts::FRAC_PI_6, core::f64::consts::FRAC_PI_3);
 
 /// One steady turn.
 #[derive(Clone, Debug)]
