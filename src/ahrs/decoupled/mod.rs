@@ -85,6 +85,11 @@ pub use params::DecoupledParams;
 /// INC_STALE_RAD = 2⁻¹³ rad (0.007°) since it was last built.
 const INC_STALE_INV2: u32 = 1 << 26;
 
+/// 1/sin²(α/2) of the tilt α of `q_inc` above which the gyro frame is re-anchored (α > 29°,
+/// see `fold_inclination`): far from the arc's singularity at 180°, and rare, since `q_inc`
+/// only grows with the start's tilt and the bias error's drift.
+const INC_FOLD_INV2: u32 = 16;
+
 use super::phase::Phase;
 use super::ConfigError;
 use crate::math::Math;
@@ -241,7 +246,25 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.mag_mean_nav = q_inc.rotate_body_to_nav(mean_gyr);
             self.q_inc = [q_inc.q0, q_inc.q1, q_inc.q2];
             self.acc_at_inc_m_s2 = v;
+            if q_inc.q1 * q_inc.q1 + q_inc.q2 * q_inc.q2 > F::ONE / F::from_u32(INC_FOLD_INV2) {
+                self.fold_inclination();
+            }
         }
+    }
+
+    /// Re-anchors the gyro frame at the inclination-corrected one: `q_gyr ← q_inc ⊗ q_gyr`,
+    /// the low-pass states turned by `q_inc`, `q_inc ← 1`. The estimate is unchanged, but
+    /// gravity in the new gyro frame points up, where the shortest arc is well conditioned:
+    /// kept near −z (a start upside down), the arc's axis azimuth, and with it the heading,
+    /// jumped by about 2Δ/ε for every low-pass step Δ at a distance ε from −z.
+    fn fold_inclination(&mut self) {
+        let q_inc = self.q_inc_quaternion();
+        self.q_gyr = renormalize::<F, M>(q_inc * self.q_gyr, self.q_gyr);
+        self.acc_lp1_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp1_m_s2);
+        self.acc_lp2_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp2_m_s2);
+        self.acc_at_inc_m_s2 = self.acc_lp2_m_s2;
+        // `mag_mean_nav` is in the inclination-corrected frame, which does not change.
+        self.q_inc = [F::ONE, F::ZERO, F::ZERO];
     }
 
     /// The heading the magnetometer asks for: the angle by which the horizontal field, seen
