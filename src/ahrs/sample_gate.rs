@@ -64,7 +64,8 @@ pub struct SampleGate<F: Real> {
     /// up to `max_accel_g` is used, as in the classic Mahony and Madgwick codes.
     pub accel_tolerance: Option<F>,
     /// The largest believable accelerometer norm, in g (default 100 g, beyond the range of
-    /// MEMS accelerometers): larger readings are garbage and not used.
+    /// MEMS accelerometers): a reading of exactly this norm is used (rounding of the squared
+    /// norm included), larger ones are garbage and `OverRange`.
     pub max_accel_g: F,
     /// The longest time step integrated, seconds (default 0.5 s).
     pub max_dt_s: F,
@@ -165,9 +166,12 @@ impl<F: Real> SampleGate<F> {
     pub fn judge_accel(&self, accel: [F; 3]) -> AccelStatus {
         let n2 = vec3::dot(accel, accel);
         let g2 = self.gravity * self.gravity;
-        let max = self.max_accel_g;
+        let limit = self.max_accel_g * self.gravity;
+        // Rounding of the squares must not refuse a reading of exactly `max_accel_g`: the
+        // limit allows 4 ulp, far below any accelerometer's resolution.
+        let rounding = F::ONE + F::from_u32(4) * F::EPSILON;
         // NaN, ±∞ and an overflowing n2 all fail this; the reason is named only then.
-        if !(n2 > F::ZERO && n2 <= max * max * g2) {
+        if !(n2 > F::ZERO && n2 <= limit * limit * rounding) {
             return if !vec3::is_finite(accel) {
                 AccelStatus::NonFinite
             } else if n2 <= F::ZERO {
@@ -265,5 +269,46 @@ impl<F: Real> SampleGate<F> {
             MagStatus::ParallelToGravity => Err(InitError::MagParallelToGravity),
             _ => Err(InitError::NonFiniteMag),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at_norm<F: Real>(norm: F) -> [[F; 3]; 4] {
+        let d = F::from_f64(norm.to_f64() / 3f64.sqrt());
+        [
+            [norm, F::ZERO, F::ZERO],
+            [F::ZERO, -norm, F::ZERO],
+            [F::ZERO, F::ZERO, norm],
+            [d, -d, d],
+        ]
+    }
+
+    fn exactly_the_limit_is_used<F: Real>() {
+        let gate = SampleGate::<F>::default();
+        let g = gate.gravity;
+        for a in at_norm(gate.max_accel_g * g) {
+            assert_eq!(gate.judge_accel(a), AccelStatus::Used, "{a:?}");
+        }
+        let above = (gate.max_accel_g + F::from_f64(1e-3)) * g;
+        for a in at_norm(above) {
+            assert_eq!(gate.judge_accel(a), AccelStatus::OverRange, "{a:?}");
+        }
+        // In g as the unit, too.
+        let in_g = SampleGate::<F> {
+            gravity: F::ONE,
+            ..gate
+        };
+        for a in at_norm(in_g.max_accel_g) {
+            assert_eq!(in_g.judge_accel(a), AccelStatus::Used, "{a:?}");
+        }
+    }
+
+    #[test]
+    fn an_acceleration_of_exactly_max_accel_g_is_used() {
+        exactly_the_limit_is_used::<f32>();
+        exactly_the_limit_is_used::<f64>();
     }
 }
