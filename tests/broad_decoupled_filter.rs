@@ -345,7 +345,7 @@ fn state_is_small_enough_for_a_flight_controller() {
     // The whole filter, parameters included, is a plain Copy struct.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
-    assert!(bytes <= 384, "{bytes} bytes");
+    assert!(bytes <= 512, "{bytes} bytes");
 }
 
 /// A magnet's field beside the sensor: 1.5× Earth's and turned 120° about the vertical.

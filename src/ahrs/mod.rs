@@ -129,6 +129,7 @@ pub mod decoupled;
 pub use decoupled::{DecoupledFilter, DecoupledParams};
 
 mod config_error;
+mod elapsed;
 mod heading;
 pub mod init;
 mod init_error;

@@ -1,6 +1,7 @@
 //! Where a filter is in its life: started from a measurement or not, and recovering from gyro
 //! saturation or not. One copy shared by every filter, so the report's flags mean the same.
 
+use crate::ahrs::elapsed::Elapsed;
 use crate::ahrs::report::{AccelStatus, GyroStatus, MagStatus, UpdateReport};
 use crate::ahrs::sample_gate::SampleGate;
 use crate::real::Real;
@@ -8,7 +9,9 @@ use crate::real::Real;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Phase<F: Real> {
     started: bool,
-    recovery_left_s: F,
+    /// Counted down exactly (see `elapsed`): a plain f32 subtraction of dt < 1.2e-7 s from
+    /// the default 3 s never counted down at all.
+    recovery_left_s: Elapsed<F>,
 }
 
 impl<F: Real> Phase<F> {
@@ -16,7 +19,7 @@ impl<F: Real> Phase<F> {
     pub(crate) fn new() -> Self {
         Self {
             started: false,
-            recovery_left_s: F::ZERO,
+            recovery_left_s: Elapsed::zero(),
         }
     }
 
@@ -24,7 +27,7 @@ impl<F: Real> Phase<F> {
     /// and any recovery is over.
     pub(crate) fn start(&mut self) {
         self.started = true;
-        self.recovery_left_s = F::ZERO;
+        self.recovery_left_s = Elapsed::zero();
     }
 
     /// Sets the report's phase flags for an accepted step of length `dt_s` and advances the
@@ -47,26 +50,48 @@ impl<F: Real> Phase<F> {
         if start_now {
             self.started = true;
         }
-        // Branches rather than max()/min(): on a Cortex-M4F `fmaxf` is a library call.
-        self.recovery_left_s = if report.gyro == GyroStatus::Saturated {
-            gate.recovery_s
-        } else if self.recovery_left_s > dt_s {
-            self.recovery_left_s - dt_s
-        } else {
-            F::ZERO
-        };
-        report.recovering = self.recovery_left_s > F::ZERO;
+        if report.gyro == GyroStatus::Saturated {
+            self.recovery_left_s.set(gate.recovery_s);
+        } else if self.recovery_left_s.s() > F::ZERO {
+            self.recovery_left_s.sub_down_to_zero(dt_s);
+        }
+        report.recovering = self.recovery_left_s.s() > F::ZERO;
         start_now
     }
 
     /// The recovery gain weight: 1 right after a saturated sample, falling linearly to 0 at
     /// the end of the recovery period (the filters blend from their fast gain to their own).
     pub(crate) fn recovery_weight(&self, gate: &SampleGate<F>) -> F {
-        if self.recovery_left_s > F::ZERO {
-            // recovery_left_s ≤ recovery_s by construction, so the weight is at most 1.
-            self.recovery_left_s / gate.recovery_s
+        let left_s = self.recovery_left_s.s();
+        if left_s > F::ZERO {
+            // left_s ≤ recovery_s by construction, so the weight is at most 1.
+            left_s / gate.recovery_s
         } else {
             F::ZERO
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ahrs::report::DtStatus;
+
+    #[test]
+    fn recovery_counts_down_with_tiny_steps_in_f32() {
+        let gate = SampleGate::<f32>::default();
+        let mut phase = Phase::<f32>::new();
+        let used = |gyro| {
+            let mut r = UpdateReport::rejected(DtStatus::Ok, gyro);
+            r.accel = AccelStatus::Used;
+            r
+        };
+        phase.step(&mut used(GyroStatus::Saturated), 1e-7, &gate);
+        // 1e-7 s is below half an ulp of 3 s: a plain subtraction never counted down.
+        for _ in 0..1_000_000 {
+            phase.step(&mut used(GyroStatus::Integrated), 1e-7, &gate);
+        }
+        let w = phase.recovery_weight(&gate);
+        assert!((w - 2.9 / 3.0).abs() < 1e-5, "weight {w} after 0.1 s");
     }
 }

@@ -4,6 +4,7 @@
 use super::kernels::renormalize;
 use super::mag_gate::MagUse;
 use super::DecoupledFilter;
+use crate::ahrs::elapsed::Elapsed;
 use crate::ahrs::heading::turn_to_heading;
 use crate::ahrs::init_error::InitError;
 use crate::ahrs::report::{AccelStatus, GyroStatus, MagStatus, UpdateReport};
@@ -87,11 +88,11 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
             match self.feed_magnetometer(m, &q_6d, dt_s) {
                 MagUse::Disturbed => {
                     report.mag = MagStatus::Disturbed;
-                    self.mag_disturbed_s += dt_s;
+                    self.mag_disturbed_s.add(dt_s);
                 }
                 MagUse::NoHorizontal => report.mag = MagStatus::ParallelToGravity,
                 // Used, at full gain or (Unconfirmed, Fallback, Offset) reduced or corrected.
-                _ => self.mag_disturbed_s = F::ZERO,
+                _ => self.mag_disturbed_s = Elapsed::zero(),
             }
         }
         self.refresh_estimate(&q_6d);

@@ -23,8 +23,9 @@
 //! then the gyro alone would let the heading drift without bound, and a field that is wrong
 //! only part of the time still averages towards north.
 
-use super::kernels::{at_least, at_most, lowpass_gain};
+use super::kernels::{at_least, lowpass_gain};
 use super::params::DecoupledParams;
+use crate::ahrs::elapsed::Elapsed;
 use crate::math::Math;
 use crate::real::Real;
 
@@ -91,21 +92,21 @@ pub(super) struct MagGate<F: Real> {
     current: Option<NormDip<F>>,
     reference: Option<NormDip<F>>,
     /// How long the field has matched the reference without a break.
-    undisturbed_s: F,
+    undisturbed_s: Elapsed<F>,
     /// `false` once the match has lasted `mag_min_undisturbed_s`.
     disturbed: bool,
     candidate: Option<NormDip<F>>,
     /// Rotation time during which the candidate has stayed consistent.
-    candidate_s: F,
+    candidate_s: Elapsed<F>,
     /// Time (rotating or not, saturated at `mag_min_undisturbed_s`) it has stayed consistent.
-    candidate_age_s: F,
+    candidate_age_s: Elapsed<F>,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
-    rejected_s: F,
+    rejected_s: Elapsed<F>,
     /// Before a reference is confirmed: the last steady field the heading used.
     provisional: Option<NormDip<F>>,
     /// The rotation time during which the provisional field stayed consistent: a new steady
     /// field replaces it once it has stayed consistent during more rotation.
-    provisional_s: F,
+    provisional_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     cos_dip_max: F,
 }
@@ -120,14 +121,14 @@ impl<F: Real> MagGate<F> {
         Self {
             current: None,
             reference: None,
-            undisturbed_s: F::ZERO,
+            undisturbed_s: Elapsed::zero(),
             disturbed: true,
             candidate: None,
-            candidate_s: F::ZERO,
-            candidate_age_s: F::ZERO,
-            rejected_s: F::ZERO,
+            candidate_s: Elapsed::zero(),
+            candidate_age_s: Elapsed::zero(),
+            rejected_s: Elapsed::zero(),
             provisional: None,
-            provisional_s: F::ZERO,
+            provisional_s: Elapsed::zero(),
             cos_dip_max,
         }
     }
@@ -202,8 +203,8 @@ impl<F: Real> MagGate<F> {
             .as_ref()
             .is_some_and(|r| current.close_to(r, p, cos) && sample.close_to(r, p, cos));
         if matches {
-            self.undisturbed_s = at_most(self.undisturbed_s + dt_s, p.mag_min_undisturbed_s);
-            if self.undisturbed_s >= p.mag_min_undisturbed_s {
+            self.undisturbed_s.add_up_to(dt_s, p.mag_min_undisturbed_s);
+            if self.undisturbed_s.s() >= p.mag_min_undisturbed_s {
                 self.disturbed = false;
                 if let Some(r) = self.reference.as_mut() {
                     // Follow a slow change of the place (walking to another room).
@@ -211,7 +212,7 @@ impl<F: Real> MagGate<F> {
                 }
             }
         } else {
-            self.undisturbed_s = F::ZERO;
+            self.undisturbed_s = Elapsed::zero();
             self.disturbed = true;
         }
 
@@ -226,20 +227,20 @@ impl<F: Real> MagGate<F> {
         // A field that has not even stayed the same for `mag_min_undisturbed_s` is certainly
         // not Earth's (that one changes only with the place): never used. A steady one is, at
         // the reduced gain, when nothing better exists.
-        let steady = self.candidate_age_s >= p.mag_min_undisturbed_s;
+        let steady = self.candidate_age_s.s() >= p.mag_min_undisturbed_s;
         if !self.disturbed {
-            self.rejected_s = at_least(self.rejected_s - F::TWO * dt_s, F::ZERO);
+            self.rejected_s.sub_down_to_zero(F::TWO * dt_s);
             MagUse::Used
         } else if steady
             && self.reference.is_none()
             && (self.like_provisional(current, sample, p)
-                || self.candidate_s > at_least(self.provisional_s, p.mag_min_undisturbed_s))
+                || self.candidate_s.s() > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s))
         {
             self.provisional = self.candidate;
             self.provisional_s = self.candidate_s;
             MagUse::Unconfirmed
-        } else if self.rejected_s < p.mag_max_rejection_s {
-            self.rejected_s = at_most(self.rejected_s + dt_s, p.mag_max_rejection_s);
+        } else if self.rejected_s.s() < p.mag_max_rejection_s {
+            self.rejected_s.add_up_to(dt_s, p.mag_max_rejection_s);
             MagUse::Disturbed
         } else {
             MagUse::Fallback
@@ -263,17 +264,16 @@ impl<F: Real> MagGate<F> {
             .filter(|c| current.close_to(c, p, cos))
         else {
             self.candidate = Some(current);
-            self.candidate_s = F::ZERO;
-            self.candidate_age_s = F::ZERO;
+            self.candidate_s = Elapsed::zero();
+            self.candidate_age_s = Elapsed::zero();
             return;
         };
-        self.candidate_age_s = at_most(self.candidate_age_s + dt_s, p.mag_min_undisturbed_s);
+        self.candidate_age_s
+            .add_up_to(dt_s, p.mag_min_undisturbed_s);
         if rate2_rad2_s2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
-            self.candidate_s = at_most(
-                self.candidate_s + dt_s,
-                at_least(p.mag_new_s, p.mag_new_first_s),
-            );
+            self.candidate_s
+                .add_up_to(dt_s, at_least(p.mag_new_s, p.mag_new_first_s));
         }
         c.follow(current, k_ref);
         let needed_s = if self.reference.is_none() {
@@ -281,10 +281,10 @@ impl<F: Real> MagGate<F> {
         } else {
             p.mag_new_s
         };
-        if self.disturbed && self.candidate_s >= needed_s {
+        if self.disturbed && self.candidate_s.s() >= needed_s {
             self.reference = Some(*c);
             self.disturbed = false;
-            self.undisturbed_s = p.mag_min_undisturbed_s;
+            self.undisturbed_s.set(p.mag_min_undisturbed_s);
         }
     }
 }

@@ -9,8 +9,9 @@
 //! the reference for `mag_min_undisturbed_s`. A disturbance fixed in the room does not turn
 //! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
 
-use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
+use super::kernels::{at_least, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
+use crate::ahrs::elapsed::Elapsed;
 use crate::real::Real;
 use crate::vec3::{is_finite, sub};
 
@@ -19,17 +20,17 @@ pub(super) struct MagOffset<F: Real> {
     /// The estimate of b, sensor frame, in the magnetometer's unit.
     offset: V3<F>,
     /// Rotation time spent learning it (saturated at `tau_mag_s`).
-    learned_s: F,
+    learned_s: Elapsed<F>,
     /// How long the corrected field has matched the reference without a break.
-    matched_s: F,
+    matched_s: Elapsed<F>,
 }
 
 impl<F: Real> MagOffset<F> {
     pub(super) fn new() -> Self {
         Self {
             offset: [F::ZERO; 3],
-            learned_s: F::ZERO,
-            matched_s: F::ZERO,
+            learned_s: Elapsed::zero(),
+            matched_s: Elapsed::zero(),
         }
     }
 
@@ -41,26 +42,26 @@ impl<F: Real> MagOffset<F> {
             return;
         }
         // Running mean first, so that a fresh disturbance is estimated within a few turns.
-        let n = self.learned_s / dt_s + F::ONE;
+        let n = self.learned_s.s() / dt_s + F::ONE;
         let k = at_least(lowpass_gain(p.tau_mag_s, dt_s), F::ONE / n);
         lowpass(&mut self.offset, d, k);
-        self.learned_s = at_most(self.learned_s + dt_s, p.tau_mag_s);
+        self.learned_s.add_up_to(dt_s, p.tau_mag_s);
     }
 
     /// The reading without the estimated offset, once the estimate has seen `tau_mag_s` of
     /// rotation.
     pub(super) fn corrected(&self, mag: V3<F>, p: &DecoupledParams<F>) -> Option<V3<F>> {
-        (self.learned_s >= p.tau_mag_s).then(|| sub(mag, self.offset))
+        (self.learned_s.s() >= p.tau_mag_s).then(|| sub(mag, self.offset))
     }
 
     /// Whether the corrected field may be used: it matched the reference (`matches`) for
     /// `mag_min_undisturbed_s` without a break.
     pub(super) fn confirm(&mut self, matches: bool, dt_s: F, p: &DecoupledParams<F>) -> bool {
-        self.matched_s = if matches {
-            at_most(self.matched_s + dt_s, p.mag_min_undisturbed_s)
+        if matches {
+            self.matched_s.add_up_to(dt_s, p.mag_min_undisturbed_s);
         } else {
-            F::ZERO
-        };
-        self.matched_s >= p.mag_min_undisturbed_s
+            self.matched_s = Elapsed::zero();
+        }
+        self.matched_s.s() >= p.mag_min_undisturbed_s
     }
 }

@@ -63,7 +63,7 @@
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: 384 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: at most 512 bytes in `f32`, parameters
 //! included.
 //!
 //! Bad samples are judged by the [`SampleGate`](crate::ahrs::SampleGate) in
@@ -90,6 +90,7 @@ const INC_STALE_INV2: u32 = 1 << 26;
 /// only grows with the start's tilt and the bias error's drift.
 const INC_FOLD_INV2: u32 = 16;
 
+use super::elapsed::Elapsed;
 use super::phase::Phase;
 use super::ConfigError;
 use crate::math::Math;
@@ -148,7 +149,7 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     estimate: Quaternion<F>,
     phase: Phase<F>,
     /// Time since the magnetometer last passed the disturbance gate, while it is refused.
-    mag_disturbed_s: F,
+    mag_disturbed_s: Elapsed<F>,
     _math: core::marker::PhantomData<M>,
 }
 
@@ -179,7 +180,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             mag_offset: MagOffset::new(),
             estimate: Quaternion::IDENTITY,
             phase: Phase::new(),
-            mag_disturbed_s: F::ZERO,
+            mag_disturbed_s: Elapsed::zero(),
             _math: core::marker::PhantomData,
         }
     }
@@ -198,13 +199,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// disturbance gate (norm or dip unlike the learned field). Absent, zero or non-finite
     /// samples do not change it.
     pub fn mag_disturbed(&self) -> bool {
-        self.mag_disturbed_s > F::ZERO
+        self.mag_disturbed_s.s() > F::ZERO
     }
 
     /// How long (s) the magnetometer has been refused as disturbed without a break; 0 while it
     /// is used. The heading meanwhile rests on the gyro alone.
     pub fn mag_disturbed_s(&self) -> F {
-        self.mag_disturbed_s
+        self.mag_disturbed_s.s()
     }
 
     fn feed_accelerometer(&mut self, acc_m_s2: V3<F>, dt_s: F) {

@@ -8,6 +8,7 @@
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
+use crate::ahrs::elapsed::Elapsed;
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
 
@@ -19,7 +20,7 @@ pub(super) struct RestBias<F: Real> {
     gyro_lp_rad_s: V3<F>,
     acc_lp_m_s2: V3<F>,
     /// Time the rest conditions have held without a break.
-    still_s: F,
+    still_s: Elapsed<F>,
     /// Whether the low-pass values have been seeded by a first sample.
     seeded: bool,
     /// The gyro bias estimate, sensor frame.
@@ -31,7 +32,7 @@ impl<F: Real> RestBias<F> {
         Self {
             gyro_lp_rad_s: [F::ZERO; 3],
             acc_lp_m_s2: [F::ZERO; 3],
-            still_s: F::ZERO,
+            still_s: Elapsed::zero(),
             seeded: false,
             bias_rad_s: [F::ZERO; 3],
         }
@@ -44,7 +45,7 @@ impl<F: Real> RestBias<F> {
 
     /// `true` while the sensor is considered at rest.
     pub(super) fn at_rest(&self, p: &DecoupledParams<F>) -> bool {
-        self.still_s >= p.rest_min_s
+        self.still_s.s() >= p.rest_min_s
     }
 
     /// One sample; `acc` is `None` when the accelerometer sample is unusable (then rest cannot
@@ -57,7 +58,7 @@ impl<F: Real> RestBias<F> {
         p: &DecoupledParams<F>,
     ) {
         let Some(acc) = acc_m_s2 else {
-            self.still_s = F::ZERO;
+            self.still_s = Elapsed::zero();
             return;
         };
         if !self.seeded {
@@ -78,12 +79,12 @@ impl<F: Real> RestBias<F> {
         let still = dot(dg, dg) < th_g2
             && dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s) < th_g2
             && dot(da, da) < th_a2;
-        self.still_s = if still {
-            // Saturate so the timer cannot grow without bound (f32 would stop counting).
-            at_most(self.still_s + dt_s, p.rest_min_s + p.rest_min_s)
+        if still {
+            // Saturated: only reaching `rest_min_s` matters.
+            self.still_s.add_up_to(dt_s, p.rest_min_s + p.rest_min_s);
         } else {
-            F::ZERO
-        };
+            self.still_s = Elapsed::zero();
+        }
 
         if self.at_rest(p) {
             let kb = lowpass_gain(p.tau_bias_s, dt_s);
