@@ -146,6 +146,7 @@ pub mod decoupled;
 pub use decoupled::{DecoupledFilter, DecoupledParams};
 
 pub(crate) mod config_error;
+mod elapsed;
 mod framed;
 mod heading;
 pub mod init;

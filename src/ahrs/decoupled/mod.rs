@@ -63,7 +63,7 @@
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: 384 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: at most 512 bytes in `f32`, parameters
 //! included.
 //!
 //! Bad samples are judged by the [`SampleGate`](crate::ahrs::SampleGate) in
@@ -85,6 +85,12 @@ pub use params::DecoupledParams;
 /// INC_STALE_RAD = 2⁻¹³ rad (0.007°) since it was last built.
 const INC_STALE_INV2: u32 = 1 << 26;
 
+/// 1/sin²(α/2) of the tilt α of `q_inc` above which the gyro frame is re-anchored (α > 29°,
+/// see `fold_inclination`): far from the arc's singularity at 180°, and rare, since `q_inc`
+/// only grows with the start's tilt and the bias error's drift.
+const INC_FOLD_INV2: u32 = 16;
+
+use super::elapsed::Elapsed;
 use super::phase::Phase;
 use super::ConfigError;
 use crate::math::Math;
@@ -143,7 +149,7 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     estimate: Quaternion<F>,
     phase: Phase<F>,
     /// Time since the magnetometer last passed the disturbance gate, while it is refused.
-    mag_disturbed_s: F,
+    mag_disturbed_s: Elapsed<F>,
     _math: core::marker::PhantomData<M>,
 }
 
@@ -174,7 +180,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             mag_offset: MagOffset::new(),
             estimate: Quaternion::IDENTITY,
             phase: Phase::new(),
-            mag_disturbed_s: F::ZERO,
+            mag_disturbed_s: Elapsed::zero(),
             _math: core::marker::PhantomData,
         }
     }
@@ -193,13 +199,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// disturbance gate (norm or dip unlike the learned field). Absent, zero or non-finite
     /// samples do not change it.
     pub fn mag_disturbed(&self) -> bool {
-        self.mag_disturbed_s > F::ZERO
+        self.mag_disturbed_s.s() > F::ZERO
     }
 
     /// How long (s) the magnetometer has been refused as disturbed without a break; 0 while it
     /// is used. The heading meanwhile rests on the gyro alone.
     pub fn mag_disturbed_s(&self) -> F {
-        self.mag_disturbed_s
+        self.mag_disturbed_s.s()
     }
 
     fn feed_accelerometer(&mut self, acc_m_s2: V3<F>, dt_s: F) {
@@ -241,7 +247,25 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.mag_mean_nav = q_inc.rotate_body_to_nav(mean_gyr);
             self.q_inc = [q_inc.q0, q_inc.q1, q_inc.q2];
             self.acc_at_inc_m_s2 = v;
+            if q_inc.q1 * q_inc.q1 + q_inc.q2 * q_inc.q2 > F::ONE / F::from_u32(INC_FOLD_INV2) {
+                self.fold_inclination();
+            }
         }
+    }
+
+    /// Re-anchors the gyro frame at the inclination-corrected one: `q_gyr ← q_inc ⊗ q_gyr`,
+    /// the low-pass states turned by `q_inc`, `q_inc ← 1`. The estimate is unchanged, but
+    /// gravity in the new gyro frame points up, where the shortest arc is well conditioned:
+    /// kept near −z (a start upside down), the arc's axis azimuth, and with it the heading,
+    /// jumped by about 2Δ/ε for every low-pass step Δ at a distance ε from −z.
+    fn fold_inclination(&mut self) {
+        let q_inc = self.q_inc_quaternion();
+        self.q_gyr = renormalize::<F, M>(q_inc * self.q_gyr, self.q_gyr);
+        self.acc_lp1_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp1_m_s2);
+        self.acc_lp2_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp2_m_s2);
+        self.acc_at_inc_m_s2 = self.acc_lp2_m_s2;
+        // `mag_mean_nav` is in the inclination-corrected frame, which does not change.
+        self.q_inc = [F::ONE, F::ZERO, F::ZERO];
     }
 
     /// The heading the magnetometer asks for: the angle by which the horizontal field, seen
