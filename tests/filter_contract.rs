@@ -323,9 +323,17 @@ fn check_table<F: Real>() {
             } else {
                 assert_ne!(q, before, "{name}: {} did not integrate", r.what);
             }
+            // A sensor that read garbage (NaN, zero, over range) makes the step unreliable
+            // even when the gyro carried it.
+            let garbage = matches!(
+                accel,
+                AccelStatus::NonFinite | AccelStatus::Zero | AccelStatus::OverRange
+            ) || matches!(mag, MagStatus::NonFinite | MagStatus::Zero);
             assert_eq!(
                 got.is_reliable(),
-                !got.is_rejected() && gyro != GyroStatus::Saturated
+                !got.is_rejected() && gyro != GyroStatus::Saturated && !garbage,
+                "{name}: {}",
+                r.what
             );
         }
     }

@@ -64,8 +64,8 @@ impl<F: Real> GyroOffsetConfig<F> {
 /// ```
 /// use attitude::calibration::GyroOffset;
 /// let mut off = GyroOffset::<f32>::new(Default::default()).unwrap();
-/// for _ in 0..2000 {
-///     let _ = off.update([0.01, -0.02, 0.005], 0.005); // 10 s still
+/// for _ in 0..6000 {
+///     let _ = off.update([0.01, -0.02, 0.005], 0.005); // 30 s still: 3 s to qualify, then τ = 5 s
 /// }
 /// assert!((off.offset_rad_s()[1] + 0.02).abs() < 0.002);
 /// assert_eq!(off.update([f32::NAN, 0.0, 0.0], 0.005), None); // refused, state kept
