@@ -34,7 +34,8 @@ pub struct MagCalibration<F: Real> {
     pub field_ut: F,
     /// RMS of the field-strength residual of the fit, percent of the field.
     pub residual_pct: F,
-    /// Sphere sections the recording covered, percent of 80.
+    /// Sphere sections the calibrated readings M·(m − b) cover, percent of 80 (the field's own
+    /// directions, whatever the soft iron).
     pub coverage_pct: F,
     /// λmax/λmin of the fit's normal matrix scaled to unit diagonal.
     pub condition: F,

@@ -4,7 +4,7 @@
 use super::apply::MagCalibration;
 use super::error::CalibrationError;
 use super::linalg::{min_max, sqrt, symmetric_eigenvalues};
-use super::mag_fit::{fit_ellipsoid, sphere_coverage, FitFailure};
+use super::mag_fit::{ellipsoid_coverage, fit_ellipsoid, sphere_coverage, FitFailure};
 use crate::ahrs::config_error::check_positive;
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
@@ -282,17 +282,18 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
                 distinct_samples: samples.len() as u32,
             });
         }
-        let sphere_pct = sphere_coverage(samples).map_or(F::ZERO, |m| m.percent::<F>());
         let e = match fit_ellipsoid(samples) {
             Ok(e) => e,
             Err(FitFailure::Singular) => {
                 return Err(CalibrationError::TooLittleRotation {
-                    coverage_pct: sphere_pct,
+                    coverage_pct: sphere_coverage(samples).map_or(F::ZERO, |m| m.percent::<F>()),
                 })
             }
             Err(FitFailure::NoConvergence) => return Err(CalibrationError::NoConvergence),
         };
-        let coverage_pct = sphere_pct;
+        // Counted on the calibrated directions, so a recording's coverage is the same
+        // whatever its soft iron (`progress` shows the cheaper sphere-fit view).
+        let coverage_pct = ellipsoid_coverage(samples, &e).percent::<F>();
         if !(coverage_pct >= c.min_coverage_pct) {
             return Err(CalibrationError::TooLittleRotation { coverage_pct });
         }

@@ -266,3 +266,15 @@ pub(crate) fn sphere_coverage<F: Real>(samples: &[[F; 3]]) -> Option<SphereMask>
     }
     Some(mask)
 }
+
+/// The sections of the sphere the calibrated readings M·(m − b) cover. For a symmetric
+/// distortion A of a field m (m' = A·m + b) the fit gives M = c·A⁻¹, so these are the field's
+/// own directions: the coverage of a recording does not depend on its soft iron, unlike the
+/// sphere fit's view, which an axis squeezed by 0.8 tilts by a few percent of the sections.
+pub(crate) fn ellipsoid_coverage<F: Real>(samples: &[[F; 3]], e: &Ellipsoid<F>) -> SphereMask {
+    let mut mask = SphereMask::default();
+    for s in samples {
+        mask.mark(mat_vec(&e.matrix, sub(*s, e.offset)));
+    }
+    mask
+}
