@@ -4,12 +4,13 @@
 //! runs).
 //!
 //! ```text
-//! cargo run --release --example calibrate -- [--seconds S] FILE.csv[.gz]
+//! cargo run --release --example calibrate -- [--start T] [--seconds S] FILE.csv[.gz]
 //! cargo run --release --example calibrate -- examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz
 //! ```
 //!
-//! Uses the first `S` seconds of the recording (default: all of it) and prints the fit on one
-//! line,
+//! Uses the first `S` seconds of the recording (default: all of it), or the `S` seconds from
+//! `T` s in (`--start`: a calibration started when the field is the one to calibrate, e.g.
+//! after a magnet was attached), and prints the fit on one line,
 //!
 //! ```text
 //! mag offset_ut=BX,BY,BZ matrix=M11,M12,M13,M21,M22,M23,M31,M32,M33 residual_pct=R coverage_pct=C
@@ -34,17 +35,19 @@ use attitude::calibration::{AccelCalibrator, MagCalibration, MagCalibrator};
 use attitude_eval::trial;
 
 const USAGE: &str = "\
-usage: calibrate [--seconds S] FILE.csv[.gz]
+usage: calibrate [--start T] [--seconds S] FILE.csv[.gz]
 
 Calibrates the magnetometer (hard- and soft-iron) from a recording in the BROAD trial format,
-using its first S seconds (default: all), and prints
+using its first S seconds (default: all; with --start, the S seconds from T s in), and prints
 `mag offset_ut=BX,BY,BZ matrix=M11,...,M33 residual_pct=R coverage_pct=C`; when the recording
 holds six still poses, an `accel offset_m_s2=... matrix=... residual_m_s2=R` line follows.
 Exit 1 with the reason when the recording gives no calibration, 2 for a usage error.";
 
 /// What the command line asked for.
 struct Args {
-    /// `--seconds S`: only the first S seconds.
+    /// `--start T`: the seconds skipped at the start.
+    start_s: f64,
+    /// `--seconds S`: only S seconds (from the start).
     seconds: Option<f64>,
     /// The recording.
     file: PathBuf,
@@ -53,6 +56,7 @@ struct Args {
 /// `Ok(None)` for `--help`.
 fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Args>, String> {
     let mut seconds = None;
+    let mut start_s = 0.0;
     let mut file = None;
     let mut it = args.into_iter();
     while let Some(arg) = it.next() {
@@ -65,6 +69,13 @@ fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Args>, String>
                     _ => return Err(format!("--seconds: `{v}` is not a positive number")),
                 }
             }
+            "--start" => {
+                let v = it.next().ok_or("--start needs a value")?;
+                match v.trim().parse::<f64>() {
+                    Ok(s) if s.is_finite() && s >= 0.0 => start_s = s,
+                    _ => return Err(format!("--start: `{v}` is not a number >= 0")),
+                }
+            }
             flag if flag.starts_with("--") => return Err(format!("unknown option `{flag}`")),
             path => {
                 if file.replace(PathBuf::from(path)).is_some() {
@@ -74,7 +85,11 @@ fn parse(args: impl IntoIterator<Item = String>) -> Result<Option<Args>, String>
         }
     }
     let file = file.ok_or("no recording given")?;
-    Ok(Some(Args { seconds, file }))
+    Ok(Some(Args {
+        start_s,
+        seconds,
+        file,
+    }))
 }
 
 fn main() -> ExitCode {
@@ -101,19 +116,28 @@ fn main() -> ExitCode {
 
 fn run(args: &Args) -> Result<(), String> {
     let trial = trial::load(&args.file).map_err(|e| e.to_string())?;
-    let count = match args.seconds {
-        // Rounded up, so `--seconds` of a whole recording keeps every row.
-        Some(s) => ((s * trial.rate_hz).ceil() as usize).min(trial.samples.len()),
-        None => trial.samples.len(),
-    };
-    let dt_s = (1.0 / trial.rate_hz) as f32;
     let name = &trial.name;
+    let total = trial.samples.len();
+    let first = ((args.start_s * trial.rate_hz).round() as usize).min(total);
+    let end = match args.seconds {
+        // Rounded up, so `--seconds` of a whole recording keeps every row.
+        Some(s) => first.saturating_add((s * trial.rate_hz).ceil() as usize).min(total),
+        None => total,
+    };
+    if first == end {
+        return Err(format!(
+            "{name}: no samples from {} s on (the recording lasts {:.1} s)",
+            args.start_s,
+            total as f64 / trial.rate_hz
+        ));
+    }
+    let dt_s = (1.0 / trial.rate_hz) as f32;
 
     let mut mag = MagCalibrator::<f32>::new(Default::default())
         .map_err(|e| format!("{name}: mag: {e}"))?;
     let mut acc = AccelCalibrator::<f32>::new(Default::default())
         .map_err(|e| format!("{name}: accel: {e}"))?;
-    for s in &trial.samples[..count] {
+    for s in &trial.samples[first..end] {
         let s = s.to_f32();
         // What `push` did with a reading is in the fit's refusals (non-finite, saturated).
         let _ = mag.push(s.mag_ut);
@@ -127,8 +151,11 @@ fn run(args: &Args) -> Result<(), String> {
         Err(e) => refusals.push(format!("{name}: mag: {e}")),
     }
     // A recording that never held the six poses is not an accelerometer calibration, and
-    // not a refusal either: most recordings are not one.
-    if acc.poses_seen().iter().all(|&seen| seen) {
+    // not a refusal either: most recordings are not one. A NaN reading closes the still
+    // period the recording may end in (as `fit` does), so that its pose counts too.
+    let mut closed = acc;
+    let _ = closed.update([f32::NAN; 3], dt_s);
+    if closed.poses_seen().iter().all(|&seen| seen) {
         match acc.fit() {
             Ok(c) => lines.push(format!(
                 "accel offset_m_s2={} matrix={} residual_m_s2={:.4}",

@@ -292,10 +292,22 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
             Err(FitFailure::NoConvergence) => return Err(CalibrationError::NoConvergence),
         };
         // Counted on the calibrated directions, so a recording's coverage is the same
-        // whatever its soft iron (`progress` shows the cheaper sphere-fit view).
+        // whatever its soft iron (`progress` shows the cheaper sphere-fit view). The gate takes
+        // the larger of the two views: a fit that collapsed onto a flat ellipsoid bunches the
+        // calibrated directions of a well-turned recording, and that recording is then refused
+        // by the checks of the fit below, not as unturned; a rotation about one axis covers one
+        // band in either view.
+        let sphere_pct = sphere_coverage(samples).map_or(F::ZERO, |m| m.percent::<F>());
         let coverage_pct = ellipsoid_coverage(samples, &e).percent::<F>();
-        if !(coverage_pct >= c.min_coverage_pct) {
-            return Err(CalibrationError::TooLittleRotation { coverage_pct });
+        let seen_pct = if sphere_pct > coverage_pct {
+            sphere_pct
+        } else {
+            coverage_pct
+        };
+        if !(seen_pct >= c.min_coverage_pct) {
+            return Err(CalibrationError::TooLittleRotation {
+                coverage_pct: seen_pct,
+            });
         }
         if !(e.condition <= c.max_condition) {
             return Err(CalibrationError::IllConditioned {
