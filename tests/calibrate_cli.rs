@@ -136,9 +136,21 @@ fn rotation(q: [f64; 4]) -> M3 {
     let n = q.iter().map(|x| x * x).sum::<f64>().sqrt();
     let [w, x, y, z] = q.map(|v| v / n);
     [
-        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y - w * z), 2.0 * (x * z + w * y)],
-        [2.0 * (x * y + w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z - w * x)],
-        [2.0 * (x * z - w * y), 2.0 * (y * z + w * x), 1.0 - 2.0 * (x * x + y * y)],
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y - w * z),
+            2.0 * (x * z + w * y),
+        ],
+        [
+            2.0 * (x * y + w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z - w * x),
+        ],
+        [
+            2.0 * (x * z - w * y),
+            2.0 * (y * z + w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
     ]
 }
 
@@ -152,7 +164,10 @@ fn a_known_distortion_of_the_sample_is_recovered() {
     // The sensor's own field is not perfectly round: its own fit (b0, M0) is the truth the
     // distorted recording is measured against, M·A = c·M0 and b = A·b0 + b_applied.
     let (b0, m0, coverage0) = mag_fit(&[SAMPLE]);
-    assert!(dist(b0, [0.0; 3]) < 2.0 && off_identity(&m0) < 0.02, "{b0:?} {m0:?}");
+    assert!(
+        dist(b0, [0.0; 3]) < 2.0 && off_identity(&m0) < 0.02,
+        "{b0:?} {m0:?}"
+    );
     let dir = temp_dir("distorted");
     // A = R·diag(0.8, 1.25, e)·Rᵀ along three unrelated axes (the extremes), |b| = 50 µT.
     let cases = [
@@ -203,7 +218,10 @@ fn a_known_distortion_of_the_sample_is_recovered() {
         assert!(e_ma < 0.025, "{what}");
         // Counted on the calibrated directions, the coverage is the recording's, not A's (to
         // the few sections that the readings kept, which depend on distances in A's space).
-        assert!((coverage - coverage0).abs() <= 5.0, "case {i}: {coverage} vs {coverage0}");
+        assert!(
+            (coverage - coverage0).abs() <= 5.0,
+            "case {i}: {coverage} vs {coverage0}"
+        );
     }
     std::fs::remove_dir_all(&dir).ok();
 }
@@ -225,7 +243,11 @@ fn assert_refused(args: &[&str], needle: &str, code: i32) -> Output {
 fn a_recording_at_rest_is_refused_by_name() {
     // The shipped cut starts with about 26 s at rest.
     assert_refused(&["--seconds", "20", SAMPLE], "mag: at_rest", 1);
-    assert_refused(&["--start", "2", "--seconds", "20", SAMPLE], "mag: at_rest", 1);
+    assert_refused(
+        &["--start", "2", "--seconds", "20", SAMPLE],
+        "mag: at_rest",
+        1,
+    );
     // From 25 s on, the same rotation as the whole cut: the same fit, to the few readings
     // that the rest left in the buffer.
     let (b_all, _, _) = mag_fit(&[SAMPLE]);
@@ -237,7 +259,10 @@ fn a_recording_at_rest_is_refused_by_name() {
 /// `seconds` at `rate_hz` of a 50 µT field, inclined 60°, turning about the sensor's z axis
 /// only (a vehicle yawed on the ground), offset by (12, −7, 20) µT.
 fn one_axis_rotation(rate_hz: f64, seconds: f64) -> Vec<Sample> {
-    let (h, v) = (50.0 * 60f64.to_radians().cos(), -50.0 * 60f64.to_radians().sin());
+    let (h, v) = (
+        50.0 * 60f64.to_radians().cos(),
+        -50.0 * 60f64.to_radians().sin(),
+    );
     let rate_rad_s = 0.8;
     (0..(rate_hz * seconds) as usize)
         .map(|i| {
@@ -275,7 +300,14 @@ fn six_still_poses_give_an_accel_line() {
     let (offset, scale, g) = ([0.3, -0.2, 0.1], [1.02, 0.98, 1.01], 9.80665);
     let rate_hz = 100.0;
     let mut samples = Vec::new();
-    for (axis, sign) in [(0, 1.0), (0, -1.0), (1, 1.0), (1, -1.0), (2, 1.0), (2, -1.0)] {
+    for (axis, sign) in [
+        (0, 1.0),
+        (0, -1.0),
+        (1, 1.0),
+        (1, -1.0),
+        (2, 1.0),
+        (2, -1.0),
+    ] {
         let mut up = [0.0; 3];
         up[axis] = sign * g;
         let mut mag = [0.0, 0.0, 0.0];

@@ -408,3 +408,49 @@ proptest! {
         prop_assert!(off_identity(&c.matrix.map(|r| r.map(f64::from)), &a) < 0.01);
     }
 }
+
+#[test]
+fn the_coverage_is_the_recordings_whatever_its_soft_iron() {
+    // Two thirds of the sphere (z from −1 to 1/3), as a partial calibration dance leaves it.
+    let dirs: Vec<[f64; 3]> = spiral(3000)
+        .into_iter()
+        .filter(|d| d[2] < 1.0 / 3.0)
+        .collect();
+    let round = calibrate_f64(
+        &distort(
+            &dirs,
+            &symmetric([1.0; 3], &rotation(0.0, 0.0, 0.0)),
+            [0.0; 3],
+            48.0,
+            0.0,
+        ),
+        Default::default(),
+    )
+    .unwrap();
+    for (e, r) in [
+        ([0.8, 1.25, 1.0], rotation(0.3, 1.2, -0.4)),
+        ([1.25, 0.9, 0.8], rotation(-1.0, 0.2, 0.7)),
+    ] {
+        let a = symmetric(e, &r);
+        let c = calibrate_f64(
+            &distort(&dirs, &a, [20.0, -35.0, 10.0], 48.0, 0.0),
+            Default::default(),
+        )
+        .unwrap();
+        // Counted on M·(m − b) = c·d: the same sections, to the readings the buffer kept.
+        assert!(
+            (c.coverage_pct - round.coverage_pct).abs() <= 2.5,
+            "{} vs {}",
+            c.coverage_pct,
+            round.coverage_pct
+        );
+        assert!(round.coverage_pct > 50.0 && round.coverage_pct < 90.0);
+    }
+}
+
+#[test]
+fn the_default_calibrator_fits_in_3_kb() {
+    // 200 readings of 12 bytes and the bookkeeping (more on a 64-bit host than on the target).
+    assert!(std::mem::size_of::<MagCalibrator<f32>>() <= 3 * 1024);
+    assert_eq!(std::mem::size_of::<MagCalibration<f32>>(), 64);
+}
