@@ -121,7 +121,9 @@ fn run(args: &Args) -> Result<(), String> {
     let first = ((args.start_s * trial.rate_hz).round() as usize).min(total);
     let end = match args.seconds {
         // Rounded up, so `--seconds` of a whole recording keeps every row.
-        Some(s) => first.saturating_add((s * trial.rate_hz).ceil() as usize).min(total),
+        Some(s) => first
+            .saturating_add((s * trial.rate_hz).ceil() as usize)
+            .min(total),
         None => total,
     };
     if first == end {
@@ -133,8 +135,8 @@ fn run(args: &Args) -> Result<(), String> {
     }
     let dt_s = (1.0 / trial.rate_hz) as f32;
 
-    let mut mag = MagCalibrator::<f32>::new(Default::default())
-        .map_err(|e| format!("{name}: mag: {e}"))?;
+    let mut mag =
+        MagCalibrator::<f32>::new(Default::default()).map_err(|e| format!("{name}: mag: {e}"))?;
     let mut acc = AccelCalibrator::<f32>::new(Default::default())
         .map_err(|e| format!("{name}: accel: {e}"))?;
     for s in &trial.samples[first..end] {
