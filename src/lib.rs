@@ -157,6 +157,7 @@ struct ReadmeDoctests;
 /// The Rust snippets of docs/, compiled and run as doctests.
 #[cfg(doctest)]
 #[doc = include_str!("../docs/accuracy.md")]
+#[doc = include_str!("../docs/calibration.md")]
 #[doc = include_str!("../docs/estimation.md")]
 #[doc = include_str!("../docs/frames.md")]
 struct DocsDoctests;

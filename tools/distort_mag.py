@@ -6,8 +6,11 @@ byte of each row as it was: the test bench of the magnetometer calibration.
         m' = A·m + b with A symmetric, its eigenvalues drawn in [0.8, 1.25] along random
         axes, and b of norm --offset-ut in a random direction (both from --seed); prints
         `A=a11,...,a33 b=bx,by,bz` on standard output.
-    python3 tools/distort_mag.py apply --line "mag offset_ut=... matrix=..." IN OUT
-        m' = M·(m − b), the calibration that `cargo run --example calibrate` printed.
+    python3 tools/distort_mag.py apply --line "mag offset_ut=... matrix=..." [--from-s T0]
+                                 [--to-s T1] IN OUT
+        m' = M·(m − b), the calibration that `cargo run --example calibrate` printed; with
+        --from-s / --to-s only to the rows from T0 s to before T1 s (time = row index / rate,
+        the rate from the `sampling_rate_hz=` comment), e.g. while a magnet was attached.
 
 Pure Python (no numpy), so it runs wherever the repository's other tools do.
 """
@@ -65,13 +68,28 @@ def parse_line(line):
     return bv, [mv[0:3], mv[3:6], mv[6:9]]
 
 
-def rewrite(src, dst, f):
-    """Copies src to dst, mag columns 6..9 of each data row through f."""
+# BROAD's rate (2000 Hz / 7) when a file does not state one, as the trial loader does.
+DEFAULT_RATE_HZ = 2000.0 / 7.0
+
+
+def rewrite(src, dst, f, from_s=None, to_s=None):
+    """Copies src to dst, mag columns 6..9 of each data row through f (only the rows from
+    from_s to before to_s when given)."""
     opener_in = gzip.open if src.endswith(".gz") else open
     opener_out = gzip.open if dst.endswith(".gz") else open
+    rate = DEFAULT_RATE_HZ
+    row = -1
     with opener_in(src, "rt") as fin, opener_out(dst, "wt") as fout:
         for line in fin:
             if line.startswith("#") or line.startswith("gyr"):
+                m = re.search(r"sampling_rate_hz=([0-9.eE+-]+)", line)
+                if m:
+                    rate = float(m.group(1))
+                fout.write(line)
+                continue
+            row += 1
+            t = row / rate
+            if (from_s is not None and t < from_s) or (to_s is not None and t >= to_s):
                 fout.write(line)
                 continue
             cells = line.rstrip("\n").split(",")
@@ -95,6 +113,8 @@ def main():
     d.add_argument("dst")
     a = sub.add_parser("apply")
     a.add_argument("--line", required=True)
+    a.add_argument("--from-s", type=float, default=None)
+    a.add_argument("--to-s", type=float, default=None)
     a.add_argument("src")
     a.add_argument("dst")
     args = p.parse_args()
@@ -107,7 +127,8 @@ def main():
     else:
         b, mm = parse_line(args.line)
         rewrite(args.src, args.dst,
-                lambda m: [sum(mm[i][k] * (m[k] - b[k]) for k in range(3)) for i in range(3)])
+                lambda m: [sum(mm[i][k] * (m[k] - b[k]) for k in range(3)) for i in range(3)],
+                args.from_s, args.to_s)
 
 
 if __name__ == "__main__":
