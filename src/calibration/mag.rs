@@ -113,8 +113,9 @@ pub struct MagProgress<F: Real> {
 /// from readings taken while the vehicle is turned through every orientation.
 ///
 /// Fixed memory: `N` readings (default [`DEFAULT_MAG_SAMPLES`]; 12·`N` bytes in `f32` plus
-/// 64), no allocation. [`push`](Self::push) keeps a reading only if it lies at least the
-/// separation from every stored one (cost: one distance per stored reading); when the buffer
+/// 60 on a 32-bit target), no allocation. [`push`](Self::push) keeps a reading only if it
+/// lies at least the separation from every stored one (cost: one distance per stored
+/// reading); when the buffer
 /// fills, the separation grows by 3/2 and the readings closer than that are dropped, so the
 /// buffer always holds readings spread over what was seen. [`fit`](Self::fit) returns the
 /// calibration or the named reason there is none.

@@ -465,6 +465,18 @@ fn bench_calibration(bench: &mut Bench, marg: &[hot::ImuSample<f32>; INPUTS]) {
         "bench - mag_calibrator_bytes {}",
         core::mem::size_of::<attitude::calibration::MagCalibrator<f32>>()
     );
+    hprintln!(
+        "bench - mag_calibration_bytes {}",
+        core::mem::size_of::<MagCalibration<f32>>()
+    );
+    hprintln!(
+        "bench - accel_calibrator_bytes {}",
+        core::mem::size_of::<AccelCalibrator<f32>>()
+    );
+    hprintln!(
+        "bench - gyro_offset_bytes {}",
+        core::mem::size_of::<GyroOffset<f32>>()
+    );
 }
 
 #[cfg(not(target_abi = "eabihf"))]
