@@ -289,7 +289,16 @@ fn a_rotation_about_one_axis_is_refused_by_name() {
     let dir = temp_dir("one_axis");
     let path = dir.join("yaw_only.csv");
     write_trial(&path, 100.0, &one_axis_rotation(100.0, 30.0));
-    assert_refused(&[path.to_str().unwrap()], "mag: too_little_rotation", 1);
+    let out = assert_refused(&[path.to_str().unwrap()], "mag: too_little_rotation", 1);
+    // One ring of sections: well below the 40 % a fit needs (15 % here).
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let pct: f64 = stderr
+        .split("too_little_rotation: ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no coverage in {stderr}"));
+    assert!(pct > 5.0 && pct < 20.0, "{stderr}");
     std::fs::remove_dir_all(&dir).ok();
 }
 

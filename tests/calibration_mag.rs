@@ -1,6 +1,9 @@
 //! The magnetometer calibration on synthetic recordings: known distortions recovered, and each
 //! recording that cannot give a calibration refused with its reason.
 
+// 3 × 3 matrix helpers as index loops, the way the formulas are written.
+#![allow(clippy::needless_range_loop)]
+
 use attitude::calibration::{
     CalibrationError, MagCalibration, MagCalibrator, MagCalibratorConfig, MagSample,
 };

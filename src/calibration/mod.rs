@@ -16,6 +16,13 @@
 //! Offsets here are, like the decoupled filter's online hard-iron estimate, the value
 //! *subtracted* from the raw reading in the sensor frame.
 
+// Every limit here is checked as `!(value <= limit)` so that a NaN fails it like an
+// out-of-range value; `partial_cmp` would say the same at twice the length.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// The small dense solves (Cholesky, the 9 × 9 normal matrix) read as the textbook's index
+// loops; iterators over rows and columns of the same matrix would hide the triangle.
+#![allow(clippy::needless_range_loop)]
+
 mod accel;
 mod apply;
 mod coverage;
