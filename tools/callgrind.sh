@@ -2,14 +2,14 @@
 # Deterministic instruction counts per call on the host, under valgrind's callgrind.
 #
 # Usage: tools/callgrind.sh [function ...]   (default: every function `instr_count list` names)
-# Builds examples/instr_count in release, runs each function over the 1280-quaternion bench
+# Builds peers/examples/instr_count in release, runs each function over the 1280-quaternion bench
 # set R1 and R2 times, and prints (Ir(R2) − Ir(R1)) / ((R2 − R1) · 1280): start-up and input
 # generation cancel exactly. The loop's own cost is the `empty_loop` row; the last column
 # subtracts it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 command -v valgrind >/dev/null || { echo "valgrind not installed (apt-get install valgrind)" >&2; exit 1; }
-cargo build --release --example instr_count >&2
+cargo build --release -p attitude-peers --example instr_count >&2
 bin="${CARGO_TARGET_DIR:-target}/release/examples/instr_count"
 R1=2
 R2=6
