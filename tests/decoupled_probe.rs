@@ -1,4 +1,4 @@
-//! `DecoupledFilter` on the cases of the adversarial probe of 0.2 (issue 13): starts near
+//! `DecoupledFilter` on the cases of the adversarial probe of 0.2: starts near
 //! upside down, finite magnetometer garbage, very high sample rates and tiny time steps.
 //! Each case is its own small simulation with sensor noise from a fixed seed.
 

@@ -1,4 +1,4 @@
-//! The log map and `angle_to` for small rotations, with every backend (issue 13 §5): relative
+//! The log map and `angle_to` for small rotations, with every backend: relative
 //! accuracy from 1e-10 to 1e-2 rad, against the exact angle of the quaternion tested.
 
 use attitude::{Fast, Libm, Math, Micromath, Quaternion, Real, UnitQuaternion};

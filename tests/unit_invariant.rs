@@ -1,7 +1,7 @@
 //! The unit invariant of `UnitQuaternion` (||q| − 1| ≤ `NORM_TOLERANCE`) for every constructor
 //! that returns one, every backend it takes, `f32` and `f64`: over the whole sphere of
 //! directions and densely within 1e-6 rad … 5° of ±z, where the shortest arc to "up" is
-//! ill-conditioned (issue 13 §1).
+//! ill-conditioned.
 
 mod common;
 
@@ -344,7 +344,7 @@ fn every_constructor_is_unit_f64_micromath() {
     sweep::<f64, Micromath>("f64 Micromath");
 }
 
-/// Issue 13 §1's sample: 0.0256° from upside down, norm 0.7444 before the fix.
+/// The adversarial probe's sample: 0.0256° from upside down, norm 0.7444 before the fix.
 #[test]
 fn the_issue_sample_starts_unit_and_reads_no_linear_acceleration_at_rest() {
     let acc = [0.003_969_991_6f32, 0.001_820_172_8, -9.809_999];
@@ -362,7 +362,7 @@ fn the_issue_sample_starts_unit_and_reads_no_linear_acceleration_at_rest() {
     assert!(up[0].abs() < 1e-4 && up[1].abs() < 1e-4, "{up:?}");
 }
 
-/// The "done when" of issue 13 §1: within 5° of upside down (dense near the pole, every
+/// The promise, checked within 5° of upside down (dense near the pole, every
 /// length the accelerometer may read), f32 default backend.
 #[test]
 fn initial_attitude_near_upside_down_is_unit_and_points_up() {

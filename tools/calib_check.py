@@ -4,7 +4,7 @@ seed, distort the field (tools/distort_mag.py), calibrate it (the `calibrate` ex
 it, and score the recommended filter (the `broad` example) on the original, the distorted
 and the calibrated recording.
 
-    python3 tools/calib_check.py [--seeds 1,2,3] [--seconds S] ../shared/data/broad/*.csv.gz
+    python3 tools/calib_check.py [--seeds 1,2,3] [--seconds S] BROAD/*.csv.gz
 
 One line per trial and seed: the offset error against the applied one (b) and against the
 applied one plus the trial's own offset seen through A (A·b0 + b, b0 from calibrating the

@@ -60,7 +60,7 @@ for scale in [1e-30, 1e-3, 0.999, 1.001, 7.0, 1e12]:
     for q in rng.normal(size=(4, 4)):
         add("scaled", scale * q / np.linalg.norm(q))
 
-# PX4 issue #19933: rounded, |2(q0q2 - q1q3)| slightly above 1.
+# github.com/PX4/PX4-Autopilot/issues/19933: rounded, |2(q0q2 - q1q3)| slightly above 1.
 add("px4_19933", [0.405580, -0.579228, -0.405580, -0.579228])
 add("identity", [1, 0, 0, 0])
 add("identity_neg", [-1, 0, 0, 0])

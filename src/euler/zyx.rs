@@ -101,7 +101,7 @@ euler_extraction! {
     ///
     /// ```
     /// use attitude::Quaternion;
-    /// // PX4 issue #19933: plain asin gives NaN pitch for this rounded quaternion.
+    /// // github.com/PX4/PX4-Autopilot/issues/19933: plain asin gives NaN pitch for this rounded quaternion.
     /// let q = Quaternion::new(0.405580f32, -0.579228, -0.405580, -0.579228);
     /// let e = q.to_zyx_euler();
     /// assert!((e.pitch_deg() + 90.0).abs() < 1e-3);
