@@ -122,10 +122,10 @@ fn off_identity(m: &[[f64; 3]; 3], a: &[[f64; 3]; 3]) -> f64 {
     let p = matmul(m, a);
     let c = (p[0][0] + p[1][1] + p[2][2]) / 3.0;
     let mut worst = 0.0f64;
-    for i in 0..3 {
-        for j in 0..3 {
+    for (i, row) in p.iter().enumerate() {
+        for (j, pij) in row.iter().enumerate() {
             let want = if i == j { 1.0 } else { 0.0 };
-            worst = worst.max((p[i][j] / c - want).abs());
+            worst = worst.max((pij / c - want).abs());
         }
     }
     worst

@@ -16,6 +16,13 @@
 //! Offsets here are, like the decoupled filter's online hard-iron estimate, the value
 //! *subtracted* from the raw reading in the sensor frame.
 
+// Every limit here is written `!(x <= limit)`: false for NaN, so a NaN fails the check instead
+// of slipping through as `x > limit` would. That is the intent, not a readability slip.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// The fits are small dense linear algebra (Cholesky, Jacobi, normal equations): indices read
+// as the formulas do; iterator chains over two arrays at once would not.
+#![allow(clippy::needless_range_loop)]
+
 mod accel;
 mod apply;
 mod coverage;
