@@ -169,7 +169,7 @@ fn a_known_distortion_of_the_sample_is_recovered() {
         "{b0:?} {m0:?}"
     );
     let dir = temp_dir("distorted");
-    // A = R·diag(0.8, 1.25, e)·Rᵀ along three unrelated axes (the issue's extremes), |b| = 50 µT.
+    // A = R·diag(0.8, 1.25, e)·Rᵀ along three unrelated axes (0.8 and 1.25 the extremes asked for), |b| = 50 µT.
     let cases = [
         ([0.9, 0.2, -0.3, 0.25], 1.0, [30.0, -40.0, 0.0]),
         ([0.3, -0.7, 0.5, 0.4], 0.9, [-10.0, 20.0, 44.72136]),
@@ -206,14 +206,14 @@ fn a_known_distortion_of_the_sample_is_recovered() {
         let what = format!(
             "case {i}: offset {bf:?} (applied {b:?}, with the own offset {expect:?}), M·A {ma:?}"
         );
-        // The issue's criterion: the applied offset within 1 µT (measured: 0.24–0.69 µT).
+        // The acceptance criterion: the applied offset within 1 µT (measured: 0.24–0.69 µT).
         assert!(e_b < 1.0, "{what}");
         // Against the truth with the sensor's own offset seen through A; b0 comes from the same
         // 34 s of rotation and is itself uncertain by a few tenths of a µT (0.13–0.97 µT).
         assert!(e_own < 1.5, "{what}");
         // 41 % of the sphere and a field noisy to 2 % pin M to about 1.5 % here (0.5–1.6 %
-        // against M0; 0.5–1.5 % on the full trials, docs/calibration.md); the 1 % of the
-        // issue holds on the full trials for most distortions, not on this cut.
+        // against M0; 0.5–1.5 % on the full trials, docs/calibration.md); 1 % holds on the
+        // full trials for most distortions, not on this cut.
         assert!(e_ma_own < 0.02, "{what}");
         assert!(e_ma < 0.025, "{what}");
         // Counted on the calibrated directions, the coverage is the recording's, not A's (to

@@ -1,9 +1,6 @@
 //! The magnetometer calibration on synthetic recordings: known distortions recovered, and each
 //! recording that cannot give a calibration refused with its reason.
 
-// 3 × 3 matrix helpers as index loops, the way the formulas are written.
-#![allow(clippy::needless_range_loop)]
-
 use attitude::calibration::{
     CalibrationError, MagCalibration, MagCalibrator, MagCalibratorConfig, MagSample,
 };
@@ -125,10 +122,10 @@ fn off_identity(m: &[[f64; 3]; 3], a: &[[f64; 3]; 3]) -> f64 {
     let p = matmul(m, a);
     let c = (p[0][0] + p[1][1] + p[2][2]) / 3.0;
     let mut worst = 0.0f64;
-    for i in 0..3 {
-        for j in 0..3 {
+    for (i, row) in p.iter().enumerate() {
+        for (j, pij) in row.iter().enumerate() {
             let want = if i == j { 1.0 } else { 0.0 };
-            worst = worst.max((p[i][j] / c - want).abs());
+            worst = worst.max((pij / c - want).abs());
         }
     }
     worst

@@ -16,11 +16,11 @@
 //! Offsets here are, like the decoupled filter's online hard-iron estimate, the value
 //! *subtracted* from the raw reading in the sensor frame.
 
-// Every limit here is checked as `!(value <= limit)` so that a NaN fails it like an
-// out-of-range value; `partial_cmp` would say the same at twice the length.
+// Every limit here is written `!(x <= limit)`: false for NaN, so a NaN fails the check instead
+// of slipping through as `x > limit` would. That is the intent, not a readability slip.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
-// The small dense solves (Cholesky, the 9 × 9 normal matrix) read as the textbook's index
-// loops; iterators over rows and columns of the same matrix would hide the triangle.
+// The fits are small dense linear algebra (Cholesky, Jacobi, normal equations): indices read
+// as the formulas do; iterator chains over two arrays at once would not.
 #![allow(clippy::needless_range_loop)]
 
 mod accel;
