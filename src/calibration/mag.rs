@@ -233,9 +233,13 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
         let mut kept = 0;
         for i in 0..self.len.min(N) {
             let s = self.samples[i];
+            // kept ≤ i < N, but written as a checked store so that no bounds-check panic is
+            // left for the target's panic-freedom proof to find.
             if self.far_from_all(s, kept) {
-                self.samples[kept] = s;
-                kept += 1;
+                if let Some(slot) = self.samples.get_mut(kept) {
+                    *slot = s;
+                    kept += 1;
+                }
             }
         }
         self.len = kept;

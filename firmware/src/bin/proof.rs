@@ -288,7 +288,13 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(gate.judge_mag(Some(mag), || accel));
     keep(gate.judge_start::<M>(accel, Some(mag)));
 
-    calibration::<F>(gyro, accel, mag, dt);
+    // The Cortex-M0's 256 KiB of flash hold the f32 calibration beside the rest of the proof,
+    // not the f64 one as well (its soft-double fit is some 30 KiB): there the calibration is
+    // proven in f32, the scalar a target without an FPU calibrates in. The condition is a
+    // constant, so the f64 instance is not linked there at all.
+    if cfg!(target_abi = "eabihf") || core::mem::size_of::<F>() == 4 {
+        calibration::<F>(gyro, accel, mag, dt);
+    }
 }
 
 /// The calibration API (it picks its backend from `F`, so once per scalar type is enough; it
