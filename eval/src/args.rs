@@ -2,7 +2,10 @@
 
 use std::path::PathBuf;
 
+use attitude::frames::BoardRotation;
+
 use crate::filters::{FilterSpec, RECOMMENDED};
+use crate::frame::{parse_mounting, Frame};
 
 /// Arithmetic precision the filters run in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -45,6 +48,10 @@ pub struct Args {
     pub stats: bool,
     /// `--start-fraction F`: the share of each trial's rows skipped before the start, in [0, 1).
     pub start_fraction: f64,
+    /// `--frame enu-rfu|ned-frd|nwu-flu`: the convention of the files' columns and quaternions.
+    pub frame: Frame,
+    /// `--mounting NAME`: how the sensor sits on the body (v_body = R·v_sensor).
+    pub mounting: BoardRotation,
 }
 
 /// What the command line wants.
@@ -60,12 +67,23 @@ pub enum Command {
 pub const USAGE: &str = "\
 usage: broad [--filter NAME] [--param KEY=VALUE]... [--write-quaternions DIR] [--plot FILE.svg]
              [--precision f32|f64] [--math libm|micromath|fast] [--time] [--stats]
-             [--start-fraction F] FILE.csv[.gz]...
+             [--start-fraction F] [--frame enu-rfu|ned-frd|nwu-flu] [--mounting NAME]
+             FILE.csv[.gz]...
 
 Runs an orientation filter over BROAD trials (started from the first sample's accelerometer and
 magnetometer; with --start-fraction F, 0 <= F < 1, the first F of the rows are skipped and the
-filter starts from the first remaining one, a cold start in mid-motion) and prints, per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in
-degrees over the movement samples with a reference), then the mean over the files.";
+filter starts from the first remaining one, a cold start in mid-motion) and prints, per file,
+`NAME FILTER total=X heading=Y inclination=Z` (RMSE in degrees over the movement samples with a
+reference), then the mean over the files.
+
+--frame C: the files' sensor columns are in the body frame of C (enu-rfu: BROAD's own, the
+default; ned-frd: PX4/ArduPilot, a flat accelerometer reads -g on z; nwu-flu: ANO/Fusion), their
+reference quaternions, and those --write-quaternions writes, are that body relative to the
+navigation frame of C, scalar first.
+--mounting NAME: the sensor is mounted rotated on the body, v_body = R·v_sensor with
+R = Rz(yaw)·Ry(pitch)·Rx(roll) about the axes of C's body frame; NAME is PX4's rotation name in
+lower case without ROTATION_ (none, the default; yaw_90, roll_180, roll_180_yaw_90, pitch_270,
+yaw_45, ...). The reference is the body's attitude, not the sensor's.";
 
 /// Parses the arguments after the program name.
 pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> {
@@ -79,6 +97,8 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
     let mut math = Backend::Libm;
     let mut precision = Precision::F32;
     let mut start_fraction = 0.0;
+    let mut frame = Frame::EnuRfu;
+    let mut mounting = BoardRotation::None;
     let mut it = args.into_iter();
     while let Some(arg) = it.next() {
         let mut value = |flag: &str| it.next().ok_or_else(|| format!("{flag} needs a value"));
@@ -95,6 +115,8 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
             "--time" => time = true,
             "--stats" => stats = true,
             "--start-fraction" => start_fraction = parse_fraction(&value(&arg)?)?,
+            "--frame" => frame = Frame::parse(&value(&arg)?)?,
+            "--mounting" => mounting = parse_mounting(&value(&arg)?)?,
             "--math" => {
                 math = match value(&arg)?.as_str() {
                     "libm" => Backend::Libm,
@@ -132,6 +154,8 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
         stats,
         math,
         start_fraction,
+        frame,
+        mounting,
     }))
 }
 

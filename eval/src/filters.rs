@@ -1,10 +1,10 @@
 //! The filters the example can run, by name, with `--param KEY=VALUE` overrides.
 
 use attitude::ahrs::{
-    AttitudeFilter, DecoupledFilter, DecoupledParams, Madgwick, MadgwickConfig, Mahony,
-    MahonyConfig,
+    AttitudeFilter, DecoupledFilter, DecoupledParams, InitError, Madgwick, MadgwickConfig, Mahony,
+    MahonyConfig, SampleGate, UpdateReport,
 };
-use attitude::{Math, Real};
+use attitude::{AttitudeError, Math, Quaternion, Real, UnitQuaternion};
 
 /// The filter run when `--filter` is not given: the one this crate recommends.
 pub const RECOMMENDED: &str = "decoupled";
@@ -125,4 +125,48 @@ fn build_madgwick<F: Real, M: Math<F> + 'static>(
 
 fn unknown_param(filter: &str, key: &str) -> String {
     format!("filter `{filter}` has no parameter `{key}` (see --help)")
+}
+
+/// A filter chosen by name at run time, as one sized [`AttitudeFilter`], so that
+/// [`AttitudeFilter::framed`] (which takes the filter by value) can wrap it: every call is
+/// passed on unchanged.
+pub struct Named<F: Real>(pub Box<dyn AttitudeFilter<F>>);
+
+impl<F: Real> AttitudeFilter<F> for Named<F> {
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
+        self.0.initialize(accel_m_s2, mag)
+    }
+    fn update(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateReport {
+        self.0.update(gyro_rad_s, accel_m_s2, mag, dt_s)
+    }
+    fn quaternion(&self) -> UnitQuaternion<F> {
+        self.0.quaternion()
+    }
+    fn reset(&mut self) {
+        self.0.reset();
+    }
+    fn set_quaternion(&mut self, q: Quaternion<F>) -> Result<(), AttitudeError> {
+        self.0.set_quaternion(q)
+    }
+    fn set_heading(&mut self, heading_rad: F) -> Result<(), AttitudeError> {
+        self.0.set_heading(heading_rad)
+    }
+    fn gyro_bias_rad_s(&self) -> [F; 3] {
+        self.0.gyro_bias_rad_s()
+    }
+    fn sample_gate(&self) -> &SampleGate<F> {
+        self.0.sample_gate()
+    }
+    fn linear_accel_sensor_m_s2(&self, accel_m_s2: [F; 3]) -> Option<[F; 3]> {
+        self.0.linear_accel_sensor_m_s2(accel_m_s2)
+    }
+    fn linear_accel_enu_m_s2(&self, accel_m_s2: [F; 3]) -> Option<[F; 3]> {
+        self.0.linear_accel_enu_m_s2(accel_m_s2)
+    }
 }

@@ -26,6 +26,8 @@ pub mod bench_inputs;
 #[cfg(feature = "std")]
 pub mod filters;
 #[cfg(feature = "std")]
+pub mod frame;
+#[cfg(feature = "std")]
 pub mod plot;
 #[cfg(feature = "std")]
 pub mod run;

@@ -2,19 +2,25 @@
 //! accelerometer and magnetometer of the first sample, then update with every sample (the
 //! first one included) at the trial's fixed rate, and keep the estimate after each update.
 //! [`skip_start`] makes a cold start: the same run from a sample in the middle of the trial.
+//! [`run_framed`] reads a file of another frame convention or a mounted sensor: the filter is
+//! built [`framed`](AttitudeFilter::framed), so the crate does the relabelling and the rotation.
 
 use std::time::Instant;
 
+use attitude::ahrs::AttitudeFilter;
+use attitude::frames::{BoardRotation, Convention, EnuRfu, Mounting, NedFrd, NwuFlu};
 use attitude::{Math, Real};
 
-use crate::filters::{build, FilterSpec};
+use crate::filters::{build, FilterSpec, Named};
+use crate::frame::Frame;
 use crate::metric::{rmse, Rmse};
 use crate::tally::Tally;
 use crate::trial::Trial;
 
 /// What one run produced.
 pub struct Run {
-    /// One estimate per sample, scalar first, sensor relative to ENU.
+    /// One estimate per sample, scalar first: the body relative to the navigation frame of
+    /// the run's [`Frame`] (for [`run`], the sensor relative to ENU).
     pub quaternions: Vec<[f64; 4]>,
     /// BROAD's RMSE over the movement samples with a reference.
     pub rmse: Rmse,
@@ -28,9 +34,34 @@ fn v3<F: Real>(v: [f64; 3]) -> [F; 3] {
     v.map(F::from_f64)
 }
 
-/// Runs `spec` over `trial` in precision `F` with the math backend `M`.
+/// Runs `spec` over `trial` (a BROAD file as BROAD writes it: ENU/RFU, sensor = body) in
+/// precision `F` with the math backend `M`.
 pub fn run<F: Real, M: Math<F> + 'static>(spec: &FilterSpec, trial: &Trial) -> Result<Run, String> {
-    let mut filter = build::<F, M>(spec)?;
+    run_framed::<F, M>(spec, Frame::EnuRfu, BoardRotation::None, trial)
+}
+
+/// Runs `spec` over `trial`, whose sensor columns are in the body axes of `frame` with the
+/// sensor mounted `mounting` (v_body = R·v_sensor), and whose references are the body
+/// relative to the navigation frame of `frame`; the estimates are in that frame too.
+pub fn run_framed<F: Real, M: Math<F> + 'static>(
+    spec: &FilterSpec,
+    frame: Frame,
+    mounting: BoardRotation,
+    trial: &Trial,
+) -> Result<Run, String> {
+    match frame {
+        Frame::EnuRfu => run_in::<F, M, EnuRfu>(spec, mounting, trial),
+        Frame::NedFrd => run_in::<F, M, NedFrd>(spec, mounting, trial),
+        Frame::NwuFlu => run_in::<F, M, NwuFlu>(spec, mounting, trial),
+    }
+}
+
+fn run_in<F: Real, M: Math<F> + 'static, C: Convention>(
+    spec: &FilterSpec,
+    mounting: BoardRotation,
+    trial: &Trial,
+) -> Result<Run, String> {
+    let mut filter = Named(build::<F, M>(spec)?).framed::<C>(Mounting::named(mounting));
     let first = trial
         .samples
         .first()
@@ -45,7 +76,7 @@ pub fn run<F: Real, M: Math<F> + 'static>(spec: &FilterSpec, trial: &Trial) -> R
     for s in &trial.samples {
         let o = filter.update(v3(s.gyro_rad_s), v3(s.acc_m_s2), Some(v3(s.mag_ut)), dt);
         tally.add(&o, !s.is_finite());
-        let q = filter.quaternion();
+        let q = filter.attitude().quaternion();
         out.push([q.q0.to_f64(), q.q1.to_f64(), q.q2.to_f64(), q.q3.to_f64()]);
     }
     let elapsed = start.elapsed().as_secs_f64();

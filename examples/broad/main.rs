@@ -8,8 +8,11 @@
 //!
 //! Prints one line per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in degrees,
 //! BROAD's metric, movement samples with a reference only), then the mean over the files.
-//! `--write-quaternions DIR` writes `DIR/NAME.csv` (`q0,q1,q2,q3` per sample, relative to ENU),
-//! `--plot FILE.svg` the heading, pitch, roll and error over time.
+//! `--write-quaternions DIR` writes `DIR/NAME.csv` (`q0,q1,q2,q3` per sample, relative to ENU,
+//! or to the navigation frame of `--frame`), `--plot FILE.svg` the heading, pitch, roll and
+//! error over time. `--frame enu-rfu|ned-frd|nwu-flu` says which convention the file's sensor
+//! columns and reference quaternions are in, `--mounting NAME` (PX4's rotation names: `yaw_90`,
+//! `roll_180_yaw_90`, ...) how its sensor sits on the body; see `--help`.
 //!
 //! Bad data: a NaN or infinite sensor value is a bad *sample*, answered by the filter's gate;
 //! a file with such samples, or one the filter rejected samples of, gets a line
@@ -28,6 +31,7 @@ use std::process::ExitCode;
 
 use args::{Args, Backend, Command, Precision};
 use attitude::{Fast, Libm, Micromath};
+use attitude_eval::frame::Frame;
 use attitude_eval::{args, filters, metric, plot, run, tally, trial};
 use metric::Rmse;
 
@@ -88,12 +92,24 @@ fn score(a: &Args, path: &Path) -> Result<(trial::Trial, run::Run), String> {
     let trial = trial::load(path).map_err(|e| e.to_string())?;
     let trial = run::skip_start(trial, a.start_fraction);
     let r = match (a.precision, a.math) {
-        (Precision::F32, Backend::Libm) => run::run::<f32, Libm>(&a.filter, &trial)?,
-        (Precision::F32, Backend::Micromath) => run::run::<f32, Micromath>(&a.filter, &trial)?,
-        (Precision::F32, Backend::Fast) => run::run::<f32, Fast>(&a.filter, &trial)?,
-        (Precision::F64, Backend::Libm) => run::run::<f64, Libm>(&a.filter, &trial)?,
-        (Precision::F64, Backend::Micromath) => run::run::<f64, Micromath>(&a.filter, &trial)?,
-        (Precision::F64, Backend::Fast) => run::run::<f64, Fast>(&a.filter, &trial)?,
+        (Precision::F32, Backend::Libm) => {
+            run::run_framed::<f32, Libm>(&a.filter, a.frame, a.mounting, &trial)?
+        }
+        (Precision::F32, Backend::Micromath) => {
+            run::run_framed::<f32, Micromath>(&a.filter, a.frame, a.mounting, &trial)?
+        }
+        (Precision::F32, Backend::Fast) => {
+            run::run_framed::<f32, Fast>(&a.filter, a.frame, a.mounting, &trial)?
+        }
+        (Precision::F64, Backend::Libm) => {
+            run::run_framed::<f64, Libm>(&a.filter, a.frame, a.mounting, &trial)?
+        }
+        (Precision::F64, Backend::Micromath) => {
+            run::run_framed::<f64, Micromath>(&a.filter, a.frame, a.mounting, &trial)?
+        }
+        (Precision::F64, Backend::Fast) => {
+            run::run_framed::<f64, Fast>(&a.filter, a.frame, a.mounting, &trial)?
+        }
     };
     Ok((trial, r))
 }
@@ -146,7 +162,10 @@ fn run_all(a: &Args) -> Result<Verdict, String> {
         if let Some(svg) = &a.plot {
             let target = plot_path(svg, &trial.name, a.files.len(), i);
             let title = format!("{} — {name}: {}", trial.name, fmt_rmse(&r.rmse));
-            fs::write(&target, plot::svg(&trial, &r.quaternions, &title))
+            // The plot's angles are the textbook ones: the estimate and the reference
+            // relabelled to ENU/RFU first (the same physical attitudes).
+            let (trial, est) = in_enu_rfu(a.frame, &trial, &r.quaternions);
+            fs::write(&target, plot::svg(&trial, &est, &title))
                 .map_err(|e| format!("{}: {e}", target.display()))?;
         }
         results.push(r.rmse);
@@ -185,6 +204,19 @@ fn run_all(a: &Args) -> Result<Verdict, String> {
         ))?;
     }
     Ok(verdict)
+}
+
+/// The trial's references and the estimates relabelled from `frame` to ENU/RFU.
+fn in_enu_rfu(
+    frame: Frame,
+    trial: &trial::Trial,
+    est: &[[f64; 4]],
+) -> (trial::Trial, Vec<[f64; 4]>) {
+    let mut t = trial.clone();
+    for s in &mut t.samples {
+        s.opt = s.opt.map(|q| frame.to_enu_rfu(q));
+    }
+    (t, est.iter().map(|q| frame.to_enu_rfu(*q)).collect())
 }
 
 fn fmt_rmse(r: &Rmse) -> String {
