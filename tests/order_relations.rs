@@ -27,7 +27,7 @@ fn about(axis: usize, angle: f64) -> Quaternion<f64> {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(2000))]
 
-    /// The seed's "pitch and roll come out swapped": single-axis rotations by α.
+    /// "Pitch and roll come out swapped": single-axis rotations by α.
     #[test]
     fn single_axis_rotations_swap_pitch_and_roll(alpha in angle_deg(89.0)) {
         for q in [about(0, alpha), to_f32(&about(0, alpha)).into_f64()] {
