@@ -20,13 +20,19 @@
 //! - [`Framed`]: any of them in a frame convention with a board mounting.
 //!
 //! Frames. Madgwick's and Mahony's papers (and the x-io codes) use an "earth" frame with
-//! magnetic north on x and up on z (north-west-up). These filters put the reference field
-//! along +y instead, so the output is relative to ENU with no relabelling step; the
-//! correction is the same (rotating the navigation frame about the vertical maps one
-//! formulation onto the other). Magnetic north, no declination. The sensor frame is whatever
-//! the IMU's axes are; when those axes are right-forward-up the textbook Euler angles
-//! ([`Quaternion::to_textbook_euler`]) apply directly; for any other convention build the
-//! filter [`framed`](AttitudeFilter::framed) for it.
+//! magnetic north on x and up on z (north-west-up). [`Mahony`] and [`DecoupledFilter`] put
+//! the reference field along +y instead, so their state is relative to ENU with no
+//! relabelling step; for Mahony the correction is the same (its errors are sensor-frame cross
+//! products, unchanged by turning the navigation frame about the vertical). [`Madgwick`] keeps
+//! its state in the report's north-west-up frame and turns it on every way out:
+//! `quaternion()` is q_ENU = Rz(+90°) ⊗ q_NWU, sums and differences of components times √½
+//! (rounded, not a permutation), and `initialize` and `set_quaternion` turn the other way.
+//! Its gradient, written in the report's unit form, is not invariant under that turn off the
+//! unit sphere, so only the NWU form is the report's filter (see [`madgwick`]). Magnetic
+//! north, no declination. The sensor frame is whatever the IMU's axes are; when those axes
+//! are right-forward-up the textbook Euler angles ([`Quaternion::to_textbook_euler`]) apply
+//! directly; for any other convention build the filter [`framed`](AttitudeFilter::framed)
+//! for it.
 //!
 //! Firmware use (f32, no allocation, no panic):
 //!
