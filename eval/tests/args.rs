@@ -139,3 +139,57 @@ fn start_fraction_is_read_and_checked() {
         .unwrap_err()
         .contains("needs a value"));
 }
+
+#[test]
+fn frame_and_mounting_are_read_and_checked() {
+    use attitude::frames::BoardRotation;
+    use attitude_eval::frame::Frame;
+    let Ok(Command::Run(a)) = p(&["a.csv"]) else {
+        panic!()
+    };
+    assert_eq!((a.frame, a.mounting), (Frame::EnuRfu, BoardRotation::None));
+    for (name, frame) in [
+        ("enu-rfu", Frame::EnuRfu),
+        ("ned-frd", Frame::NedFrd),
+        ("nwu-flu", Frame::NwuFlu),
+    ] {
+        let Ok(Command::Run(a)) = p(&["--frame", name, "--mounting", "roll_180_yaw_90", "a.csv"])
+        else {
+            panic!("{name}")
+        };
+        assert_eq!(a.frame, frame);
+        assert_eq!(frame.name(), name);
+        assert_eq!(a.mounting, BoardRotation::Roll180Yaw90);
+    }
+    // Every PX4 name parses to its rotation.
+    for r in BoardRotation::ALL {
+        let Ok(Command::Run(a)) = p(&["--mounting", r.name(), "a.csv"]) else {
+            panic!("{r}")
+        };
+        assert_eq!(a.mounting, r);
+    }
+    // Wrong names are usage errors listing the valid ones.
+    let e = p(&["--frame", "ned", "a.csv"]).unwrap_err();
+    assert!(
+        e.contains("enu-rfu") && e.contains("ned-frd") && e.contains("nwu-flu"),
+        "{e}"
+    );
+    for bad in ["yaw_91", "ROTATION_YAW_90", "Yaw_90", " yaw_90", ""] {
+        let e = p(&["--mounting", bad, "a.csv"]).unwrap_err();
+        assert!(
+            e.contains("yaw_90") && e.contains("roll_270_yaw_315"),
+            "{bad}: {e}"
+        );
+    }
+    assert!(p(&["--frame"]).is_err() && p(&["--mounting"]).is_err());
+}
+
+#[test]
+fn frames_relabel_quaternions_to_enu_rfu() {
+    use attitude_eval::frame::Frame;
+    let q = [0.5, 0.1, -0.7, 0.3];
+    assert_eq!(Frame::EnuRfu.to_enu_rfu(q), q);
+    // NED/FRD (q0, q2, q1, −q3) of ENU/RFU, its own inverse; NWU/FLU (q0, q2, −q1, q3).
+    assert_eq!(Frame::NedFrd.to_enu_rfu([0.5, -0.7, 0.1, -0.3]), q);
+    assert_eq!(Frame::NwuFlu.to_enu_rfu([0.5, -0.7, -0.1, 0.3]), q);
+}
