@@ -9,7 +9,8 @@
 //! `attitude_eval`'s, the ones every BROAD figure of the repository comes from.
 //!
 //! The command-line test uses the example binary that `cargo test` builds next to the test
-//! binaries; run the whole `cargo test` so that it exists.
+//! binaries; run the whole `cargo test`, or `cargo build --example broad` first, so that it
+//! exists.
 
 mod common;
 
