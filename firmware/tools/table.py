@@ -24,6 +24,7 @@ ROWS = [
     ("madgwick_marg", "`Madgwick` update, MARG"),
     ("decoupled_imu", "`DecoupledFilter` update, IMU"),
     ("decoupled_marg", "`DecoupledFilter` update, MARG"),
+    ("decoupled_marg_ned", "`DecoupledFilter` MARG, `framed::<NedFrd>`, no mounting"),
     ("decoupled_marg_ned_mounted", "`DecoupledFilter` MARG, `framed::<NedFrd>`, `roll_180_yaw_90`"),
     ("decoupled_marg_ned_yaw45", "`DecoupledFilter` MARG, `framed::<NedFrd>`, `yaw_45`"),
     ("mag_push", "`MagCalibrator::push`, 200 stored (scan, then too close)"),
@@ -39,6 +40,7 @@ SYMBOL = {
     "mahony_imu": "mahony_update", "mahony_marg": "mahony_update",
     "madgwick_imu": "madgwick_update", "madgwick_marg": "madgwick_update",
     "decoupled_imu": "decoupled_update", "decoupled_marg": "decoupled_update",
+    "decoupled_marg_ned": "framed_decoupled_update",
     "decoupled_marg_ned_mounted": "framed_decoupled_update",
     "decoupled_marg_ned_yaw45": "framed_decoupled_update",
 }

@@ -13,11 +13,11 @@ use attitude::ahrs::{
     AccelStatus, AttitudeFilter, DecoupledFilter, DecoupledParams, DtStatus, GyroStatus, InitError,
     Madgwick, MadgwickConfig, MagStatus, Mahony, MahonyConfig, UpdateReport,
 };
-use attitude::frames::{BoardRotation, Mounting, NedFrd};
 #[cfg(target_abi = "eabihf")]
 use attitude::calibration::{
     AccelCalibrator, CalibrationError, GyroOffset, MagCalibration, MagSample, Pose,
 };
+use attitude::frames::{BoardRotation, Mounting, NedFrd};
 use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
 use core::hint::black_box;
@@ -260,6 +260,17 @@ fn main() -> ! {
     // gives the body back exactly: x_sensor = y_frd = x_rfu, y_sensor = x_frd = y_rfu,
     // z_sensor = −z_frd = z_rfu. The same numbers.
     let marg_frd = &marg;
+    // The same samples in FRD axes of an unmounted sensor (x ↔ y, z negated): the convention
+    // alone, without a mounting. M4F only: the M0's flash has no room for another row.
+    #[cfg(target_abi = "eabihf")]
+    let frd = |v: [f32; 3]| [v[1], v[0], -v[2]];
+    #[cfg(target_abi = "eabihf")]
+    let marg_ned = marg.map(|s| hot::ImuSample {
+        gyro_rad_s: frd(s.gyro_rad_s),
+        accel_m_s2: frd(s.accel_m_s2),
+        mag: s.mag.map(frd),
+        dt_s: s.dt_s,
+    });
     let imu = samples(false);
 
     bench.report("-", "to_dcm", &quats, hot::to_dcm::<f32>);
@@ -391,6 +402,14 @@ fn main() -> ! {
                         &marg,
                         hot::decoupled_update::<f32, $backend>,
                     );
+                    #[cfg(target_abi = "eabihf")]
+                    bench.report_mut(
+                        $name,
+                        "decoupled_marg_ned",
+                        &f.clone().framed::<NedFrd>(Mounting::NONE),
+                        &marg_ned,
+                        hot::framed_decoupled_update::<f32, $backend>,
+                    );
                     // The same filter fed FRD samples of a board mounted roll_180_yaw_90
                     // (x ↔ y, z negated: the ENU/RFU samples above, relabelled and mounted).
                     let framed = f
@@ -488,7 +507,7 @@ fn warmed_up_decoupled<S, O>(
     step: fn(&mut S, &hot::ImuSample<f32>) -> O,
 ) -> S {
     for i in 0..30_000 {
-        let mut s = marg[i % marg.len()].clone();
+        let mut s = marg[i % marg.len()];
         s.gyro_rad_s[2] = 1.0;
         let _ = step(&mut f, &s);
     }
