@@ -15,9 +15,13 @@ use crate::real::Real;
 /// navigation frame of `C`: [`Framed::attitude`], [`Framed::euler`] (the convention's own Euler
 /// order), the bias and the linear acceleration. Built with [`AttitudeFilter::framed`].
 ///
-/// Cost: the relabelling is a permutation with signs fixed by the type (free on the target);
-/// an axis-aligned mounting is a permutation with signs chosen at run time (exact), any other
-/// one rotation per vector. Every sample is turned into the body frame before the filter, so
+/// Cost: the relabelling is a permutation with signs fixed by the type; an axis-aligned
+/// mounting is a 3×3 product with exact 0/±1 entries (exact), any other one rotation per
+/// vector, both one branch-free product per vector. Measured on the emulated Cortex-M4F
+/// (`firmware/bench.sh`, f32, `Fast`, `DecoupledFilter` MARG): 928.7 instructions plain,
+/// 962.7 `framed::<NedFrd>` without a mounting (the relabelled samples are copied before the
+/// filter's update is called), 1009.7 with `roll_180_yaw_90` or `yaw_45` (the product costs
+/// the same for both). Every sample is turned into the body frame before the filter, so
 /// the filter runs as it would on an unmounted sensor; the gyro's clipping
 /// ([`SampleGate::gyro_range_rad_s`](crate::ahrs::SampleGate::gyro_range_rad_s)) is then judged
 /// on the body's axes, which for an axis-aligned mounting are the sensor's axes renamed, and
