@@ -258,13 +258,23 @@ fn temp_dir(tag: &str) -> PathBuf {
     d
 }
 
-/// Runs the example; returns its first stdout line's three RMSE values and the quaternions
-/// it wrote.
-fn cli(file: &Path, options: &[&str], qdir: &Path) -> ([f64; 3], Vec<[f64; 4]>) {
+/// What one run of the example gave: its first stdout line's three RMSE values, the
+/// quaternions it wrote and its plot.
+struct CliRun {
+    rmse: [f64; 3],
+    quaternions: Vec<[f64; 4]>,
+    svg: String,
+}
+
+/// Runs the example with `options` on `file`, writing into `out_dir`.
+fn cli(file: &Path, options: &[&str], out_dir: &Path) -> CliRun {
+    let svg = out_dir.join("plot.svg");
     let out = Command::new(common::example_binary("broad"))
         .args(options)
         .arg("--write-quaternions")
-        .arg(qdir)
+        .arg(out_dir)
+        .arg("--plot")
+        .arg(&svg)
         .arg(file)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
         .output()
@@ -287,15 +297,19 @@ fn cli(file: &Path, options: &[&str], qdir: &Path) -> ([f64; 3], Vec<[f64; 4]>) 
         *slot = cell.strip_prefix(key).expect(key).parse().unwrap();
     }
     let name = trial::trial_name(file);
-    let text = std::fs::read_to_string(qdir.join(format!("{name}.csv"))).unwrap();
-    let q = text
+    let text = std::fs::read_to_string(out_dir.join(format!("{name}.csv"))).unwrap();
+    let quaternions = text
         .lines()
         .map(|l| {
             let v: Vec<f64> = l.split(',').map(|x| x.parse().unwrap()).collect();
             [v[0], v[1], v[2], v[3]]
         })
         .collect();
-    (rmse, q)
+    CliRun {
+        rmse,
+        quaternions,
+        svg: std::fs::read_to_string(&svg).unwrap(),
+    }
 }
 
 #[test]
@@ -303,7 +317,8 @@ fn the_command_line_reads_a_rewritten_file_with_frame_and_mounting() {
     let t = shipped();
     let dir = temp_dir("cli");
     let original = Path::new(env!("CARGO_MANIFEST_DIR")).join(TRIAL);
-    let (want, q_default) = cli(&original, &[], &dir.join("default"));
+    let default = cli(&original, &[], &dir.join("default"));
+    let want = default.rmse;
     assert!(want[0] > 0.5 && want[0] < 5.0, "{want:?}");
     for (frame, name) in [
         (Frame::NedFrd, "roll_180_yaw_90"),
@@ -312,11 +327,12 @@ fn the_command_line_reads_a_rewritten_file_with_frame_and_mounting() {
         let mounting = BoardRotation::from_name(name).unwrap();
         let file = dir.join(format!("{}_{name}.csv", frame.name()));
         write_csv(&rewrite(&t, frame, mounting), &file);
-        let (got, q) = cli(
+        let run = cli(
             &file,
             &["--frame", frame.name(), "--mounting", name],
             &dir.join(name),
         );
+        let got = run.rmse;
         println!("{} {name}: {got:?} (default {want:?})", frame.name());
         for (g, w) in got.iter().zip(&want) {
             // Printed with two decimals, so a difference below the tolerance may show as one
@@ -329,12 +345,22 @@ fn the_command_line_reads_a_rewritten_file_with_frame_and_mounting() {
         }
         // The written quaternions are body relative to the file's navigation frame, and
         // written with 9 decimals (1e-9 is 1e-7 degrees).
-        let worst = worst_difference_deg(&q_default, &q, frame);
+        let worst = worst_difference_deg(&default.quaternions, &run.quaternions, frame);
         assert!(
             worst < QUATERNION_TOL_DEG,
             "{} {name}: {worst}°",
             frame.name()
         );
+        // The plot shows textbook angles of the same attitudes relabelled to ENU/RFU: for an
+        // axis-aligned mounting (the same run bit for bit) the same picture, title aside.
+        if mounting.is_axis_aligned() {
+            let title_free = run.svg.replace(&trial::trial_name(&file), &t.name);
+            assert!(
+                title_free == default.svg,
+                "{} {name}: the plot differs",
+                frame.name()
+            );
+        }
     }
     // A name outside PX4's list is a usage error that lists the valid ones.
     let out = Command::new(common::example_binary("broad"))
