@@ -4,7 +4,7 @@
 use super::apply::MagCalibration;
 use super::error::CalibrationError;
 use super::linalg::{min_max, sqrt, symmetric_eigenvalues};
-use super::mag_fit::{fit_ellipsoid, sphere_coverage, FitFailure};
+use super::mag_fit::{ellipsoid_coverage, fit_ellipsoid, sphere_coverage, FitFailure};
 use crate::ahrs::config_error::check_positive;
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
@@ -113,8 +113,9 @@ pub struct MagProgress<F: Real> {
 /// from readings taken while the vehicle is turned through every orientation.
 ///
 /// Fixed memory: `N` readings (default [`DEFAULT_MAG_SAMPLES`]; 12·`N` bytes in `f32` plus
-/// 64), no allocation. [`push`](Self::push) keeps a reading only if it lies at least the
-/// separation from every stored one (cost: one distance per stored reading); when the buffer
+/// 60 on a 32-bit target), no allocation. [`push`](Self::push) keeps a reading only if it
+/// lies at least the separation from every stored one (cost: one distance per stored
+/// reading); when the buffer
 /// fills, the separation grows by 3/2 and the readings closer than that are dropped, so the
 /// buffer always holds readings spread over what was seen. [`fit`](Self::fit) returns the
 /// calibration or the named reason there is none.
@@ -232,9 +233,13 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
         let mut kept = 0;
         for i in 0..self.len.min(N) {
             let s = self.samples[i];
+            // kept ≤ i < N, but written as a checked store so that no bounds-check panic is
+            // left for the target's panic-freedom proof to find.
             if self.far_from_all(s, kept) {
-                self.samples[kept] = s;
-                kept += 1;
+                if let Some(slot) = self.samples.get_mut(kept) {
+                    *slot = s;
+                    kept += 1;
+                }
             }
         }
         self.len = kept;
@@ -282,19 +287,32 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
                 distinct_samples: samples.len() as u32,
             });
         }
-        let sphere_pct = sphere_coverage(samples).map_or(F::ZERO, |m| m.percent::<F>());
         let e = match fit_ellipsoid(samples) {
             Ok(e) => e,
             Err(FitFailure::Singular) => {
                 return Err(CalibrationError::TooLittleRotation {
-                    coverage_pct: sphere_pct,
+                    coverage_pct: sphere_coverage(samples).map_or(F::ZERO, |m| m.percent::<F>()),
                 })
             }
             Err(FitFailure::NoConvergence) => return Err(CalibrationError::NoConvergence),
         };
-        let coverage_pct = sphere_pct;
-        if !(coverage_pct >= c.min_coverage_pct) {
-            return Err(CalibrationError::TooLittleRotation { coverage_pct });
+        // Counted on the calibrated directions, so a recording's coverage is the same
+        // whatever its soft iron (`progress` shows the cheaper sphere-fit view). The gate takes
+        // the larger of the two views: a fit that collapsed onto a flat ellipsoid bunches the
+        // calibrated directions of a well-turned recording, and that recording is then refused
+        // by the checks of the fit below, not as unturned; a rotation about one axis covers one
+        // band in either view.
+        let sphere_pct = sphere_coverage(samples).map_or(F::ZERO, |m| m.percent::<F>());
+        let coverage_pct = ellipsoid_coverage(samples, &e).percent::<F>();
+        let seen_pct = if sphere_pct > coverage_pct {
+            sphere_pct
+        } else {
+            coverage_pct
+        };
+        if !(seen_pct >= c.min_coverage_pct) {
+            return Err(CalibrationError::TooLittleRotation {
+                coverage_pct: seen_pct,
+            });
         }
         if !(e.condition <= c.max_condition) {
             return Err(CalibrationError::IllConditioned {
