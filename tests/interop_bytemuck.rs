@@ -54,7 +54,9 @@ fn a_unit_quaternion_casts_to_bytes() {
     assert_eq!(bytes, bytemuck::bytes_of(u.quaternion()));
     // The way back: as a Quaternion, normalized (there is no Pod cast into UnitQuaternion).
     let q: Quaternion<f32> = bytemuck::pod_read_unaligned(bytes);
-    assert_eq!(q.try_normalize().unwrap().angle_to(&u), 0.0);
+    assert_eq!(q, *u.quaternion()); // the same bits
+    // Re-normalizing a unit value may move its last bit; angle_to resolves that (3.7e-9 rad).
+    assert!(q.try_normalize().unwrap().angle_to(&u) < 1e-7);
 }
 
 #[test]
