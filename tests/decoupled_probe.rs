@@ -137,3 +137,45 @@ fn a_start_near_upside_down_leaves_no_heading_noise() {
         );
     }
 }
+
+/// The worst attitude error (°) between 50 and 60 s of a steady turn at 30 °/s about a tilted
+/// axis, at 500 Hz, with a gyro bias of 0.5 °/s on each axis and never a rest.
+fn worst_error_turning_with_a_bias<F: Real>() -> f64 {
+    const DT: f64 = 0.002;
+    let mut sensor = Sensor::new(17);
+    sensor.gyro_bias_rad_s = [0.5f64.to_radians(); 3];
+    let axis = [0.5, -0.3, 1.0];
+    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]) as f64;
+    let w_body = axis.map(|x: f64| x / n.sqrt() * 30f64.to_radians());
+    let step = UnitQuaternion::from_axis_angle(w_body, 30f64.to_radians() * DT).into_inner();
+    let mut truth = q([1.0, 0.0, 0.0], 10.0);
+    let mut f = DecoupledFilter::<F>::new(DecoupledParams::default()).unwrap();
+    let (_, acc, mag) = sensor.sample(truth, w_body);
+    f.initialize(cast(acc), Some(cast(mag))).unwrap();
+    let mut worst = 0.0f64;
+    for i in 1..=(60.0 / DT) as usize {
+        truth = (truth * step).normalize_or_identity().into_inner();
+        let (g, a, m) = sensor.sample(truth, w_body);
+        f.update(cast(g), cast(a), Some(cast(m)), F::from_f64(DT));
+        assert!(!f.at_rest());
+        if i as f64 * DT >= 50.0 {
+            let e = to_f64(f.quaternion().into_inner()).angle_to(&truth).to_degrees();
+            worst = worst.max(e);
+        }
+        if i % 5000 == 0 {
+            let b = f.gyro_bias_rad_s().map(|x| x.to_f64().to_degrees());
+            let (h, inc) = split_error(to_f64(f.quaternion().into_inner()), truth);
+            eprintln!("DBG t={:.0} bias {b:.3?} heading {h:.3} incl {inc:.3}", i as f64 * DT);
+        }
+    }
+    worst
+}
+
+#[test]
+fn the_gyro_bias_is_learned_in_motion_on_all_three_axes() {
+    // Only the vertical component was learned in motion: 1.94° off after 50 s.
+    let worst32 = worst_error_turning_with_a_bias::<f32>();
+    let worst64 = worst_error_turning_with_a_bias::<f64>();
+    eprintln!("turning with a 0.5 °/s bias: worst error 50–60 s f32 {worst32:.3}°, f64 {worst64:.3}°");
+    assert!(worst32 <= 0.5 && worst64 <= 0.5, "{worst32:.3}° / {worst64:.3}°");
+}

@@ -84,6 +84,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
             self.feed_accelerometer(a, dt_s);
         }
         let q_6d = self.q_6d();
+        self.learn_tilt_bias(&q_6d, dt_s);
         if let (MagStatus::Used, Some(m)) = (report.mag, mag) {
             match self.feed_magnetometer(m, &q_6d, dt_s) {
                 MagUse::Disturbed => {
@@ -121,6 +122,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.acc_at_inc_m_s2 = up;
         // Likewise for the inclination: the low-pass continues from gravity at normal gain.
         self.acc_samples = u32::MAX;
+        self.motion_bias.restart();
         self.trust_heading();
         self.estimate = q;
         self.phase.start();

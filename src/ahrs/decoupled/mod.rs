@@ -76,6 +76,7 @@ mod contract;
 mod kernels;
 mod mag_gate;
 mod mag_offset;
+mod motion_bias;
 mod params;
 mod rest;
 
@@ -105,6 +106,7 @@ use kernels::{
 };
 use mag_gate::{MagGate, MagUse};
 use mag_offset::MagOffset;
+use motion_bias::MotionBias;
 use rest::RestBias;
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
@@ -144,6 +146,7 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     /// Whether a steady field (not only doubtful ones) has set the heading since the start.
     heading_steady: bool,
     rest: RestBias<F>,
+    motion_bias: MotionBias<F>,
     mag_gate: MagGate<F>,
     mag_offset: MagOffset<F>,
     estimate: Quaternion<F>,
@@ -176,6 +179,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             heading_half: [F::ONE, F::ZERO],
             mag_samples: 0,
             rest: RestBias::new(),
+            motion_bias: MotionBias::new(),
             mag_gate: MagGate::new::<M>(&params),
             mag_offset: MagOffset::new(),
             estimate: Quaternion::IDENTITY,

@@ -1,0 +1,221 @@
+//! Gyro bias in motion on the axes the accelerometer sees: the inclination correction's lag as
+//! a measurement of the bias, with the model that relates the two.
+//!
+//! A bias error ε (sensor frame) turns the gyro frame by R(t)·ε per second, R(t) the rotation
+//! from the sensor to that frame, so gravity seen in the gyro frame drifts. The two equal
+//! low-pass stages (τ/2 each, τ = `tau_acc_s`) that `feed_accelerometer` runs there fall behind
+//! a drift: their difference, stage 1 − stage 2, is exactly (τ/2)·L(R·ε) in the horizontal plane
+//! (L the same two-stage low-pass; see [`MotionBias`]). Gravity is constant in the gyro frame and
+//! the linear acceleration is the derivative of a bounded velocity, so that difference holds
+//! almost nothing but the drift. It is linear in ε with the known regressor H = P·L(R), P the
+//! horizontal projection: the bias is learned by the gradient step ε̂ ← ε̂ − k·Hᵀ·y, with H the
+//! rotation low-passed by the same filter, which keeps the lag of the measurement from turning
+//! the learned vector (the instantaneous accelerometer error has no lag but carries every linear
+//! acceleration and every gyro/accelerometer timing offset of a fast rotation, which a gradient
+//! integrates into a bias).
+//!
+//! What a sensor that never turns cannot show, the bias along the vertical, is learned by the
+//! heading loop (`learn_vertical_bias`); a sensor that turns shows every axis horizontal in
+//! turn, and H, low-passed over the turn, tells how much of each axis was seen.
+
+use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
+use super::DecoupledFilter;
+use crate::math::Math;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+use crate::vec3::sub;
+
+/// The bias is learned once per 1/`BLOCK_PER_S` s (20 ms), whatever the sample rate: the
+/// measurement and H move with the time constant `tau_acc_s`, so 50 updates a second sample them
+/// finely (H's low-pass sees rotation up to 25 Hz, 157 rad/s, beyond any gyro's range, without
+/// aliasing), and a 1 kHz update pays the step once in 20 samples.
+const BLOCK_PER_S: u32 = 50;
+
+/// The bias time constant as a multiple of `tau_acc_s`. The loop ε̇ = −L(ε)/T_b (L the two
+/// τ/2 stages) has the characteristic polynomial x³ + 4x² + 4x + 4τ/T_b (x = s·τ), which is
+/// critically damped at T_b = 27τ/8 (a double root at x = −2/3): any faster overshoots. Twice
+/// that keeps the poles real and halves how far a transient tilt of the measured gravity (a
+/// vehicle's sustained acceleration, rotor drag) moves the bias, at the cost of a slower
+/// convergence; chosen on the simulator's tuning seeds.
+const T_BIAS_PER_TAU_ACC: f64 = 3.375;
+
+/// State of the motion bias estimate (see the module documentation).
+///
+/// `rows_lp1`, `rows_lp2`: the first two rows of the sensor-to-inclination-corrected-frame
+/// rotation (its horizontal part, P·R), low-passed by the two stages the accelerometer uses,
+/// so that stage 1 − stage 2 of the accelerometer equals (τ/2)·[`rows_lp2`]·ε for a bias error ε
+/// that changes slowly against τ, and the sub-sampled low-pass of R matches the per-sample one
+/// of the accelerometer to within a block.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct MotionBias<F: Real> {
+    /// Time since the bias was last learned.
+    block_s: F,
+    rows_lp1: [V3<F>; 2],
+    rows_lp2: [V3<F>; 2],
+    /// HᵀH low-passed with the bias time constant (a, b, c, d, e, f of the symmetric
+    /// [[a, b, c], [b, d, e], [c, e, f]]): how much of each sensor axis the accelerometer has
+    /// shown lately. Its inverse scales the step, so that an axis seen a third of the time
+    /// (turning) converges as fast as one seen all the time (still), as a least-squares or
+    /// Kalman gain would.
+    info: [F; 6],
+    /// Whether the rows hold a low-pass (else the next block seeds them).
+    seeded: bool,
+}
+
+impl<F: Real> MotionBias<F> {
+    pub(super) fn new() -> Self {
+        Self {
+            block_s: F::ZERO,
+            rows_lp1: [[F::ZERO; 3]; 2],
+            rows_lp2: [[F::ZERO; 3]; 2],
+            info: [F::ZERO; 6],
+            seeded: false,
+        }
+    }
+
+    /// Forgets H: the inclination-corrected frame jumped (`set_quaternion`), so the rotation's
+    /// past is no longer comparable with its present.
+    pub(super) fn restart(&mut self) {
+        self.seeded = false;
+    }
+}
+
+/// λ = 1/`INFO_FLOOR_INV`, added to the diagonal of HᵀH before it is inverted: an axis the
+/// accelerometer never shows (the vertical of a sensor that does not turn) gets a bounded gain
+/// (5× that of a fully seen one) rather than an infinite one.
+const INFO_FLOOR_INV: u32 = 4;
+
+/// HᵀH of the rows of H, as (a, b, c, d, e, f) of the symmetric [[a, b, c], [b, d, e], [c, e, f]].
+fn normal_matrix<F: Real>(rows: &[V3<F>; 2]) -> [F; 6] {
+    let [r, s] = rows;
+    [
+        r[0] * r[0] + s[0] * s[0],
+        r[0] * r[1] + s[0] * s[1],
+        r[0] * r[2] + s[0] * s[2],
+        r[1] * r[1] + s[1] * s[1],
+        r[1] * r[2] + s[1] * s[2],
+        r[2] * r[2] + s[2] * s[2],
+    ]
+}
+
+/// The first two rows of the rotation matrix of `q` (body to navigation frame).
+fn horizontal_rows<F: Real>(q: &Quaternion<F>) -> [V3<F>; 2] {
+    let (w, x, y, z) = (q.q0, q.q1, q.q2, q.q3);
+    let two = F::TWO;
+    [
+        [
+            w * w + x * x - y * y - z * z,
+            two * (x * y - w * z),
+            two * (x * z + w * y),
+        ],
+        [
+            two * (x * y + w * z),
+            w * w - x * x + y * y - z * z,
+            two * (y * z - w * x),
+        ],
+    ]
+}
+
+impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
+    /// One sample's part of the motion bias estimate; `q_6d` is `q_inc ⊗ q_gyr` after this
+    /// sample's accelerometer update.
+    pub(super) fn learn_tilt_bias(&mut self, q_6d: &Quaternion<F>, dt_s: F) {
+        let mb = &mut self.motion_bias;
+        mb.block_s += dt_s;
+        if mb.block_s * F::from_u32(BLOCK_PER_S) < F::ONE {
+            return;
+        }
+        let dt_block_s = mb.block_s;
+        mb.block_s = F::ZERO;
+        let rows = horizontal_rows(q_6d);
+        if self.acc_starting || !mb.seeded {
+            // While the accelerometer is a running mean its two stages are equal and the
+            // inclination may be far off: nothing to learn yet, and H starts from here.
+            mb.rows_lp1 = rows;
+            mb.rows_lp2 = rows;
+            mb.info = normal_matrix(&rows);
+            mb.seeded = !self.acc_starting;
+            return;
+        }
+        let tau_acc_s = self.params.tau_acc_s;
+        let k_lp = lowpass_gain(tau_acc_s * F::HALF, dt_block_s);
+        for (lp1, (lp2, row)) in mb
+            .rows_lp1
+            .iter_mut()
+            .zip(mb.rows_lp2.iter_mut().zip(rows))
+        {
+            lowpass(lp1, row, k_lp);
+            lowpass(lp2, *lp1, k_lp);
+        }
+        // Stage 1 − stage 2 in the inclination-corrected frame, where gravity is +z, over g:
+        // the lag angle, whose cross product with up is the horizontal rotation vector
+        // (τ/2)·P·L(R·ε).
+        let lag_gyr = sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2);
+        let lag_nav = self.q_inc_quaternion().rotate_body_to_nav(lag_gyr);
+        let g = self.params.gate.gravity;
+        // The largest lag a credible bias can cause on one axis is (τ/2)·√2·bias_max: a larger
+        // one is linear acceleration or a start's transient, and counts only up to that.
+        let limit = tau_acc_s * self.params.bias_max_rad_s * g;
+        let clip = |v: F| at_most(at_least(v, -limit), limit);
+        let y = [clip(lag_nav[1]), clip(-lag_nav[0])];
+        let mb = &mut self.motion_bias;
+        let [r0, r1] = mb.rows_lp2;
+        let t_bias_s = tau_acc_s * F::from_f64(T_BIAS_PER_TAU_ACC);
+        let hty = [
+            r0[0] * y[0] + r1[0] * y[1],
+            r0[1] * y[0] + r1[1] * y[1],
+            r0[2] * y[0] + r1[2] * y[1],
+        ];
+        let k_info = lowpass_gain(t_bias_s, dt_block_s);
+        let hth = normal_matrix(&mb.rows_lp2);
+        for (a, n) in mb.info.iter_mut().zip(hth) {
+            *a += k_info * (n - *a);
+        }
+        // (1 + λ)·(A + λ·I)⁻¹·Hᵀ·y: A = HᵀH = I on the horizontal axes of a still sensor,
+        // which the 1 + λ keeps at gain 1; λ bounds the boost of an axis seen rarely to
+        // (1 + λ)/λ, so that noise on it is not amplified without limit.
+        let lambda = F::ONE / F::from_u32(INFO_FLOOR_INV);
+        let [a, b, c, d, e, f] = mb.info;
+        let (a, d, f) = (a + lambda, d + lambda, f + lambda);
+        let adj = [
+            d * f - e * e,
+            c * e - b * f,
+            b * e - c * d,
+            a * f - c * c,
+            b * c - a * e,
+            a * d - b * b,
+        ];
+        // det ≥ λ³ > 0: A is a sum of outer products (positive semi-definite).
+        let det = a * adj[0] + b * adj[1] + c * adj[2];
+        // k·M⁻¹·Hᵀ·y with y = (τ/2)·H·ε: the step that makes ε decay with T_b, with the 1/g
+        // of the lag angle and the 2/τ of the measurement's scale folded in.
+        let k = dt_block_s * F::TWO * (F::ONE + lambda) / (t_bias_s * tau_acc_s * g * det);
+        let step = [
+            k * (adj[0] * hty[0] + adj[1] * hty[1] + adj[2] * hty[2]),
+            k * (adj[1] * hty[0] + adj[3] * hty[1] + adj[4] * hty[2]),
+            k * (adj[2] * hty[0] + adj[4] * hty[1] + adj[5] * hty[2]),
+        ];
+        self.rest.learn_in_motion(step, &self.params);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_rows_are_those_of_the_rotation() {
+        let q = Quaternion::new(0.8f64, 0.1, -0.5, 0.3);
+        let n = (0.64f64 + 0.01 + 0.25 + 0.09).sqrt();
+        let q = Quaternion::new(q.q0 / n, q.q1 / n, q.q2 / n, q.q3 / n);
+        let rows = horizontal_rows(&q);
+        for (j, e) in [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+            .into_iter()
+            .enumerate()
+        {
+            let nav = q.rotate_body_to_nav(e);
+            assert!((rows[0][j] - nav[0]).abs() < 1e-12, "row 0 col {j}");
+            assert!((rows[1][j] - nav[1]).abs() < 1e-12, "row 1 col {j}");
+        }
+    }
+}
