@@ -159,13 +159,18 @@ fn worst_error_turning_with_a_bias<F: Real>() -> f64 {
         f.update(cast(g), cast(a), Some(cast(m)), F::from_f64(DT));
         assert!(!f.at_rest());
         if i as f64 * DT >= 50.0 {
-            let e = to_f64(f.quaternion().into_inner()).angle_to(&truth).to_degrees();
+            let e = to_f64(f.quaternion().into_inner())
+                .angle_to(&truth)
+                .to_degrees();
             worst = worst.max(e);
         }
         if i % 5000 == 0 {
             let b = f.gyro_bias_rad_s().map(|x| x.to_f64().to_degrees());
             let (h, inc) = split_error(to_f64(f.quaternion().into_inner()), truth);
-            eprintln!("DBG t={:.0} bias {b:.3?} heading {h:.3} incl {inc:.3}", i as f64 * DT);
+            eprintln!(
+                "DBG t={:.0} bias {b:.3?} heading {h:.3} incl {inc:.3}",
+                i as f64 * DT
+            );
         }
     }
     worst
@@ -176,6 +181,11 @@ fn the_gyro_bias_is_learned_in_motion_on_all_three_axes() {
     // Only the vertical component was learned in motion: 1.94° off after 50 s.
     let worst32 = worst_error_turning_with_a_bias::<f32>();
     let worst64 = worst_error_turning_with_a_bias::<f64>();
-    eprintln!("turning with a 0.5 °/s bias: worst error 50–60 s f32 {worst32:.3}°, f64 {worst64:.3}°");
-    assert!(worst32 <= 0.5 && worst64 <= 0.5, "{worst32:.3}° / {worst64:.3}°");
+    eprintln!(
+        "turning with a 0.5 °/s bias: worst error 50–60 s f32 {worst32:.3}°, f64 {worst64:.3}°"
+    );
+    assert!(
+        worst32 <= 0.5 && worst64 <= 0.5,
+        "{worst32:.3}° / {worst64:.3}°"
+    );
 }

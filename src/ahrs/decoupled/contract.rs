@@ -84,7 +84,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
             self.feed_accelerometer(a, dt_s);
         }
         let q_6d = self.q_6d();
-        self.learn_tilt_bias(&q_6d, dt_s);
+        self.learn_tilt_bias(acc, &q_6d, dt_s);
         if let (MagStatus::Used, Some(m)) = (report.mag, mag) {
             match self.feed_magnetometer(m, &q_6d, dt_s) {
                 MagUse::Disturbed => {

@@ -23,7 +23,7 @@ use super::DecoupledFilter;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
-use crate::vec3::sub;
+use crate::vec3::{dot, sub, up_in_sensor};
 
 /// The bias is learned once per 1/`BLOCK_PER_S` s (20 ms), whatever the sample rate: the
 /// measurement and H move with the time constant `tau_acc_s`, so 50 updates a second sample them
@@ -83,7 +83,7 @@ impl<F: Real> MotionBias<F> {
 /// λ = 1/`INFO_FLOOR_INV`, added to the diagonal of HᵀH before it is inverted: an axis the
 /// accelerometer never shows (the vertical of a sensor that does not turn) gets a bounded gain
 /// (5× that of a fully seen one) rather than an infinite one.
-const INFO_FLOOR_INV: u32 = 4;
+const INFO_FLOOR_INV: u32 = 1;
 
 /// HᵀH of the rows of H, as (a, b, c, d, e, f) of the symmetric [[a, b, c], [b, d, e], [c, e, f]].
 fn normal_matrix<F: Real>(rows: &[V3<F>; 2]) -> [F; 6] {
@@ -119,7 +119,12 @@ fn horizontal_rows<F: Real>(q: &Quaternion<F>) -> [V3<F>; 2] {
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// One sample's part of the motion bias estimate; `q_6d` is `q_inc ⊗ q_gyr` after this
     /// sample's accelerometer update.
-    pub(super) fn learn_tilt_bias(&mut self, q_6d: &Quaternion<F>, dt_s: F) {
+    pub(super) fn learn_tilt_bias(
+        &mut self,
+        acc_m_s2: Option<V3<F>>,
+        q_6d: &Quaternion<F>,
+        dt_s: F,
+    ) {
         let mb = &mut self.motion_bias;
         mb.block_s += dt_s;
         if mb.block_s * F::from_u32(BLOCK_PER_S) < F::ONE {
@@ -139,23 +144,30 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         let tau_acc_s = self.params.tau_acc_s;
         let k_lp = lowpass_gain(tau_acc_s * F::HALF, dt_block_s);
-        for (lp1, (lp2, row)) in mb
-            .rows_lp1
-            .iter_mut()
-            .zip(mb.rows_lp2.iter_mut().zip(rows))
-        {
+        for (lp1, (lp2, row)) in mb.rows_lp1.iter_mut().zip(mb.rows_lp2.iter_mut().zip(rows)) {
             lowpass(lp1, row, k_lp);
             lowpass(lp2, *lp1, k_lp);
         }
         // Stage 1 − stage 2 in the inclination-corrected frame, where gravity is +z, over g:
         // the lag angle, whose cross product with up is the horizontal rotation vector
         // (τ/2)·P·L(R·ε).
+        let g = self.params.gate.gravity;
+        // What a bias can make the accelerometer differ from the estimated gravity by: the
+        // second stage's lag τ·|ε|, below τ·bias_max (as a fraction of g). A larger difference
+        // is a linear acceleration, which also tilts the low-pass: no measurement of the bias
+        // then (a vehicle's sustained acceleration would otherwise be learned as one).
+        let limit = tau_acc_s * self.params.bias_max_rad_s * g;
+        let Some(acc) = acc_m_s2 else { return };
+        let up = up_in_sensor(q_6d);
+        let dev = [acc[0] - g * up[0], acc[1] - g * up[1], acc[2] - g * up[2]];
+        if !(dot(dev, dev) <= limit * limit) {
+            return;
+        }
         let lag_gyr = sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2);
         let lag_nav = self.q_inc_quaternion().rotate_body_to_nav(lag_gyr);
-        let g = self.params.gate.gravity;
-        // The largest lag a credible bias can cause on one axis is (τ/2)·√2·bias_max: a larger
-        // one is linear acceleration or a start's transient, and counts only up to that.
-        let limit = tau_acc_s * self.params.bias_max_rad_s * g;
+        // The lag of stage 2 behind stage 1 is half of that at most; a larger one is the
+        // transient of an acceleration that just ended, and counts only up to that.
+        let limit = limit * F::HALF;
         let clip = |v: F| at_most(at_least(v, -limit), limit);
         let y = [clip(lag_nav[1]), clip(-lag_nav[0])];
         let mb = &mut self.motion_bias;
