@@ -164,21 +164,13 @@ fn worst_error_turning_with_a_bias<F: Real>() -> f64 {
                 .to_degrees();
             worst = worst.max(e);
         }
-        if i % 5000 == 0 {
-            let b = f.gyro_bias_rad_s().map(|x| x.to_f64().to_degrees());
-            let (h, inc) = split_error(to_f64(f.quaternion().into_inner()), truth);
-            eprintln!(
-                "DBG t={:.0} bias {b:.3?} heading {h:.3} incl {inc:.3}",
-                i as f64 * DT
-            );
-        }
     }
     worst
 }
 
 #[test]
 fn the_gyro_bias_is_learned_in_motion_on_all_three_axes() {
-    // Only the vertical component was learned in motion: 1.94° off after 50 s.
+    // Learned in motion only about the vertical, the bias left 1.94° after 50 s.
     let worst32 = worst_error_turning_with_a_bias::<f32>();
     let worst64 = worst_error_turning_with_a_bias::<f64>();
     eprintln!(
