@@ -12,7 +12,8 @@ pub const RECOMMENDED: &str = "decoupled";
 /// Every filter name with its parameters and defaults, for `--help`.
 pub const HELP: &str = "\
   decoupled  (recommended) inclination from the accelerometer low-passed in an almost-inertial
-             frame, heading from the magnetometer with disturbance rejection, gyro bias at rest.
+             frame, heading from the magnetometer with disturbance rejection, gyro bias at rest
+             and in motion.
              params: tau_acc_s=3 tau_mag_s=9 rest_gyro_deg_s=2 rest_acc_m_s2=0.5 rest_min_s=1.5
                      tau_bias_s=3 bias_max_deg_s=2 mag_norm_rel=0.1 mag_dip_deg=10 mag_new_s=20
                      mag_new_first_s=5 mag_min_undisturbed_s=0.5 mag_max_rejection_s=60

@@ -147,7 +147,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         Ok(())
     }
 
-    /// The bias learned at rest (subtracted before integration).
+    /// The bias learned at rest and in motion (subtracted before integration).
     fn gyro_bias_rad_s(&self) -> [F; 3] {
         self.rest.bias_rad_s
     }

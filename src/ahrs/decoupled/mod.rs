@@ -1,7 +1,7 @@
 //! A decoupled orientation filter: gyro strapdown integration, an inclination correction from
 //! the accelerometer low-pass filtered in an almost-inertial frame, a separate heading
 //! correction from the magnetometer with disturbance rejection, and gyro bias estimation at
-//! rest.
+//! rest and in motion.
 //!
 //! The design follows the ideas that make VQF (Laidig & Seel, "VQF: Highly accurate IMU
 //! orientation estimation with bias estimation and magnetic disturbance rejection",
@@ -25,10 +25,20 @@
 //! Around them:
 //!
 //! - *Gyro bias*: learned while the sensor rests (gyro and accelerometer steady for
-//!   `rest_min_s`), where the gyro reads nothing but its bias, and, about the vertical, while
-//!   it moves: with a bias error ε the heading correction settles at the rate −ε, so its
-//!   integral is the bias (a PI heading loop, integral time 4·`tau_mag_s`, which makes it
-//!   critically damped). Subtracted before integration, clipped to `bias_max_rad_s`.
+//!   `rest_min_s`), where the gyro reads nothing but its bias, and while it moves, on all three
+//!   axes. About the vertical: with a bias error ε the heading correction settles at the rate
+//!   −ε, so its integral is the bias (a PI heading loop, integral time 4·`tau_mag_s`, which
+//!   makes it critically damped: a double pole at 2·`tau_mag_s`, 18 s). On the horizontal
+//!   axes: the bias makes gravity drift in the gyro frame, and the accelerometer low-pass's
+//!   second stage lags the first by (τ/2)·L(P·R·ε) (τ = `tau_acc_s`, L the two stages, P·R the
+//!   horizontal rows of the sensor's rotation), a measurement linear in ε whose regressor
+//!   P·L(R) is kept too; a least-squares step normalized by how much of each axis the turns
+//!   have shown, every 20 ms, skipped while the accelerometer differs from the estimated
+//!   gravity by more than a bias can explain (τ·`bias_max_rad_s`·g). Convergence: critically
+//!   damped with a double pole at 1.5·`tau_acc_s` (4.5 s) on an axis seen all the time, about
+//!   20 s on the axes a steady turn shows a third of the time; a steady turn with 0.5 °/s on
+//!   each axis and no rest is within 0.4° after 50 s (0.5 °/s unlearned would leave 2.6° of tilt).
+//!   Subtracted before integration, clipped to `bias_max_rad_s`.
 //! - *Magnetic gate* (`mag_gate`): the field's norm and dip angle are compared with a
 //!   reference; the sample corrects the heading at full gain only after it has matched for
 //!   `mag_min_undisturbed_s`, because a disturbance that turns with the sensor sweeps through
