@@ -160,7 +160,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let Some(acc) = acc_m_s2 else { return };
         let up = up_in_sensor(q_6d);
         let dev = [acc[0] - g * up[0], acc[1] - g * up[1], acc[2] - g * up[2]];
-        if !(dot(dev, dev) <= limit * limit) {
+        // (A NaN cannot pass on: `learn_in_motion` refuses a non-finite step.)
+        if dot(dev, dev) > limit * limit {
             return;
         }
         let lag_gyr = sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2);
