@@ -67,7 +67,7 @@ fn a_bias_on_every_axis_is_learned_in_a_turn_that_never_rests() {
 
 /// The same recording's accuracy may differ between rates only by what the rate changes: the
 /// sensor noise per sample (its density is the same, so the noise of the estimate is too), and
-/// the 20 ms block of the motion bias estimate, which is one sample at 50 Hz. 0.15° is a third of
+/// the 40 ms block of the motion bias estimate, which is two samples at 50 Hz. 0.15° is a third of
 /// the turn's error budget and a tenth of the hand-held sensor's error at 100 Hz (BROAD's rate).
 const SAME_ACCURACY_DEG: f64 = 0.15;
 

@@ -33,7 +33,7 @@
 //!   second stage lags the first by (τ/2)·L(P·R·ε) (τ = `tau_acc_s`, L the two stages, P·R the
 //!   horizontal rows of the sensor's rotation), a measurement linear in ε whose regressor
 //!   P·L(R) is kept too; a least-squares step normalized by how much of each axis the turns
-//!   have shown, every 20 ms, skipped while the accelerometer differs from the estimated
+//!   have shown, every 40 ms, skipped while the accelerometer differs from the estimated
 //!   gravity by more than a bias can explain (τ·`bias_max_rad_s`·g). Convergence: critically
 //!   damped with a double pole at 1.5·`tau_acc_s` (4.5 s) on an axis seen all the time, about
 //!   20 s on the axes a steady turn shows a third of the time; a steady turn with 0.5 °/s on

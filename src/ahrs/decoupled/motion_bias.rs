@@ -25,11 +25,11 @@ use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::vec3::{dot, sub, up_in_sensor};
 
-/// The bias is learned once per 1/`BLOCK_PER_S` s (20 ms), whatever the sample rate: the
-/// measurement and H move with the time constant `tau_acc_s`, so 50 updates a second sample them
-/// finely (H's low-pass sees rotation up to 25 Hz, 157 rad/s, beyond any gyro's range, without
-/// aliasing), and a 1 kHz update pays the step once in 20 samples.
-const BLOCK_PER_S: u32 = 50;
+/// The bias is learned once per 1/`BLOCK_PER_S` s (40 ms), whatever the sample rate: the
+/// measurement and H move with the time constant `tau_acc_s`, so 25 updates a second sample them
+/// finely (H's low-pass sees rotation up to 12.5 Hz, 79 rad/s, beyond a ±2000 °/s gyro's range,
+/// without aliasing), and a 1 kHz update pays the step once in 40 samples.
+const BLOCK_PER_S: u32 = 25;
 
 /// The bias time constant as a multiple of `tau_acc_s`. The loop ε̇ = −L(ε)/T_b (L the two
 /// τ/2 stages) has the characteristic polynomial x³ + 4x² + 4x + 4τ/T_b (x = s·τ), which is
@@ -119,6 +119,7 @@ fn horizontal_rows<F: Real>(q: &Quaternion<F>) -> [V3<F>; 2] {
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// One sample's part of the motion bias estimate; `q_6d` is `q_inc ⊗ q_gyr` after this
     /// sample's accelerometer update.
+    #[inline]
     pub(super) fn learn_tilt_bias(
         &mut self,
         acc_m_s2: Option<V3<F>>,
@@ -132,6 +133,17 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         let dt_block_s = mb.block_s;
         mb.block_s = F::ZERO;
+        self.learn_tilt_bias_block(acc_m_s2, q_6d, dt_block_s);
+    }
+
+    /// The step of one block of `dt_block_s`.
+    fn learn_tilt_bias_block(
+        &mut self,
+        acc_m_s2: Option<V3<F>>,
+        q_6d: &Quaternion<F>,
+        dt_block_s: F,
+    ) {
+        let mb = &mut self.motion_bias;
         let rows = horizontal_rows(q_6d);
         if self.acc_starting || !mb.seeded {
             // While the accelerometer is a running mean its two stages are equal and the
