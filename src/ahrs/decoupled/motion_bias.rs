@@ -19,6 +19,8 @@
 //! turn, and H, low-passed over the turn, tells how much of each axis was seen.
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
+use super::params::DecoupledParams;
+use super::rest::RestBias;
 use super::DecoupledFilter;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
@@ -133,28 +135,55 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         let dt_block_s = mb.block_s;
         mb.block_s = F::ZERO;
-        self.learn_tilt_bias_block(acc_m_s2, q_6d, dt_block_s);
+        let input = Block {
+            dt_block_s,
+            acc_m_s2,
+            q_6d: *q_6d,
+            acc_starting: self.acc_starting,
+            lag_gyr_m_s2: sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2),
+            q_inc: self.q_inc_quaternion(),
+        };
+        self.motion_bias.learn(&mut self.rest, &self.params, input);
     }
+}
 
-    /// The step of one block of `dt_block_s`.
-    fn learn_tilt_bias_block(
-        &mut self,
-        acc_m_s2: Option<V3<F>>,
-        q_6d: &Quaternion<F>,
-        dt_block_s: F,
-    ) {
-        let mb = &mut self.motion_bias;
-        let rows = horizontal_rows(q_6d);
-        if self.acc_starting || !mb.seeded {
+/// What one block needs from the filter, by value: the step is generic over the scalar only,
+/// so every math backend shares one copy of it.
+struct Block<F: Real> {
+    dt_block_s: F,
+    acc_m_s2: Option<V3<F>>,
+    q_6d: Quaternion<F>,
+    acc_starting: bool,
+    /// Stage 1 − stage 2 of the accelerometer low-pass, gyro frame.
+    lag_gyr_m_s2: V3<F>,
+    q_inc: Quaternion<F>,
+}
+
+impl<F: Real> MotionBias<F> {
+    /// The step of one block. Out of line: one copy per scalar type (the soft-float
+    /// Cortex-M0 has little flash), called once in 40 ms.
+    #[inline(never)]
+    fn learn(&mut self, rest: &mut RestBias<F>, params: &DecoupledParams<F>, input: Block<F>) {
+        let Block {
+            dt_block_s,
+            acc_m_s2,
+            q_6d,
+            acc_starting,
+            lag_gyr_m_s2,
+            q_inc,
+        } = input;
+        let mb = self;
+        let rows = horizontal_rows(&q_6d);
+        if acc_starting || !mb.seeded {
             // While the accelerometer is a running mean its two stages are equal and the
             // inclination may be far off: nothing to learn yet, and H starts from here.
             mb.rows_lp1 = rows;
             mb.rows_lp2 = rows;
             mb.info = normal_matrix(&rows);
-            mb.seeded = !self.acc_starting;
+            mb.seeded = !acc_starting;
             return;
         }
-        let tau_acc_s = self.params.tau_acc_s;
+        let tau_acc_s = params.tau_acc_s;
         let k_lp = lowpass_gain(tau_acc_s * F::HALF, dt_block_s);
         for (lp1, (lp2, row)) in mb.rows_lp1.iter_mut().zip(mb.rows_lp2.iter_mut().zip(rows)) {
             lowpass(lp1, row, k_lp);
@@ -163,27 +192,25 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         // Stage 1 − stage 2 in the inclination-corrected frame, where gravity is +z, over g:
         // the lag angle, whose cross product with up is the horizontal rotation vector
         // (τ/2)·P·L(R·ε).
-        let g = self.params.gate.gravity;
+        let g = params.gate.gravity;
         // What a bias can make the accelerometer differ from the estimated gravity by: the
         // second stage's lag τ·|ε|, below τ·bias_max (as a fraction of g). A larger difference
         // is a linear acceleration, which also tilts the low-pass: no measurement of the bias
         // then (a vehicle's sustained acceleration would otherwise be learned as one).
-        let limit = tau_acc_s * self.params.bias_max_rad_s * g;
+        let limit = tau_acc_s * params.bias_max_rad_s * g;
         let Some(acc) = acc_m_s2 else { return };
-        let up = up_in_sensor(q_6d);
+        let up = up_in_sensor(&q_6d);
         let dev = [acc[0] - g * up[0], acc[1] - g * up[1], acc[2] - g * up[2]];
         // (A NaN cannot pass on: `learn_in_motion` refuses a non-finite step.)
         if dot(dev, dev) > limit * limit {
             return;
         }
-        let lag_gyr = sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2);
-        let lag_nav = self.q_inc_quaternion().rotate_body_to_nav(lag_gyr);
+        let lag_nav = q_inc.rotate_body_to_nav(lag_gyr_m_s2);
         // The lag of stage 2 behind stage 1 is half of that at most; a larger one is the
         // transient of an acceleration that just ended, and counts only up to that.
         let limit = limit * F::HALF;
         let clip = |v: F| at_most(at_least(v, -limit), limit);
         let y = [clip(lag_nav[1]), clip(-lag_nav[0])];
-        let mb = &mut self.motion_bias;
         let [r0, r1] = mb.rows_lp2;
         let t_bias_s = tau_acc_s * F::from_f64(T_BIAS_PER_TAU_ACC);
         let hty = [
@@ -220,7 +247,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             k * (adj[1] * hty[0] + adj[3] * hty[1] + adj[4] * hty[2]),
             k * (adj[2] * hty[0] + adj[4] * hty[1] + adj[5] * hty[2]),
         ];
-        self.rest.learn_in_motion(step, &self.params);
+        rest.learn_in_motion(step, params);
     }
 }
 
