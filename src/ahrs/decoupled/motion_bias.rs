@@ -8,9 +8,9 @@
 //! (L the same two-stage low-pass; see [`MotionBias`]). Gravity is constant in the gyro frame and
 //! the linear acceleration is the derivative of a bounded velocity, so that difference holds
 //! almost nothing but the drift. It is linear in ε with the known regressor H = P·L(R), P the
-//! horizontal projection: the bias is learned by the gradient step ε̂ ← ε̂ − k·Hᵀ·y, with H the
-//! rotation low-passed by the same filter, which keeps the lag of the measurement from turning
-//! the learned vector (the instantaneous accelerometer error has no lag but carries every linear
+//! horizontal projection: the bias is learned by the least-squares step
+//! ε̂ ← ε̂ − k·(1 + λ)·(A + λ·I)⁻¹·Hᵀ·y, A the low-passed HᵀH, with H the rotation low-passed by
+//! the same filter, which keeps the lag of the measurement from turning the learned vector (the instantaneous accelerometer error has no lag but carries every linear
 //! acceleration and every gyro/accelerometer timing offset of a fast rotation, which a gradient
 //! integrates into a bias).
 //!
@@ -35,17 +35,17 @@ const BLOCK_PER_S: u32 = 25;
 
 /// The bias time constant as a multiple of `tau_acc_s`. The loop ε̇ = −L(ε)/T_b (L the two
 /// τ/2 stages) has the characteristic polynomial x³ + 4x² + 4x + 4τ/T_b (x = s·τ), which is
-/// critically damped at T_b = 27τ/8 (a double root at x = −2/3): any faster overshoots. Twice
-/// that keeps the poles real and halves how far a transient tilt of the measured gravity (a
-/// vehicle's sustained acceleration, rotor drag) moves the bias, at the cost of a slower
-/// convergence; chosen on the simulator's tuning seeds.
+/// critically damped at T_b = 27τ/8 (a double root at x = −2/3, a time constant of 1.5·τ): any
+/// faster overshoots. Twice that (slower, so that a transient tilt of the measured gravity
+/// moves the bias half as far) was no better on the simulator's tuning seeds (8.72° against
+/// 8.63° mean total) nor on BROAD, so the fastest loop without overshoot it is.
 const T_BIAS_PER_TAU_ACC: f64 = 3.375;
 
 /// State of the motion bias estimate (see the module documentation).
 ///
 /// `rows_lp1`, `rows_lp2`: the first two rows of the sensor-to-inclination-corrected-frame
 /// rotation (its horizontal part, P·R), low-passed by the two stages the accelerometer uses,
-/// so that stage 1 − stage 2 of the accelerometer equals (τ/2)·[`rows_lp2`]·ε for a bias error ε
+/// so that stage 1 − stage 2 of the accelerometer equals (τ/2)·`rows_lp2`·ε for a bias error ε
 /// that changes slowly against τ, and the sub-sampled low-pass of R matches the per-sample one
 /// of the accelerometer to within a block.
 #[derive(Clone, Copy, Debug)]
@@ -83,8 +83,10 @@ impl<F: Real> MotionBias<F> {
 }
 
 /// λ = 1/`INFO_FLOOR_INV`, added to the diagonal of HᵀH before it is inverted: an axis the
-/// accelerometer never shows (the vertical of a sensor that does not turn) gets a bounded gain
-/// (5× that of a fully seen one) rather than an infinite one.
+/// accelerometer never shows (the vertical of a sensor that does not turn) gets a bounded gain,
+/// (1 + λ)/λ = 2× that of a fully seen one, rather than an infinite one. λ = ¼ (5×) let a car's
+/// accelerations move the vertical bias further and was worse on the tuning seeds (9.01° against
+/// 8.63°); an axis seen a third of the time still converges 1.5× faster than without the scaling.
 const INFO_FLOOR_INV: u32 = 1;
 
 /// HᵀH of the rows of H, as (a, b, c, d, e, f) of the symmetric [[a, b, c], [b, d, e], [c, e, f]].
