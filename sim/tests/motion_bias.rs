@@ -11,7 +11,7 @@
 
 mod common;
 
-use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
+use attitude::ahrs::{DecoupledFilter, DecoupledParams};
 use attitude_sim::profile::{Profile, Scenario};
 use attitude_sim::sensors::Recording;
 
