@@ -137,3 +137,177 @@ fn a_start_near_upside_down_leaves_no_heading_noise() {
         );
     }
 }
+
+/// Finite magnetometer garbage: each component a random sign times 10^u, u uniform in
+/// [−3, 19] (µT): from far below Earth's field to 1e19, most of it far above any sensor's
+/// range, some of it plausible.
+fn garbage_field(rng: &mut SplitMix) -> [f64; 3] {
+    [0; 3].map(|_| {
+        let u = 11.0 * rng.next_f64() + 8.0; // u in [−3, 19]
+        let sign = if rng.next() & 1 == 0 { 1.0 } else { -1.0 };
+        sign * 10f64.powf(u)
+    })
+}
+
+/// The truth of the garbage runs: turning about a tilted axis at 30 °/s, so that the
+/// magnetic reference is confirmed by rotation and the offset learner runs.
+const TURN_AXIS: [f64; 3] = [0.3, -0.2, 1.0];
+const TURN_RATE_RAD_S: f64 = 0.5236;
+
+/// What happens to each sample in a scripted run.
+#[derive(Clone, Copy, PartialEq)]
+enum Fault {
+    None,
+    /// The magnetometer reads finite garbage.
+    MagGarbage,
+    /// Every sensor reads finite garbage.
+    AllGarbage,
+    /// The accelerometer reads 30° off (turned about the sensor's x axis).
+    AccelOff30,
+    /// The magnetometer has an extra sensor-fixed offset of 30 µT on x.
+    MagOffset30,
+    /// The gyro reads zero while the sensor turns.
+    GyroStuck,
+    /// A magnet fixed to the sensor adds 30 µT on x: not a fault but a condition the filter
+    /// learns (an offset), so it does not count as a faulty segment.
+    AttachedMagnet,
+}
+
+/// Runs `script` (segments of (seconds, turning, fault)) at 100 Hz from an `initialize` on the
+/// first (possibly faulty) sample; returns the time (s, since the end of the last faulty
+/// segment) after which the estimate stayed within 1° inclination and 2° heading until the
+/// end, or `None` if it was outside at the end.
+fn recovery_after<F: Real>(script: &[(f64, bool, Fault)], seed: u64) -> Option<f64> {
+    const DT: f64 = 0.01;
+    let mut sensor = Sensor::new(seed);
+    let mut rng = SplitMix(seed ^ 0x5eed);
+    let mut f = DecoupledFilter::<F>::new(DecoupledParams::default()).unwrap();
+    let n = TURN_AXIS.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let axis = TURN_AXIS.map(|x| x / n);
+    let w_turn = axis.map(|x| x * TURN_RATE_RAD_S);
+    let step = q(axis, TURN_RATE_RAD_S.to_degrees() * DT);
+    let off30 = q([1.0, 0.0, 0.0], 30.0);
+    let mut truth = q([1.0, 0.0, 0.0], 10.0);
+    let fault_end_s = {
+        let mut t = 0.0;
+        let mut end = 0.0;
+        for &(s, _, fault) in script {
+            t += s;
+            if !matches!(fault, Fault::None | Fault::AttachedMagnet) {
+                end = t;
+            }
+        }
+        end
+    };
+    let mut t = 0.0;
+    let mut last_bad_s = f64::NEG_INFINITY;
+    let mut started = false;
+    let mut within_at_end = false;
+    for &(s, turning, fault) in script {
+        for _ in 0..(s / DT).round() as usize {
+            let w = if turning { w_turn } else { [0.0; 3] };
+            if turning {
+                truth = (truth * step).normalize_or_identity().into_inner();
+            }
+            let (mut g, mut a, mut m) = sensor.sample(truth, w);
+            match fault {
+                Fault::None => {}
+                Fault::MagGarbage => m = garbage_field(&mut rng),
+                Fault::AllGarbage => {
+                    g = garbage_field(&mut rng);
+                    a = garbage_field(&mut rng);
+                    m = garbage_field(&mut rng);
+                }
+                Fault::AccelOff30 => a = off30.rotate_nav_to_body(a),
+                Fault::MagOffset30 | Fault::AttachedMagnet => m[0] += 30.0,
+                Fault::GyroStuck => g = [0.0; 3],
+            }
+            if !started {
+                f.initialize(cast(a), Some(cast(m))).unwrap();
+                started = true;
+            } else {
+                f.update(cast(g), cast(a), Some(cast(m)), F::from_f64(DT));
+            }
+            t += DT;
+            let (heading, incl) = split_error(to_f64(f.quaternion().into_inner()), truth);
+            within_at_end = heading <= 2.0 && incl <= 1.0;
+            if !within_at_end {
+                last_bad_s = t;
+            }
+        }
+    }
+    within_at_end.then(|| (last_bad_s - fault_end_s).max(0.0))
+}
+
+#[test]
+fn a_burst_of_magnetometer_garbage_is_recovered_from_within_30_s() {
+    // Turning, the reference confirmed; 10 s of finite garbage up to 1e19 µT; clean again.
+    for fault in [Fault::MagGarbage, Fault::AllGarbage] {
+        for turning_after in [true, false] {
+            let script = [
+                (40.0, true, Fault::None),
+                (10.0, true, fault),
+                (90.0, turning_after, Fault::None),
+            ];
+            for seed in [1, 2, 3] {
+                let r32 = recovery_after::<f32>(&script, seed);
+                let r64 = recovery_after::<f64>(&script, seed);
+                let all = fault == Fault::AllGarbage;
+                eprintln!("all sensors {all}, turning {turning_after}, seed {seed}: recovered after {r32:?} s (f32), {r64:?} s (f64)");
+                assert!(r32.is_some_and(|s| s <= 30.0), "seed {seed}: f32 {r32:?}");
+                assert!(r64.is_some_and(|s| s <= 30.0), "seed {seed}: f64 {r64:?}");
+            }
+        }
+    }
+}
+
+#[test]
+fn garbage_does_not_poison_the_learning_of_an_attached_magnet() {
+    // After the garbage a magnet is attached to the sensor: its offset must be learned as
+    // fast as without the garbage before (the offset estimate was driven to 1e17 µT).
+    for seed in [1, 2] {
+        let mut times = [0.0; 2];
+        for (i, fault) in [Fault::None, Fault::MagGarbage].into_iter().enumerate() {
+            let script = [
+                (40.0, true, Fault::None),
+                (10.0, true, fault),
+                (120.0, true, Fault::AttachedMagnet),
+            ];
+            let r = recovery_after::<f32>(&script, seed);
+            eprintln!(
+                "seed {seed}, garbage before the magnet {}: recovered after {r:?} s",
+                i == 1
+            );
+            times[i] = r.unwrap_or(f64::INFINITY);
+        }
+        assert!(times[1] <= times[0] + 5.0, "seed {seed}: {times:?}");
+    }
+}
+
+#[test]
+fn a_wrong_field_at_the_start_does_not_lock_the_true_one_out() {
+    // A plausible wrong field becomes the provisional reference during the first 10 s; the
+    // data is right from then on, the sensor at rest (no rotation to confirm anything) or
+    // turning.
+    for fault in [Fault::AccelOff30, Fault::MagOffset30, Fault::GyroStuck] {
+        for turning_after in [false, true] {
+            let script = [(10.0, true, fault), (120.0, turning_after, Fault::None)];
+            let r32 = recovery_after::<f32>(&script, 7);
+            let r64 = recovery_after::<f64>(&script, 7);
+            let name = match fault {
+                Fault::AccelOff30 => "accelerometer 30° off",
+                Fault::MagOffset30 => "magnetometer offset 30 µT",
+                _ => "gyro stuck",
+            };
+            eprintln!("{name}, turning after: {turning_after}: {r32:?} s (f32), {r64:?} s (f64)");
+            assert!(
+                r32.is_some_and(|s| s <= 30.0),
+                "{name} {turning_after}: f32 {r32:?}"
+            );
+            assert!(
+                r64.is_some_and(|s| s <= 30.0),
+                "{name} {turning_after}: f64 {r64:?}"
+            );
+        }
+    }
+}

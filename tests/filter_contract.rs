@@ -231,6 +231,15 @@ fn rows() -> Vec<Row> {
             (D::Ok, Gy::Integrated, A::Used, M::Zero),
         ),
         row(
+            // Finite, but 300 times the strongest Earth field and beyond any sensor's range.
+            "mag 15000 µT",
+            gyro,
+            a,
+            Some([12000.0, 9000.0, 0.0]),
+            DT,
+            (D::Ok, Gy::Integrated, A::Used, M::OverRange),
+        ),
+        row(
             "NaN mag",
             gyro,
             a,
@@ -328,7 +337,10 @@ fn check_table<F: Real>() {
             let garbage = matches!(
                 accel,
                 AccelStatus::NonFinite | AccelStatus::Zero | AccelStatus::OverRange
-            ) || matches!(mag, MagStatus::NonFinite | MagStatus::Zero);
+            ) || matches!(
+                mag,
+                MagStatus::NonFinite | MagStatus::Zero | MagStatus::OverRange
+            );
             assert_eq!(
                 got.is_reliable(),
                 !got.is_rejected() && gyro != GyroStatus::Saturated && !garbage,
@@ -389,6 +401,7 @@ fn every_filter_refuses_the_same_start_samples_and_keeps_its_state() {
         (a, Some([nan, 0.0, 0.0]), InitError::NonFiniteMag),
         (a, Some([1e200, 0.0, 0.0]), InitError::NonFiniteMag),
         (a, Some([0.0; 3]), InitError::ZeroMag),
+        (a, Some([1e4, -1e4, 0.0]), InitError::MagOverRange),
         (
             a,
             Some(a.map(|x| -3.0 * x)),

@@ -20,6 +20,9 @@ pub enum InitError {
     /// [`SampleGate::mag_min_horizontal`](crate::ahrs::SampleGate::mag_min_horizontal)) parallel to
     /// the accelerometer: the field has no horizontal part, so it gives no heading.
     MagParallelToGravity,
+    /// The magnetometer's norm is above
+    /// [`SampleGate::max_mag_ut`](crate::ahrs::SampleGate::max_mag_ut): garbage, not a field.
+    MagOverRange,
 }
 
 impl fmt::Display for InitError {
@@ -29,6 +32,7 @@ impl fmt::Display for InitError {
             InitError::ZeroAccel => "accelerometer sample is zero: no up direction",
             InitError::NonFiniteMag => "magnetometer sample is NaN or infinite",
             InitError::ZeroMag => "magnetometer sample is zero: no north direction",
+            InitError::MagOverRange => "magnetometer norm above the largest believable field",
             InitError::MagParallelToGravity => {
                 "magnetometer parallel to the accelerometer: the field has no horizontal part, no heading"
             }

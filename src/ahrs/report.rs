@@ -76,6 +76,9 @@ pub enum MagStatus {
     NonFinite,
     /// Not used: the vector is zero (no direction).
     Zero,
+    /// Not used: its norm is above [`SampleGate::max_mag_ut`](crate::ahrs::SampleGate::max_mag_ut)
+    /// (beyond any magnetometer's range: garbage).
+    OverRange,
     /// Not used: within [`SampleGate::mag_min_horizontal`](crate::ahrs::SampleGate::mag_min_horizontal)
     /// of the vertical, so it has no horizontal part to give a heading.
     ParallelToGravity,
@@ -169,14 +172,17 @@ impl UpdateReport {
     }
 
     /// `true` when no sensor read garbage: the accelerometer is not `NonFinite`, `Zero` or
-    /// `OverRange`, and the magnetometer (when given) not `NonFinite` or `Zero`. Motion
+    /// `OverRange`, and the magnetometer (when given) not `NonFinite`, `Zero` or `OverRange`. Motion
     /// (`OutsideBand`) and a field the filter judged disturbed are not faults.
     pub fn sensors_sane(&self) -> bool {
         let accel_fault = matches!(
             self.accel,
             AccelStatus::NonFinite | AccelStatus::Zero | AccelStatus::OverRange
         );
-        let mag_fault = matches!(self.mag, MagStatus::NonFinite | MagStatus::Zero);
+        let mag_fault = matches!(
+            self.mag,
+            MagStatus::NonFinite | MagStatus::Zero | MagStatus::OverRange
+        );
         !accel_fault && !mag_fault
     }
 

@@ -12,7 +12,7 @@
 //! | a gyro axis at or above [`gyro_range_rad_s`](SampleGate::gyro_range_rad_s) | `gyro: Saturated`, `recovering: true` | integrates the clipped rate, then recovers (below) |
 //! | accelerometer NaN or ±∞ / zero / above [`max_accel_g`](SampleGate::max_accel_g) / outside [`accel_tolerance`](SampleGate::accel_tolerance) | `accel`: `NonFinite` / `Zero` / `OverRange` / `OutsideBand` | gyro integrated, no inclination correction |
 //! | magnetometer `None` | `mag: Absent` | 6-axis update |
-//! | magnetometer NaN or ±∞ (or overflowing) / zero | `mag`: `NonFinite` / `Zero` | no heading correction |
+//! | magnetometer NaN or ±∞ (or overflowing) / zero / norm above [`max_mag_ut`](SampleGate::max_mag_ut) | `mag`: `NonFinite` / `Zero` / `OverRange` | no heading correction |
 //! | magnetometer within [`mag_min_horizontal`](SampleGate::mag_min_horizontal) of the vertical | `mag: ParallelToGravity` | no heading correction |
 //! | magnetometer refused by a disturbance detector | `mag: Disturbed` | no heading correction ([`DecoupledFilter`](crate::ahrs::DecoupledFilter) only) |
 //!
@@ -60,6 +60,12 @@ pub const STANDARD_GRAVITY_M_S2: f64 = 9.80665;
 /// scale (32767 / 16.4 LSB = 1998 °/s) and calibration moves it further.
 pub const DEFAULT_GYRO_RANGE_RAD_S: f64 = 0.98 * 2000.0 * core::f64::consts::PI / 180.0;
 
+/// The default [`SampleGate::max_mag_ut`], µT: no Earth field (22–67 µT) comes near it, and
+/// it is above the full scale of the magnetometers of IMUs and flight controllers (HMC5883L
+/// 810 µT, LIS3MDL 1600 µT, BMM150 2500 µT, AK8963 and AK09916 4912 µT per axis), so a larger
+/// norm is garbage (a corrupted read, a wrong register) rather than a field.
+pub const DEFAULT_MAX_MAG_UT: f64 = 5000.0;
+
 /// The acceptance rules for one sample (see the module docs for the table of answers).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct SampleGate<F: Real> {
@@ -93,12 +99,18 @@ pub struct SampleGate<F: Real> {
     /// gives a heading (default 0.01: a field within 0.57° of the vertical is
     /// `ParallelToGravity`).
     pub mag_min_horizontal: F,
+    /// The largest believable magnetometer norm, in the magnetometer's unit (default
+    /// [`DEFAULT_MAX_MAG_UT`], 5000 µT; for a magnetometer read in gauss, 50): a larger field
+    /// is `OverRange` and never reaches a filter's state, since no learned quantity (a
+    /// magnetic reference, a sensor-fixed offset) may grow beyond what a sensor can measure.
+    /// A reading of exactly this norm is used.
+    pub max_mag_ut: F,
 }
 
 impl<F: Real> Default for SampleGate<F> {
     /// m/s², no accelerometer band (classic behaviour), at most 100 g, steps up to 0.5 s,
     /// rates up to 100 rad/s, gyro range ±2000 °/s (saturation at 34.2 rad/s), 3 s recovery, fields within 0.57° of the
-    /// vertical refused.
+    /// vertical refused, magnetometer norms up to 5000 µT.
     fn default() -> Self {
         Self {
             gravity: F::from_f64(STANDARD_GRAVITY_M_S2),
@@ -109,14 +121,15 @@ impl<F: Real> Default for SampleGate<F> {
             gyro_range_rad_s: Some(F::from_f64(DEFAULT_GYRO_RANGE_RAD_S)),
             recovery_s: F::from_f64(3.0),
             mag_min_horizontal: F::from_f64(0.01),
+            max_mag_ut: F::from_f64(DEFAULT_MAX_MAG_UT),
         }
     }
 }
 
 impl<F: Real> SampleGate<F> {
     /// `Ok` when every field can work: `gravity`, `max_accel_g`, `max_dt_s`,
-    /// `max_rate_rad_s`, `recovery_s`, `mag_min_horizontal` and the optional tolerance and
-    /// range finite and > 0.
+    /// `max_rate_rad_s`, `recovery_s`, `mag_min_horizontal`, `max_mag_ut` and the optional
+    /// tolerance and range finite and > 0.
     pub fn validate(&self) -> Result<(), ConfigError> {
         check_positive("gravity", self.gravity)?;
         check_positive("max_accel_g", self.max_accel_g)?;
@@ -124,6 +137,7 @@ impl<F: Real> SampleGate<F> {
         check_positive("max_rate_rad_s", self.max_rate_rad_s)?;
         check_positive("recovery_s", self.recovery_s)?;
         check_positive("mag_min_horizontal", self.mag_min_horizontal)?;
+        check_positive("max_mag_ut", self.max_mag_ut)?;
         if let Some(t) = self.accel_tolerance {
             check_positive("accel_tolerance", t)?;
         }
@@ -221,6 +235,11 @@ impl<F: Real> SampleGate<F> {
                 MagStatus::NonFinite
             };
         }
+        // The same 4 ulp of rounding as for `max_accel_g`: exactly the limit is used.
+        let max = self.max_mag_ut;
+        if m2 > max * max * (F::ONE + F::from_u32(4) * F::EPSILON) {
+            return MagStatus::OverRange;
+        }
         // |m × up|² < h²·|m|²·|up|²: the sine of the angle to the vertical below h.
         let up = up_b();
         let h = vec3::cross(m, up);
@@ -274,6 +293,7 @@ impl<F: Real> SampleGate<F> {
             MagStatus::Absent => Ok((up_b, None)),
             MagStatus::Used => Ok((up_b, mag.and_then(vec3::unit::<F, M>))),
             MagStatus::Zero => Err(InitError::ZeroMag),
+            MagStatus::OverRange => Err(InitError::MagOverRange),
             MagStatus::ParallelToGravity => Err(InitError::MagParallelToGravity),
             _ => Err(InitError::NonFiniteMag),
         }

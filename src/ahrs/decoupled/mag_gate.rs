@@ -38,8 +38,15 @@ const MAG_LOWPASS_PER_S: u32 = 20;
 pub(crate) enum MagUse {
     /// Earth's field, undisturbed for long enough: the full heading gain.
     Used,
+    /// As `Used`, the first time a reference is confirmed: the heading so far came from
+    /// unproven fields at the reduced gain (possibly a wrong one, followed while the gyro
+    /// was stuck), so it restarts from this field, as at start-up.
+    Confirmed,
     /// No reference has been confirmed yet (start-up): the reduced gain.
     Unconfirmed,
+    /// As `Unconfirmed`, but a different steady field has just replaced the provisional
+    /// reference: the heading the old one gave is restarted from this field.
+    NewProvisional,
     /// Disturbed, but refused for so long that the reduced gain is the lesser evil.
     Fallback,
     /// Disturbed (or a match too short to trust): the heading is left to the gyro.
@@ -98,7 +105,7 @@ pub(super) struct MagGate<F: Real> {
     candidate: Option<NormDip<F>>,
     /// Rotation time during which the candidate has stayed consistent.
     candidate_s: Elapsed<F>,
-    /// Time (rotating or not, saturated at `mag_min_undisturbed_s`) it has stayed consistent.
+    /// Time (rotating or not, saturated at `settled_s`) it has stayed consistent.
     candidate_age_s: Elapsed<F>,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
     rejected_s: Elapsed<F>,
@@ -107,8 +114,13 @@ pub(super) struct MagGate<F: Real> {
     /// The rotation time during which the provisional field stayed consistent: a new steady
     /// field replaces it once it has stayed consistent during more rotation.
     provisional_s: Elapsed<F>,
+    /// How long the provisional field stayed consistent, rotating or not (saturated as
+    /// `candidate_age_s`): a new steady field replaces it once it has lasted as long.
+    provisional_age_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     cos_dip_max: F,
+    /// Set when the first reference has just been confirmed, until `judge` reports it.
+    first_confirmed: bool,
 }
 
 impl<F: Real> MagGate<F> {
@@ -129,7 +141,9 @@ impl<F: Real> MagGate<F> {
             rejected_s: Elapsed::zero(),
             provisional: None,
             provisional_s: Elapsed::zero(),
+            provisional_age_s: Elapsed::zero(),
             cos_dip_max,
+            first_confirmed: false,
         }
     }
 
@@ -230,21 +244,60 @@ impl<F: Real> MagGate<F> {
         let steady = self.candidate_age_s.s() >= p.mag_min_undisturbed_s;
         if !self.disturbed {
             self.rejected_s.sub_down_to_zero(F::TWO * dt_s);
-            MagUse::Used
-        } else if steady
-            && self.reference.is_none()
-            && (self.like_provisional(current, sample, p)
-                || self.candidate_s.s() > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s))
-        {
-            self.provisional = self.candidate;
-            self.provisional_s = self.candidate_s;
-            MagUse::Unconfirmed
-        } else if self.rejected_s.s() < p.mag_max_rejection_s {
+            return if core::mem::take(&mut self.first_confirmed) {
+                MagUse::Confirmed
+            } else {
+                MagUse::Used
+            };
+        }
+        if steady && self.reference.is_none() {
+            let like = self.like_provisional(current, sample, p);
+            // A different steady field replaces the provisional one after more rotation, or
+            // once it has stayed consistent, even at rest, for as long as the provisional
+            // one did (both ages saturate at `mag_new_s`): the provisional field is itself
+            // unproven, and a wrong one from the start (a stuck gyro, a tilted
+            // accelerometer, a magnet that went away) must not lock the true one out until
+            // a rotation comes. A magnet brought close at rest for less than that is
+            // refused; one that stays is used only at the reduced gain until rotation
+            // decides. The recovery takes at most `mag_new_s`.
+            // The candidate itself must differ: a sample that does while the smoothed field
+            // has not caught up yet is not a new field, only a doubtful sample.
+            let differs = match (self.provisional, self.candidate) {
+                (Some(old), Some(c)) => !c.close_to(&old, p, cos),
+                _ => false,
+            };
+            let replaces = !like
+                && differs
+                && (self.candidate_s.s()
+                    > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s)
+                    || self.candidate_age_s.s() >= self.provisional_age_s.s());
+            if like || replaces {
+                let new = replaces;
+                self.provisional = self.candidate;
+                self.provisional_s = self.candidate_s;
+                self.provisional_age_s = self.candidate_age_s;
+                return if new {
+                    MagUse::NewProvisional
+                } else {
+                    MagUse::Unconfirmed
+                };
+            }
+        }
+        if self.rejected_s.s() < p.mag_max_rejection_s {
             self.rejected_s.add_up_to(dt_s, p.mag_max_rejection_s);
             MagUse::Disturbed
         } else {
             MagUse::Fallback
         }
+    }
+
+    /// Where the ages of the candidate and the provisional field saturate: the longest
+    /// confirmation time (`mag_new_s`, `mag_new_first_s` or `mag_min_undisturbed_s`).
+    fn settled_s(p: &DecoupledParams<F>) -> F {
+        at_least(
+            at_least(p.mag_new_s, p.mag_new_first_s),
+            p.mag_min_undisturbed_s,
+        )
     }
 
     /// Follows a field that differs from the reference and adopts it once it has stayed
@@ -268,8 +321,8 @@ impl<F: Real> MagGate<F> {
             self.candidate_age_s = Elapsed::zero();
             return;
         };
-        self.candidate_age_s
-            .add_up_to(dt_s, p.mag_min_undisturbed_s);
+        let settled_s = Self::settled_s(p);
+        self.candidate_age_s.add_up_to(dt_s, settled_s);
         if rate2_rad2_s2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
             self.candidate_s
@@ -282,7 +335,12 @@ impl<F: Real> MagGate<F> {
             p.mag_new_s
         };
         if self.disturbed && self.candidate_s.s() >= needed_s {
-            self.reference = Some(*c);
+            self.first_confirmed = self.reference.is_none();
+            // The field as it is now, not the candidate's long average: that one still
+            // remembers the first seconds, when the inclination (and so the dip) may have been
+            // converging, and a reference a few degrees off would refuse the true field
+            // whenever noise crosses the band's edge.
+            self.reference = Some(current);
             self.disturbed = false;
             self.undisturbed_s.set(p.mag_min_undisturbed_s);
         }

@@ -9,11 +9,11 @@
 //! the reference for `mag_min_undisturbed_s`. A disturbance fixed in the room does not turn
 //! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
 
-use super::kernels::{at_least, lowpass, lowpass_gain, V3};
+use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
 use crate::ahrs::elapsed::Elapsed;
 use crate::real::Real;
-use crate::vec3::{is_finite, sub};
+use crate::vec3::{dot, is_finite, sub};
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagOffset<F: Real> {
@@ -23,6 +23,8 @@ pub(super) struct MagOffset<F: Real> {
     learned_s: Elapsed<F>,
     /// How long the corrected field has matched the reference without a break.
     matched_s: Elapsed<F>,
+    /// The previous reading offered to `learn`.
+    last: V3<F>,
 }
 
 impl<F: Real> MagOffset<F> {
@@ -31,12 +33,34 @@ impl<F: Real> MagOffset<F> {
             offset: [F::ZERO; 3],
             learned_s: Elapsed::zero(),
             matched_s: Elapsed::zero(),
+            last: [F::ZERO; 3],
         }
     }
 
     /// One step of the estimate while the raw field is refused and the sensor turns;
     /// `predicted` is the reference field at the estimated attitude, sensor frame.
-    pub(super) fn learn(&mut self, mag: V3<F>, predicted: V3<F>, dt_s: F, p: &DecoupledParams<F>) {
+    /// `rate2_rad2_s2` is the squared rotation rate. A reading that jumped from the previous
+    /// one by more than the rotation can turn it (|Δm| ≤ |ω|·dt·|m|) plus `mag_norm_rel` of
+    /// its norm is not a magnet fixed to the sensor (that one is constant in this frame) but
+    /// garbage or a field changing in the room: it teaches nothing, so one bad sample cannot
+    /// move the estimate by its own size.
+    pub(super) fn learn(
+        &mut self,
+        mag: V3<F>,
+        predicted: V3<F>,
+        rate2_rad2_s2: F,
+        dt_s: F,
+        p: &DecoupledParams<F>,
+    ) {
+        let jump = sub(mag, self.last);
+        let last2 = dot(self.last, self.last);
+        self.last = mag;
+        // (a + b)² ≤ 2a² + 2b²: a bound without a square root.
+        let allowed2 =
+            F::TWO * (rate2_rad2_s2 * dt_s * dt_s + p.mag_norm_rel * p.mag_norm_rel) * last2;
+        if !(dot(jump, jump) <= allowed2) {
+            return;
+        }
         let d = sub(mag, predicted);
         if !is_finite(d) {
             return;
@@ -45,7 +69,18 @@ impl<F: Real> MagOffset<F> {
         let n = self.learned_s.s() / dt_s + F::ONE;
         let k = at_least(lowpass_gain(p.tau_mag_s, dt_s), F::ONE / n);
         lowpass(&mut self.offset, d, k);
+        // An offset beyond the range of a magnetometer axis could not have been measured:
+        // each axis is bounded by the gate's largest field, whatever the samples were.
+        let max = p.gate.max_mag_ut;
+        for b in self.offset.iter_mut() {
+            *b = at_most(at_least(*b, -max), max);
+        }
         self.learned_s.add_up_to(dt_s, p.tau_mag_s);
+    }
+
+    /// The estimate of the sensor-fixed offset (sensor frame, the magnetometer's unit).
+    pub(super) fn offset(&self) -> V3<F> {
+        self.offset
     }
 
     /// The reading without the estimated offset, once the estimate has seen `tau_mag_s` of

@@ -286,9 +286,15 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 verdict = MagUse::Offset;
             }
         }
+        if matches!(verdict, MagUse::NewProvisional | MagUse::Confirmed) {
+            // The heading came from a field now known to be wrong, or not known to be right:
+            // it starts again from this one (see `MagUse`).
+            self.mag_samples = 0;
+        }
         let (verdict, gain) = match verdict {
-            MagUse::Used | MagUse::Offset => (verdict, F::ONE),
-            MagUse::Unconfirmed | MagUse::Fallback => {
+            MagUse::Used | MagUse::Confirmed => (MagUse::Used, F::ONE),
+            MagUse::Offset => (verdict, F::ONE),
+            MagUse::Unconfirmed | MagUse::Fallback | MagUse::NewProvisional => {
                 (verdict, at_most(self.params.mag_fallback_gain, F::ONE))
             }
             // Until a steady field is seen, even doubtful ones are a better guess than an
@@ -364,7 +370,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let reference_nav = self.mag_gate.reference_nav()?;
         if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             let predicted = self.estimate.rotate_nav_to_body(reference_nav);
-            self.mag_offset.learn(mag, predicted, dt_s, p);
+            self.mag_offset.learn(mag, predicted, rate2, dt_s, p);
         }
         let corrected = self.mag_offset.corrected(mag, p)?;
         let nav = q_6d.rotate_body_to_nav(corrected);
