@@ -288,7 +288,11 @@ fn garbage_does_not_poison_the_learning_of_an_attached_magnet() {
 fn a_wrong_field_at_the_start_does_not_lock_the_true_one_out() {
     // A plausible wrong field becomes the provisional reference during the first 10 s; the
     // data is right from then on, the sensor at rest (no rotation to confirm anything) or
-    // turning.
+    // turning. Turning, rotation confirms the true field within `mag_new_first_s` (5 s). At
+    // rest it replaces the wrong one once it has stayed consistent for `mag_new_s` (20 s),
+    // and the heading then converges at the reduced gain (τ = tau_mag_s / mag_fallback_gain
+    // = 18 s): bounded, where it was refused until the 60 s rejection budget ran out
+    // (53 s with the accelerometer 30° off, 85 s with the magnetometer offset).
     for fault in [Fault::AccelOff30, Fault::MagOffset30, Fault::GyroStuck] {
         for turning_after in [false, true] {
             let script = [(10.0, true, fault), (120.0, turning_after, Fault::None)];
@@ -300,12 +304,13 @@ fn a_wrong_field_at_the_start_does_not_lock_the_true_one_out() {
                 _ => "gyro stuck",
             };
             eprintln!("{name}, turning after: {turning_after}: {r32:?} s (f32), {r64:?} s (f64)");
+            let bound_s = if turning_after { 30.0 } else { 60.0 };
             assert!(
-                r32.is_some_and(|s| s <= 30.0),
+                r32.is_some_and(|s| s <= bound_s),
                 "{name} {turning_after}: f32 {r32:?}"
             );
             assert!(
-                r64.is_some_and(|s| s <= 30.0),
+                r64.is_some_and(|s| s <= bound_s),
                 "{name} {turning_after}: f64 {r64:?}"
             );
         }

@@ -13,6 +13,11 @@
 //! `mag_new_gyro_rad_s`: a homogeneous field looks the same from every attitude, a local
 //! disturbance does not stay consistent while the sensor turns and moves.
 //!
+//! Before any confirmation the first steady field is the provisional reference; a different
+//! one replaces it after more rotation, or, at rest, once it has stayed consistent for
+//! `mag_new_s`: so a wrong field seen at the start (a stuck gyro, a tilted accelerometer, a
+//! magnet since removed) delays the true one by at most that long.
+//!
 //! A sample that matches the reference is trusted only after the match has lasted
 //! `mag_min_undisturbed_s`: a disturbance that turns with the sensor sweeps its norm and dip
 //! through Earth's values by chance, for a moment at a time, and must not pass at full gain.
@@ -38,15 +43,8 @@ const MAG_LOWPASS_PER_S: u32 = 20;
 pub(crate) enum MagUse {
     /// Earth's field, undisturbed for long enough: the full heading gain.
     Used,
-    /// As `Used`, the first time a reference is confirmed: the heading so far came from
-    /// unproven fields at the reduced gain (possibly a wrong one, followed while the gyro
-    /// was stuck), so it restarts from this field, as at start-up.
-    Confirmed,
     /// No reference has been confirmed yet (start-up): the reduced gain.
     Unconfirmed,
-    /// As `Unconfirmed`, but a different steady field has just replaced the provisional
-    /// reference: the heading the old one gave is restarted from this field.
-    NewProvisional,
     /// Disturbed, but refused for so long that the reduced gain is the lesser evil.
     Fallback,
     /// Disturbed (or a match too short to trust): the heading is left to the gyro.
@@ -119,8 +117,6 @@ pub(super) struct MagGate<F: Real> {
     provisional_age_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     cos_dip_max: F,
-    /// Set when the first reference has just been confirmed, until `judge` reports it.
-    first_confirmed: bool,
 }
 
 impl<F: Real> MagGate<F> {
@@ -143,7 +139,6 @@ impl<F: Real> MagGate<F> {
             provisional_s: Elapsed::zero(),
             provisional_age_s: Elapsed::zero(),
             cos_dip_max,
-            first_confirmed: false,
         }
     }
 
@@ -244,11 +239,7 @@ impl<F: Real> MagGate<F> {
         let steady = self.candidate_age_s.s() >= p.mag_min_undisturbed_s;
         if !self.disturbed {
             self.rejected_s.sub_down_to_zero(F::TWO * dt_s);
-            return if core::mem::take(&mut self.first_confirmed) {
-                MagUse::Confirmed
-            } else {
-                MagUse::Used
-            };
+            return MagUse::Used;
         }
         if steady && self.reference.is_none() {
             let like = self.like_provisional(current, sample, p);
@@ -266,21 +257,19 @@ impl<F: Real> MagGate<F> {
                 (Some(old), Some(c)) => !c.close_to(&old, p, cos),
                 _ => false,
             };
-            let replaces = !like
+            let by_rotation =
+                self.candidate_s.s() > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s);
+            // At rest, where rotation cannot decide, age does.
+            let resting = rate2_rad2_s2 < p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s;
+            let by_age = !by_rotation
+                && resting
                 && differs
-                && (self.candidate_s.s()
-                    > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s)
-                    || self.candidate_age_s.s() >= self.provisional_age_s.s());
-            if like || replaces {
-                let new = replaces;
+                && self.candidate_age_s.s() >= Self::settled_s(p);
+            if like || by_rotation || by_age {
                 self.provisional = self.candidate;
                 self.provisional_s = self.candidate_s;
                 self.provisional_age_s = self.candidate_age_s;
-                return if new {
-                    MagUse::NewProvisional
-                } else {
-                    MagUse::Unconfirmed
-                };
+                return MagUse::Unconfirmed;
             }
         }
         if self.rejected_s.s() < p.mag_max_rejection_s {
@@ -335,12 +324,7 @@ impl<F: Real> MagGate<F> {
             p.mag_new_s
         };
         if self.disturbed && self.candidate_s.s() >= needed_s {
-            self.first_confirmed = self.reference.is_none();
-            // The field as it is now, not the candidate's long average: that one still
-            // remembers the first seconds, when the inclination (and so the dip) may have been
-            // converging, and a reference a few degrees off would refuse the true field
-            // whenever noise crosses the band's edge.
-            self.reference = Some(current);
+            self.reference = Some(*c);
             self.disturbed = false;
             self.undisturbed_s.set(p.mag_min_undisturbed_s);
         }

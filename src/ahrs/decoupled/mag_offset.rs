@@ -23,8 +23,8 @@ pub(super) struct MagOffset<F: Real> {
     learned_s: Elapsed<F>,
     /// How long the corrected field has matched the reference without a break.
     matched_s: Elapsed<F>,
-    /// The previous reading offered to `learn`.
-    last: V3<F>,
+    /// The previous reading `observe` saw (`None` before the first).
+    last: Option<V3<F>>,
 }
 
 impl<F: Real> MagOffset<F> {
@@ -33,34 +33,13 @@ impl<F: Real> MagOffset<F> {
             offset: [F::ZERO; 3],
             learned_s: Elapsed::zero(),
             matched_s: Elapsed::zero(),
-            last: [F::ZERO; 3],
+            last: None,
         }
     }
 
     /// One step of the estimate while the raw field is refused and the sensor turns;
     /// `predicted` is the reference field at the estimated attitude, sensor frame.
-    /// `rate2_rad2_s2` is the squared rotation rate. A reading that jumped from the previous
-    /// one by more than the rotation can turn it (|Δm| ≤ |ω|·dt·|m|) plus `mag_norm_rel` of
-    /// its norm is not a magnet fixed to the sensor (that one is constant in this frame) but
-    /// garbage or a field changing in the room: it teaches nothing, so one bad sample cannot
-    /// move the estimate by its own size.
-    pub(super) fn learn(
-        &mut self,
-        mag: V3<F>,
-        predicted: V3<F>,
-        rate2_rad2_s2: F,
-        dt_s: F,
-        p: &DecoupledParams<F>,
-    ) {
-        let jump = sub(mag, self.last);
-        let last2 = dot(self.last, self.last);
-        self.last = mag;
-        // (a + b)² ≤ 2a² + 2b²: a bound without a square root.
-        let allowed2 =
-            F::TWO * (rate2_rad2_s2 * dt_s * dt_s + p.mag_norm_rel * p.mag_norm_rel) * last2;
-        if !(dot(jump, jump) <= allowed2) {
-            return;
-        }
+    pub(super) fn learn(&mut self, mag: V3<F>, predicted: V3<F>, dt_s: F, p: &DecoupledParams<F>) {
         let d = sub(mag, predicted);
         if !is_finite(d) {
             return;
@@ -78,7 +57,32 @@ impl<F: Real> MagOffset<F> {
         self.learned_s.add_up_to(dt_s, p.tau_mag_s);
     }
 
+    /// Whether a refused reading can teach the offset: it did not jump from the previous
+    /// one `observe` saw by more than the rotation can turn it (|Δm| ≤ |ω|·dt·|m|) plus
+    /// `mag_norm_rel` of its norm. A magnet fixed to the sensor is constant in this frame; a
+    /// reading that jumps is garbage or a field changing in the room, and teaches nothing, so
+    /// one bad sample cannot move the estimate by its own size. `rate2_rad2_s2` is the
+    /// squared rotation rate.
+    pub(super) fn observe(
+        &mut self,
+        mag: V3<F>,
+        rate2_rad2_s2: F,
+        dt_s: F,
+        p: &DecoupledParams<F>,
+    ) -> bool {
+        let Some(last) = self.last.replace(mag) else {
+            return false;
+        };
+        let jump = sub(mag, last);
+        // (a + b)² ≤ 2a² + 2b²: a bound without a square root.
+        let allowed2 = F::TWO
+            * (rate2_rad2_s2 * dt_s * dt_s + p.mag_norm_rel * p.mag_norm_rel)
+            * dot(last, last);
+        dot(jump, jump) <= allowed2
+    }
+
     /// The estimate of the sensor-fixed offset (sensor frame, the magnetometer's unit).
+    #[cfg(test)]
     pub(super) fn offset(&self) -> V3<F> {
         self.offset
     }
@@ -98,5 +102,40 @@ impl<F: Real> MagOffset<F> {
             self.matched_s = Elapsed::zero();
         }
         self.matched_s.s() >= p.mag_min_undisturbed_s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_offset_stays_within_the_range_of_a_magnetometer() {
+        let p = DecoupledParams::<f32>::default();
+        let mut b = MagOffset::<f32>::new();
+        let predicted = [0.0, 20.0, -40.0];
+        // Readings that pass the gate but jump: refused. Then a steady huge reading (what a
+        // gate with its limit raised could pass): learned, but bounded per axis.
+        for i in 0..1000 {
+            let m = if i % 2 == 0 {
+                [4000.0, -3000.0, 0.0]
+            } else {
+                [-10.0, 2.0, 3.0]
+            };
+            if b.observe(m, 1.0, 0.01, &p) {
+                b.learn(m, predicted, 0.01, &p);
+            }
+        }
+        assert_eq!(b.offset(), [0.0; 3], "jumping readings taught the offset");
+        for _ in 0..1000 {
+            let m = [1e19, -1e19, 1e19];
+            if b.observe(m, 1.0, 0.01, &p) {
+                b.learn(m, predicted, 0.01, &p);
+            }
+        }
+        let max = p.gate.max_mag_ut;
+        let o = b.offset();
+        assert!(o.iter().all(|x| x.abs() <= max), "{o:?}");
+        assert!(o[0] == max && o[1] == -max, "{o:?}");
     }
 }

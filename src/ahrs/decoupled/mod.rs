@@ -41,13 +41,16 @@
 //!   from every attitude, a local one changes as the sensor turns and moves. Until then a
 //!   steady field is used at `mag_fallback_gain` (and the first steady one stays the
 //!   provisional reference: a different one, at rest, is a magnet coming close as likely as
-//!   Earth's field coming back); a field that changes within `mag_min_undisturbed_s` is not
-//!   used at all. After `mag_max_rejection_s` of refusal the reduced gain resumes, so the
+//!   Earth's field coming back, until it has stayed consistent at rest for `mag_new_s`, so
+//!   that a wrong field from the start cannot lock the true one out); a field that changes
+//!   within `mag_min_undisturbed_s` is not used at all. A field above the gate's
+//!   `max_mag_ut` never reaches any of this. After `mag_max_rejection_s` of refusal the reduced gain resumes, so the
 //!   heading cannot drift on the gyro alone forever.
 //! - *A magnet that turns with the sensor* (`mag_offset`): in the sensor frame it is a
 //!   constant offset, estimated (like a hard-iron offset) from the difference between the
 //!   reading and the reference at the estimated attitude while the sensor turns; the reading
-//!   without it is used once it passes the same gate.
+//!   without it is used once it passes the same gate. A reading that jumps by more than the
+//!   rotation explains teaches it nothing, and it is bounded per axis by `max_mag_ut`.
 //! - *Start*: the accelerometer low-pass starts as one running mean (gain 1/(n+1)) until its
 //!   own gain is larger, so inclination is right within about `tau_acc_s`/2 from any start,
 //!   moving or tilted. The heading starts from the running mean of the field in the gyro
@@ -286,15 +289,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 verdict = MagUse::Offset;
             }
         }
-        if matches!(verdict, MagUse::NewProvisional | MagUse::Confirmed) {
-            // The heading came from a field now known to be wrong, or not known to be right:
-            // it starts again from this one (see `MagUse`).
-            self.mag_samples = 0;
-        }
         let (verdict, gain) = match verdict {
-            MagUse::Used | MagUse::Confirmed => (MagUse::Used, F::ONE),
-            MagUse::Offset => (verdict, F::ONE),
-            MagUse::Unconfirmed | MagUse::Fallback | MagUse::NewProvisional => {
+            MagUse::Used | MagUse::Offset => (verdict, F::ONE),
+            MagUse::Unconfirmed | MagUse::Fallback => {
                 (verdict, at_most(self.params.mag_fallback_gain, F::ONE))
             }
             // Until a steady field is seen, even doubtful ones are a better guess than an
@@ -368,9 +365,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     ) -> Option<V3<F>> {
         let p = &self.params;
         let reference_nav = self.mag_gate.reference_nav()?;
-        if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
+        let consistent = self.mag_offset.observe(mag, rate2, dt_s, p);
+        if consistent && rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             let predicted = self.estimate.rotate_nav_to_body(reference_nav);
-            self.mag_offset.learn(mag, predicted, rate2, dt_s, p);
+            self.mag_offset.learn(mag, predicted, dt_s, p);
         }
         let corrected = self.mag_offset.corrected(mag, p)?;
         let nav = q_6d.rotate_body_to_nav(corrected);
