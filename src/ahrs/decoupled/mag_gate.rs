@@ -112,9 +112,6 @@ pub(super) struct MagGate<F: Real> {
     /// The rotation time during which the provisional field stayed consistent: a new steady
     /// field replaces it once it has stayed consistent during more rotation.
     provisional_s: Elapsed<F>,
-    /// How long the provisional field stayed consistent, rotating or not (saturated as
-    /// `candidate_age_s`): a new steady field replaces it once it has lasted as long.
-    provisional_age_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     cos_dip_max: F,
 }
@@ -137,7 +134,6 @@ impl<F: Real> MagGate<F> {
             rejected_s: Elapsed::zero(),
             provisional: None,
             provisional_s: Elapsed::zero(),
-            provisional_age_s: Elapsed::zero(),
             cos_dip_max,
         }
     }
@@ -243,23 +239,21 @@ impl<F: Real> MagGate<F> {
         }
         if steady && self.reference.is_none() {
             let like = self.like_provisional(current, sample, p);
-            // A different steady field replaces the provisional one after more rotation, or
-            // once it has stayed consistent, even at rest, for as long as the provisional
-            // one did (both ages saturate at `mag_new_s`): the provisional field is itself
-            // unproven, and a wrong one from the start (a stuck gyro, a tilted
-            // accelerometer, a magnet that went away) must not lock the true one out until
-            // a rotation comes. A magnet brought close at rest for less than that is
-            // refused; one that stays is used only at the reduced gain until rotation
-            // decides. The recovery takes at most `mag_new_s`.
-            // The candidate itself must differ: a sample that does while the smoothed field
-            // has not caught up yet is not a new field, only a doubtful sample.
+            // A different steady field replaces the provisional one after more rotation, or,
+            // at rest (where rotation cannot decide), once it has stayed consistent for
+            // `mag_new_s` (`settled_s`): the provisional field is itself unproven, and a wrong
+            // one from the start (a stuck gyro, a tilted accelerometer, a magnet that went
+            // away) must not lock the true one out until a rotation comes. A magnet brought
+            // close at rest for less than that is refused; one that stays is used only at
+            // the reduced gain until rotation decides. The candidate itself must differ: a
+            // sample that does while the smoothed field has not caught up yet is not a new
+            // field, only a doubtful sample.
             let differs = match (self.provisional, self.candidate) {
                 (Some(old), Some(c)) => !c.close_to(&old, p, cos),
                 _ => false,
             };
             let by_rotation =
                 self.candidate_s.s() > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s);
-            // At rest, where rotation cannot decide, age does.
             let resting = rate2_rad2_s2 < p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s;
             let by_age = !by_rotation
                 && resting
@@ -268,7 +262,6 @@ impl<F: Real> MagGate<F> {
             if like || by_rotation || by_age {
                 self.provisional = self.candidate;
                 self.provisional_s = self.candidate_s;
-                self.provisional_age_s = self.candidate_age_s;
                 return MagUse::Unconfirmed;
             }
         }
