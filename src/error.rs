@@ -18,6 +18,9 @@ pub enum AttitudeError {
     /// A matrix further than [`Dcm::ROTATION_TOLERANCE`](crate::Dcm::ROTATION_TOLERANCE) from a
     /// rotation: not orthonormal, or a reflection (determinant −1).
     NotRotation,
+    /// A value outside its physical range (a magnetic reference above the gate's largest
+    /// believable field, for example).
+    OutOfRange,
 }
 
 impl fmt::Display for AttitudeError {
@@ -28,6 +31,7 @@ impl fmt::Display for AttitudeError {
             AttitudeError::NotRotation => {
                 "matrix is not a rotation (not orthonormal, or det != +1)"
             }
+            AttitudeError::OutOfRange => "value outside its physical range",
         })
     }
 }

@@ -64,6 +64,18 @@ impl<F: Real> Elapsed<F> {
         }
     }
 
+    /// The total and the carry, for a saved state.
+    #[inline]
+    pub(crate) fn parts(&self) -> [F; 2] {
+        [self.s, self.carry]
+    }
+
+    /// From `parts` (checked by the caller: finite, s ≥ 0).
+    #[inline]
+    pub(crate) fn from_parts([s, carry]: [F; 2]) -> Self {
+        Self { s, carry }
+    }
+
     /// Set to `s` exactly.
     #[inline]
     pub(crate) fn set(&mut self, s: F) {

@@ -143,7 +143,7 @@ pub trait AttitudeFilter<F: Real> {
 }
 
 pub mod decoupled;
-pub use decoupled::{DecoupledFilter, DecoupledParams};
+pub use decoupled::{DecoupledFilter, DecoupledParams, DecoupledState};
 
 pub(crate) mod config_error;
 mod elapsed;

@@ -23,6 +23,19 @@ impl<F: Real> Phase<F> {
         }
     }
 
+    /// Started or not, and the recovery time left, for a saved state.
+    pub(crate) fn parts(&self) -> (bool, Elapsed<F>) {
+        (self.started, self.recovery_left_s)
+    }
+
+    /// From `parts`.
+    pub(crate) fn from_parts(started: bool, recovery_left_s: Elapsed<F>) -> Self {
+        Self {
+            started,
+            recovery_left_s,
+        }
+    }
+
     /// The attitude was set from a measurement (`initialize`, `set_quaternion`): started,
     /// and any recovery is over.
     pub(crate) fn start(&mut self) {

@@ -57,12 +57,12 @@ pub(crate) enum MagUse {
 }
 
 #[derive(Clone, Copy, Debug)]
-struct NormDip<F: Real> {
-    norm: F,
+pub(super) struct NormDip<F: Real> {
+    pub(super) norm: F,
     /// The horizontal (≥ 0) and vertical components: they give the dip angle without an
     /// atan2 (see [`NormDip::close_to`]) and the field vector of a reference without sin/cos.
-    horizontal: F,
-    vertical: F,
+    pub(super) horizontal: F,
+    pub(super) vertical: F,
 }
 
 impl<F: Real> NormDip<F> {
@@ -94,26 +94,26 @@ impl<F: Real> NormDip<F> {
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagGate<F: Real> {
-    current: Option<NormDip<F>>,
-    reference: Option<NormDip<F>>,
+    pub(super) current: Option<NormDip<F>>,
+    pub(super) reference: Option<NormDip<F>>,
     /// How long the field has matched the reference without a break.
-    undisturbed_s: Elapsed<F>,
+    pub(super) undisturbed_s: Elapsed<F>,
     /// `false` once the match has lasted `mag_min_undisturbed_s`.
-    disturbed: bool,
-    candidate: Option<NormDip<F>>,
+    pub(super) disturbed: bool,
+    pub(super) candidate: Option<NormDip<F>>,
     /// Rotation time during which the candidate has stayed consistent.
-    candidate_s: Elapsed<F>,
+    pub(super) candidate_s: Elapsed<F>,
     /// Time (rotating or not, saturated at `settled_s`) it has stayed consistent.
-    candidate_age_s: Elapsed<F>,
+    pub(super) candidate_age_s: Elapsed<F>,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
-    rejected_s: Elapsed<F>,
+    pub(super) rejected_s: Elapsed<F>,
     /// Before a reference is confirmed: the last steady field the heading used.
-    provisional: Option<NormDip<F>>,
+    pub(super) provisional: Option<NormDip<F>>,
     /// The rotation time during which the provisional field stayed consistent: a new steady
     /// field replaces it once it has stayed consistent during more rotation.
-    provisional_s: Elapsed<F>,
+    pub(super) provisional_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
-    cos_dip_max: F,
+    pub(super) cos_dip_max: F,
 }
 
 impl<F: Real> MagGate<F> {
@@ -164,6 +164,21 @@ impl<F: Real> MagGate<F> {
     pub(super) fn reference_nav(&self) -> Option<[F; 3]> {
         let r = self.best_reference()?;
         Some([F::ZERO, r.horizontal, r.vertical])
+    }
+
+    /// Makes `field_nav` (finite, with a horizontal part) the confirmed reference, matched
+    /// from now on: a reference saved before a reboot.
+    pub(super) fn set_reference<M: Math<F>>(
+        &mut self,
+        field_nav: [F; 3],
+        horizontal2: F,
+        p: &DecoupledParams<F>,
+    ) {
+        let r = NormDip::of::<M>(field_nav, horizontal2);
+        self.reference = Some(r);
+        self.candidate = None;
+        self.disturbed = false;
+        self.undisturbed_s.set(p.mag_min_undisturbed_s);
     }
 
     /// Whether one field vector (inclination-corrected frame) matches the best reference.

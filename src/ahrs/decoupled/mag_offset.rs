@@ -18,13 +18,13 @@ use crate::vec3::{dot, is_finite, sub};
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagOffset<F: Real> {
     /// The estimate of b, sensor frame, in the magnetometer's unit.
-    offset: V3<F>,
+    pub(super) offset: V3<F>,
     /// Rotation time spent learning it (saturated at `tau_mag_s`).
-    learned_s: Elapsed<F>,
+    pub(super) learned_s: Elapsed<F>,
     /// How long the corrected field has matched the reference without a break.
-    matched_s: Elapsed<F>,
+    pub(super) matched_s: Elapsed<F>,
     /// The previous reading `observe` saw (`None` before the first).
-    last: Option<V3<F>>,
+    pub(super) last: Option<V3<F>>,
 }
 
 impl<F: Real> MagOffset<F> {

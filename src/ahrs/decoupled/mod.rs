@@ -81,8 +81,10 @@ mod mag_gate;
 mod mag_offset;
 mod params;
 mod rest;
+mod state;
 
 pub use params::DecoupledParams;
+pub use state::DecoupledState;
 
 /// 1/INC_STALE_RAD²: `q_inc` is rebuilt once the low-passed gravity has turned by
 /// INC_STALE_RAD = 2⁻¹³ rad (0.007°) since it was last built.
@@ -96,6 +98,7 @@ const INC_FOLD_INV2: u32 = 16;
 use super::elapsed::Elapsed;
 use super::phase::Phase;
 use super::ConfigError;
+use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -209,6 +212,55 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// is used. The heading meanwhile rests on the gyro alone.
     pub fn mag_disturbed_s(&self) -> F {
         self.mag_disturbed_s.s()
+    }
+
+    /// Sets the gyro bias estimate (rad/s, sensor frame), e.g. one saved in flash before a
+    /// reboot, so that the filter need not learn it again at the next rest. Refused
+    /// (`AttitudeError::NonFinite`, state unchanged) if a component is NaN or ±∞; each axis
+    /// is clipped to `bias_max_rad_s`, as the learned estimate is.
+    pub fn set_gyro_bias_rad_s(&mut self, bias_rad_s: [F; 3]) -> Result<(), AttitudeError> {
+        if !bias_rad_s.iter().all(|b| b.is_finite()) {
+            return Err(AttitudeError::NonFinite);
+        }
+        let max = self.params.bias_max_rad_s;
+        self.rest.bias_rad_s = bias_rad_s.map(|b| at_most(at_least(b, -max), max));
+        Ok(())
+    }
+
+    /// The magnetic reference in use (ENU, x east, y north, z up; pointing north and down,
+    /// the magnetometer's unit): the confirmed one, else the provisional one; `None` before
+    /// any steady field was seen.
+    pub fn mag_reference_enu(&self) -> Option<[F; 3]> {
+        self.mag_gate.reference_nav()
+    }
+
+    /// Sets a confirmed magnetic reference (ENU; only its norm and dip matter, its bearing is
+    /// north by definition), e.g. one saved before a reboot: the disturbance gate judges the
+    /// next fields against it at once instead of waiting for a rotation to confirm one, and
+    /// a field it refuses no longer feeds the start's heading. `initialize` and `reset`
+    /// clear it, like everything learned: set it after them.
+    /// Refused, state unchanged: `AttitudeError::NonFinite` if a component is NaN or ±∞,
+    /// `Zero` if it has no horizontal part (no bearing), `OutOfRange` if its norm is above
+    /// the gate's `max_mag_ut`.
+    pub fn set_mag_reference_enu(&mut self, field_enu: [F; 3]) -> Result<(), AttitudeError> {
+        if !field_enu.iter().all(|b| b.is_finite()) {
+            return Err(AttitudeError::NonFinite);
+        }
+        let horizontal2 = field_enu[0] * field_enu[0] + field_enu[1] * field_enu[1];
+        let n2 = horizontal2 + field_enu[2] * field_enu[2];
+        let max = self.params.gate.max_mag_ut;
+        if horizontal2 <= F::ZERO {
+            return Err(AttitudeError::Zero);
+        }
+        if n2 > max * max {
+            return Err(AttitudeError::OutOfRange);
+        }
+        self.mag_gate
+            .set_reference::<M>(field_enu, horizontal2, &self.params);
+        // With a known reference, a field it refuses is refused from the first sample on: it
+        // no longer feeds the start's heading as a better-than-nothing guess.
+        self.heading_steady = true;
+        Ok(())
     }
 
     fn feed_accelerometer(&mut self, acc_m_s2: V3<F>, dt_s: F) {

@@ -17,12 +17,12 @@ const REST_LOWPASS_PER_S: u32 = 2;
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct RestBias<F: Real> {
-    gyro_lp_rad_s: V3<F>,
-    acc_lp_m_s2: V3<F>,
+    pub(super) gyro_lp_rad_s: V3<F>,
+    pub(super) acc_lp_m_s2: V3<F>,
     /// Time the rest conditions have held without a break.
-    still_s: Elapsed<F>,
+    pub(super) still_s: Elapsed<F>,
     /// Whether the low-pass values have been seeded by a first sample.
-    seeded: bool,
+    pub(super) seeded: bool,
     /// The gyro bias estimate, sensor frame.
     pub(super) bias_rad_s: V3<F>,
 }

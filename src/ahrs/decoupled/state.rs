@@ -1,0 +1,263 @@
+//! The whole state of a [`DecoupledFilter`] as plain data, so that firmware can keep what the
+//! filter learned (gyro bias, magnetic reference, sensor-fixed offset, attitude) in flash
+//! across a reboot, and a restored filter continues bit for bit as if it had never stopped.
+
+use super::mag_gate::NormDip;
+use super::DecoupledFilter;
+use crate::ahrs::elapsed::Elapsed;
+use crate::ahrs::phase::Phase;
+use crate::error::AttitudeError;
+use crate::math::Math;
+use crate::quaternion::Quaternion;
+use crate::real::Real;
+
+/// Everything a [`DecoupledFilter`] has learned and integrated, as `#[repr(C)]` plain data of
+/// one scalar type (with the `serde` and `bytemuck` features: serializable, and castable to
+/// bytes for flash). Read it with [`DecoupledFilter::state`] and restore it with
+/// [`DecoupledFilter::set_state`] into a filter built with the same parameters (which are not
+/// part of the state: they are the firmware's).
+///
+/// The fields are public so that the value is plain data; their meaning is the filter's
+/// internals and may change between versions, which [`format`](Self::format) says. Flags are
+/// 0 or 1, counters whole numbers, and each timer is `[total_s, carry_s]` (a compensated sum,
+/// see the filter's timers).
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
+pub struct DecoupledState<F: Real> {
+    /// [`DecoupledState::FORMAT`] of the version that wrote it.
+    pub format: F,
+    /// The integrated gyro frame (q0, q1, q2, q3; unit).
+    pub gyro_frame: [F; 4],
+    /// The inclination correction (q0, q1, q2; q3 = 0; unit).
+    pub inclination: [F; 3],
+    /// The heading correction as (cos δ/2, sin δ/2) (unit).
+    pub heading_half: [F; 2],
+    /// The estimate (q0, q1, q2, q3; unit).
+    pub estimate: [F; 4],
+    /// The two accelerometer low-pass stages and the value the inclination was built from,
+    /// gyro frame, m/s².
+    pub acc_lp_m_s2: [[F; 3]; 3],
+    /// The start's mean field, inclination-corrected frame.
+    pub mag_mean_nav: [F; 3],
+    /// The gyro bias estimate, sensor frame, rad/s.
+    pub gyro_bias_rad_s: [F; 3],
+    /// The rest detector's gyro (rad/s) and accelerometer (m/s²) low-passes.
+    pub rest_lp: [[F; 3]; 2],
+    /// The sensor-fixed magnetic offset, sensor frame, and the last reading it saw (with a
+    /// presence flag).
+    pub mag_offset: [F; 3],
+    /// The previous magnetometer reading of the offset learner, and 1 if there is one.
+    pub mag_offset_last: [F; 4],
+    /// The magnetic gate's smoothed field, reference, candidate and provisional reference,
+    /// each (norm, horizontal, vertical, present).
+    pub mag_fields: [[F; 4]; 4],
+    /// Timers: rest, gate undisturbed, candidate rotation, candidate age, rejection budget,
+    /// provisional rotation, offset learned, offset matched, saturation recovery left, time
+    /// refused as disturbed.
+    pub timers_s: [[F; 2]; 10],
+    /// Accelerometer and magnetometer samples seen since the start (saturated at 2²⁴, beyond
+    /// which only "many" matters).
+    pub samples: [F; 2],
+    /// Flags: accelerometer start running, heading set by a steady field, rest detector
+    /// seeded, gate disturbed, filter started.
+    pub flags: [F; 5],
+}
+
+/// Counters above this are saved as it: exact in f32, and every decision that reads a counter
+/// (is the running-mean start over?) is already taken long before (tau/dt < 2²⁴).
+const COUNT_MAX: u32 = 1 << 24;
+
+impl<F: Real> DecoupledState<F> {
+    /// The layout version this crate writes and reads.
+    pub const FORMAT: u32 = 1;
+}
+
+fn flag<F: Real>(b: bool) -> F {
+    if b {
+        F::ONE
+    } else {
+        F::ZERO
+    }
+}
+
+fn field<F: Real>(f: Option<NormDip<F>>) -> [F; 4] {
+    match f {
+        Some(n) => [n.norm, n.horizontal, n.vertical, F::ONE],
+        None => [F::ZERO; 4],
+    }
+}
+
+fn unfield<F: Real>(f: [F; 4]) -> Option<NormDip<F>> {
+    (f[3] == F::ONE).then_some(NormDip {
+        norm: f[0],
+        horizontal: f[1],
+        vertical: f[2],
+    })
+}
+
+fn quaternion<F: Real>(q: Quaternion<F>) -> [F; 4] {
+    [q.q0, q.q1, q.q2, q.q3]
+}
+
+/// |x|² within the tolerance of a stored unit value of 1.
+fn unit<F: Real>(x: &[F]) -> bool {
+    let n2 = x.iter().fold(F::ZERO, |a, &c| a + c * c);
+    (n2 - F::ONE).abs() <= F::STORED_UNIT_NORM_SQUARED_TOLERANCE
+}
+
+impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
+    /// The whole state as plain data (see [`DecoupledState`]), e.g. to keep in flash.
+    pub fn state(&self) -> DecoupledState<F> {
+        let count = |n: u32| F::from_u32(n.min(COUNT_MAX));
+        let (started, recovery) = self.phase.parts();
+        let g = &self.mag_gate;
+        let o = &self.mag_offset;
+        DecoupledState {
+            format: F::from_u32(DecoupledState::<F>::FORMAT),
+            gyro_frame: quaternion(self.q_gyr),
+            inclination: self.q_inc,
+            heading_half: self.heading_half,
+            estimate: quaternion(self.estimate),
+            acc_lp_m_s2: [self.acc_lp1_m_s2, self.acc_lp2_m_s2, self.acc_at_inc_m_s2],
+            mag_mean_nav: self.mag_mean_nav,
+            gyro_bias_rad_s: self.rest.bias_rad_s,
+            rest_lp: [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2],
+            mag_offset: o.offset,
+            mag_offset_last: match o.last {
+                Some([x, y, z]) => [x, y, z, F::ONE],
+                None => [F::ZERO; 4],
+            },
+            mag_fields: [
+                field(g.current),
+                field(g.reference),
+                field(g.candidate),
+                field(g.provisional),
+            ],
+            timers_s: [
+                self.rest.still_s.parts(),
+                g.undisturbed_s.parts(),
+                g.candidate_s.parts(),
+                g.candidate_age_s.parts(),
+                g.rejected_s.parts(),
+                g.provisional_s.parts(),
+                o.learned_s.parts(),
+                o.matched_s.parts(),
+                recovery.parts(),
+                self.mag_disturbed_s.parts(),
+            ],
+            samples: [count(self.acc_samples), count(self.mag_samples)],
+            flags: [
+                flag(self.acc_starting),
+                flag(self.heading_steady),
+                flag(self.rest.seeded),
+                flag(g.disturbed),
+                flag(started),
+            ],
+        }
+    }
+
+    /// Restores a state read with [`state`](Self::state) (from this filter or another built
+    /// with the same parameters): the filter then continues exactly as the one that wrote it.
+    /// Refused, state unchanged: `AttitudeError::NonFinite` for a NaN or ±∞ value,
+    /// `AttitudeError::Zero` for a rotation that is not unit (or zero), and
+    /// `AttitudeError::OutOfRange` for anything else outside what the filter can hold: another
+    /// [`format`](DecoupledState::format), a flag not 0 or 1, a negative or fractional counter,
+    /// a negative timer, a bias beyond `bias_max_rad_s`, a magnetic value beyond the gate's
+    /// `max_mag_ut`.
+    pub fn set_state(&mut self, s: &DecoupledState<F>) -> Result<(), AttitudeError> {
+        self.check_state(s)?;
+        let b = |x: F| x == F::ONE;
+        let t = |i: usize| Elapsed::from_parts(s.timers_s[i]);
+        let n = |x: F| x.to_f64() as u32;
+        let [g0, g1, g2, g3] = s.gyro_frame;
+        let [e0, e1, e2, e3] = s.estimate;
+        self.q_gyr = Quaternion::new(g0, g1, g2, g3);
+        self.q_inc = s.inclination;
+        self.heading_half = s.heading_half;
+        self.estimate = Quaternion::new(e0, e1, e2, e3);
+        [self.acc_lp1_m_s2, self.acc_lp2_m_s2, self.acc_at_inc_m_s2] = s.acc_lp_m_s2;
+        self.mag_mean_nav = s.mag_mean_nav;
+        self.rest.bias_rad_s = s.gyro_bias_rad_s;
+        [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2] = s.rest_lp;
+        self.rest.still_s = t(0);
+        self.rest.seeded = b(s.flags[2]);
+        let o = &mut self.mag_offset;
+        o.offset = s.mag_offset;
+        let [x, y, z, present] = s.mag_offset_last;
+        o.last = b(present).then_some([x, y, z]);
+        o.learned_s = t(6);
+        o.matched_s = t(7);
+        let g = &mut self.mag_gate;
+        g.current = unfield(s.mag_fields[0]);
+        g.reference = unfield(s.mag_fields[1]);
+        g.candidate = unfield(s.mag_fields[2]);
+        g.provisional = unfield(s.mag_fields[3]);
+        g.undisturbed_s = t(1);
+        g.candidate_s = t(2);
+        g.candidate_age_s = t(3);
+        g.rejected_s = t(4);
+        g.provisional_s = t(5);
+        g.disturbed = b(s.flags[3]);
+        self.phase = Phase::from_parts(b(s.flags[4]), t(8));
+        self.mag_disturbed_s = t(9);
+        self.acc_samples = n(s.samples[0]);
+        self.mag_samples = n(s.samples[1]);
+        self.acc_starting = b(s.flags[0]);
+        self.heading_steady = b(s.flags[1]);
+        Ok(())
+    }
+
+    fn check_state(&self, s: &DecoupledState<F>) -> Result<(), AttitudeError> {
+        let scalars = core::iter::once(s.format)
+            .chain(s.gyro_frame)
+            .chain(s.inclination)
+            .chain(s.heading_half)
+            .chain(s.estimate)
+            .chain(s.acc_lp_m_s2.into_iter().flatten())
+            .chain(s.mag_mean_nav)
+            .chain(s.gyro_bias_rad_s)
+            .chain(s.rest_lp.into_iter().flatten())
+            .chain(s.mag_offset)
+            .chain(s.mag_offset_last)
+            .chain(s.mag_fields.into_iter().flatten())
+            .chain(s.timers_s.into_iter().flatten())
+            .chain(s.samples)
+            .chain(s.flags);
+        let mut all_finite = true;
+        for x in scalars {
+            all_finite &= x.is_finite();
+        }
+        if !all_finite {
+            return Err(AttitudeError::NonFinite);
+        }
+        if !(unit(&s.gyro_frame) && unit(&s.inclination) && unit(&s.heading_half))
+            || !unit(&s.estimate)
+        {
+            return Err(AttitudeError::Zero);
+        }
+        let p = &self.params;
+        let max_mag = p.gate.max_mag_ut;
+        let whole = |x: F| {
+            let v = x.to_f64();
+            v >= 0.0 && v <= f64::from(COUNT_MAX) && v == f64::from(v as u32)
+        };
+        let in_range = s.format == F::from_u32(DecoupledState::<F>::FORMAT)
+            && s.flags
+                .iter()
+                .chain(s.mag_fields.iter().map(|f| &f[3]))
+                .chain(core::iter::once(&s.mag_offset_last[3]))
+                .all(|&f| f == F::ZERO || f == F::ONE)
+            && s.samples.iter().all(|&c| whole(c))
+            && s.timers_s.iter().all(|t| t[0] >= F::ZERO)
+            && s.gyro_bias_rad_s
+                .iter()
+                .all(|b| b.abs() <= p.bias_max_rad_s)
+            && s.mag_offset.iter().all(|b| b.abs() <= max_mag)
+            && s.mag_fields.iter().all(|f| f[0].abs() <= max_mag * F::TWO);
+        if in_range {
+            Ok(())
+        } else {
+            Err(AttitudeError::OutOfRange)
+        }
+    }
+}
