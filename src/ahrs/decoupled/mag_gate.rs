@@ -114,6 +114,8 @@ pub(super) struct MagGate<F: Real> {
     pub(super) provisional_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     pub(super) cos_dip_max: F,
+    /// `settled_s` of the parameters, computed once.
+    pub(super) settled_s: F,
 }
 
 impl<F: Real> MagGate<F> {
@@ -135,6 +137,7 @@ impl<F: Real> MagGate<F> {
             provisional: None,
             provisional_s: Elapsed::zero(),
             cos_dip_max,
+            settled_s: Self::settled_s(p),
         }
     }
 
@@ -253,7 +256,6 @@ impl<F: Real> MagGate<F> {
             return MagUse::Used;
         }
         if steady && self.reference.is_none() {
-            let like = self.like_provisional(current, sample, p);
             // A different steady field replaces the provisional one after more rotation, or,
             // at rest (where rotation cannot decide), once it has stayed consistent for
             // `mag_new_s` (`settled_s`): the provisional field is itself unproven, and a wrong
@@ -263,18 +265,20 @@ impl<F: Real> MagGate<F> {
             // the reduced gain until rotation decides. The candidate itself must differ: a
             // sample that does while the smoothed field has not caught up yet is not a new
             // field, only a doubtful sample.
-            let differs = match (self.provisional, self.candidate) {
-                (Some(old), Some(c)) => !c.close_to(&old, p, cos),
-                _ => false,
+            // Evaluated lazily: the start runs through here every sample.
+            let replaces = || {
+                let by_rotation = self.candidate_s.s()
+                    > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s);
+                let resting = rate2_rad2_s2 < p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s;
+                by_rotation
+                    || (resting
+                        && self.candidate_age_s.s() >= self.settled_s
+                        && match (self.provisional, self.candidate) {
+                            (Some(old), Some(c)) => !c.close_to(&old, p, cos),
+                            _ => false,
+                        })
             };
-            let by_rotation =
-                self.candidate_s.s() > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s);
-            let resting = rate2_rad2_s2 < p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s;
-            let by_age = !by_rotation
-                && resting
-                && differs
-                && self.candidate_age_s.s() >= Self::settled_s(p);
-            if like || by_rotation || by_age {
+            if self.like_provisional(current, sample, p) || replaces() {
                 self.provisional = self.candidate;
                 self.provisional_s = self.candidate_s;
                 return MagUse::Unconfirmed;
@@ -288,8 +292,9 @@ impl<F: Real> MagGate<F> {
         }
     }
 
-    /// Where the ages of the candidate and the provisional field saturate: the longest
-    /// confirmation time (`mag_new_s`, `mag_new_first_s` or `mag_min_undisturbed_s`).
+    /// Where the age of the candidate saturates, and how long it must stay consistent at rest
+    /// to replace the provisional field: the longest confirmation time (`mag_new_s`,
+    /// `mag_new_first_s` or `mag_min_undisturbed_s`).
     fn settled_s(p: &DecoupledParams<F>) -> F {
         at_least(
             at_least(p.mag_new_s, p.mag_new_first_s),
@@ -318,7 +323,7 @@ impl<F: Real> MagGate<F> {
             self.candidate_age_s = Elapsed::zero();
             return;
         };
-        let settled_s = Self::settled_s(p);
+        let settled_s = self.settled_s;
         self.candidate_age_s.add_up_to(dt_s, settled_s);
         if rate2_rad2_s2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.

@@ -417,8 +417,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     ) -> Option<V3<F>> {
         let p = &self.params;
         let reference_nav = self.mag_gate.reference_nav()?;
-        let consistent = self.mag_offset.observe(mag, rate2, dt_s, p);
-        if consistent && rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
+        // `observe` only while turning (a reading kept from before a pause compares as a
+        // jump, and the first one after it teaches nothing: one sample lost).
+        if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s
+            && self.mag_offset.observe(mag, rate2, dt_s, p)
+        {
             let predicted = self.estimate.rotate_nav_to_body(reference_nav);
             self.mag_offset.learn(mag, predicted, dt_s, p);
         }
