@@ -74,3 +74,29 @@ fn calibrations_cast_to_and_from_flash_words() {
     let back: AccelCalibration<f64> = bytemuck::pod_read_unaligned(bytemuck::bytes_of(&a));
     assert_eq!(back, a);
 }
+
+#[test]
+fn a_decoupled_state_casts_to_flash_words_and_back() {
+    use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams, DecoupledState};
+    let mut f = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+    for i in 0..500 {
+        let t = i as f32 * 0.01;
+        f.update(
+            [0.1, 0.0, 0.4],
+            [0.0, 0.3 * t.sin(), 9.8],
+            Some([3.0, 20.0, -40.0]),
+            0.01,
+        );
+    }
+    let state = f.state();
+    // As flash words (85 of them) and as bytes, the way firmware writes a page.
+    let words: &[f32] = bytemuck::cast_slice(core::slice::from_ref(&state));
+    assert_eq!(words.len(), 85);
+    assert_eq!(words[0], 1.0, "the format comes first");
+    let flash: Vec<u8> = bytemuck::cast_slice(words).to_vec();
+    let back: DecoupledState<f32> = bytemuck::pod_read_unaligned(&flash);
+    assert_eq!(back, state);
+    let mut g = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+    g.set_state(&back).unwrap();
+    assert_eq!(g.quaternion(), f.quaternion());
+}

@@ -152,3 +152,29 @@ fn calibrations_round_trip_with_named_fields() {
     assert_eq!(round_trip(&a), a);
     assert!(serde_json::from_str::<MagCalibration<f32>>(r#"{"offset_ut":[1,2]}"#).is_err());
 }
+
+#[test]
+fn a_decoupled_state_round_trips_bit_for_bit() {
+    use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams, DecoupledState};
+    fn run<F: attitude::Real + serde::Serialize + for<'de> serde::Deserialize<'de>>() {
+        let mut f = DecoupledFilter::<F>::new(DecoupledParams::default()).unwrap();
+        for i in 0..500 {
+            let t = F::from_f64(i as f64 * 0.01);
+            let a = [F::ZERO, F::from_f64(0.3) * t, F::from_f64(9.8)];
+            let w = [F::from_f64(0.1), F::ZERO, F::from_f64(0.4)];
+            let m = [3.0, 20.0, -40.0].map(F::from_f64);
+            f.update(w, a, Some(m), F::from_f64(0.01));
+        }
+        let state = f.state();
+        let json = serde_json::to_string(&state).unwrap();
+        assert!(json.starts_with(r#"{"format":1"#), "{json}");
+        let back: DecoupledState<F> = serde_json::from_str(&json).unwrap();
+        // `==` on floats would take 0.0 for -0.0: compare the JSON, which keeps the sign.
+        assert_eq!(serde_json::to_string(&back).unwrap(), json);
+        let mut g = DecoupledFilter::<F>::new(DecoupledParams::default()).unwrap();
+        g.set_state(&back).unwrap();
+        assert_eq!(g.state(), state);
+    }
+    run::<f32>();
+    run::<f64>();
+}

@@ -10,6 +10,7 @@
 
 use serde::{Deserialize, Deserializer, Serialize, Serializer};
 
+use crate::ahrs::DecoupledState;
 use crate::calibration::{AccelCalibration, MagCalibration};
 use crate::dcm::Dcm;
 use crate::error::AttitudeError;
@@ -164,5 +165,26 @@ through_mirror!(
         offset_m_s2: [F; 3],
         matrix: [[F; 3]; 3],
         residual_m_s2: F
+    }
+);
+through_mirror!(
+    DecoupledState,
+    "DecoupledState",
+    DecoupledStateFields {
+        format: F,
+        gyro_frame: [F; 4],
+        inclination: [F; 3],
+        heading_half: [F; 2],
+        estimate: [F; 4],
+        acc_lp_m_s2: [[F; 3]; 3],
+        mag_mean_nav: [F; 3],
+        gyro_bias_rad_s: [F; 3],
+        rest_lp: [[F; 3]; 2],
+        mag_offset: [F; 3],
+        mag_offset_last: [F; 4],
+        mag_fields: [[F; 4]; 4],
+        timers_s: [[F; 2]; 10],
+        samples: [F; 2],
+        flags: [F; 5]
     }
 );
