@@ -230,9 +230,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         if !all_finite {
             return Err(AttitudeError::NonFinite);
         }
-        if !(unit(&s.gyro_frame) && unit(&s.inclination) && unit(&s.heading_half))
-            || !unit(&s.estimate)
-        {
+        let units = [
+            &s.gyro_frame[..],
+            &s.inclination,
+            &s.heading_half,
+            &s.estimate,
+        ];
+        if !units.iter().all(|x| unit(x)) {
             return Err(AttitudeError::Zero);
         }
         let p = &self.params;
