@@ -57,6 +57,13 @@ fn continues_bit_for_bit<F: Real>() {
                 b.set_state(&saved).unwrap();
                 assert_eq!(b.state(), saved, "save at {save_at}");
             }
+            if i == 100 {
+                // A heading set from outside: the start phase `Set` is part of the state.
+                a.set_heading(F::from_f64(0.3)).unwrap();
+                if i >= save_at {
+                    b.set_heading(F::from_f64(0.3)).unwrap();
+                }
+            }
             let (g, acc, m) = sample(i, &mut rng);
             let ra = a.update(cast(g), cast(acc), Some(cast(m)), F::from_f64(DT));
             if i >= save_at {
@@ -99,7 +106,7 @@ fn bad_states_are_refused_and_change_nothing() {
         (|s| s.heading_half = [0.9, 0.0], AttitudeError::Zero),
         (|s| s.format = 2.0, AttitudeError::OutOfRange),
         (|s| s.flags[0] = 0.5, AttitudeError::OutOfRange),
-        (|s| s.samples[1] = -1.0, AttitudeError::OutOfRange),
+        (|s| s.samples[1] = -2.0, AttitudeError::OutOfRange),
         (|s| s.gyro_bias_rad_s[2] = 1.0, AttitudeError::OutOfRange),
         (|s| s.mag_offset[0] = 1e17, AttitudeError::OutOfRange),
     ];

@@ -3,6 +3,7 @@
 
 use super::kernels::renormalize;
 use super::mag_gate::MagUse;
+use super::start::StartPhase;
 use super::DecoupledFilter;
 use crate::ahrs::elapsed::Elapsed;
 use crate::ahrs::heading::turn_to_heading;
@@ -22,7 +23,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// correction continues at its normal gain instead of starting as a running mean (which
     /// would replace it by the next sample's heading).
     fn trust_heading(&mut self) {
-        self.mag_samples = u32::MAX;
+        self.mag_start = StartPhase::Set;
         // Nor is it replaced by doubtful fields as a heading nobody set would be.
         self.heading_steady = true;
     }
@@ -66,8 +67,8 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         if report.gyro == GyroStatus::Saturated {
             // The clipped rate turned the gyro frame wrongly: what the low-passes hold is stale.
             // Restarted as running means, inclination and heading re-converge as at start-up.
-            self.acc_samples = 0;
-            self.mag_samples = 0;
+            self.acc_start = StartPhase::FRESH;
+            self.mag_start = StartPhase::FRESH;
         }
         let acc = (report.accel == AccelStatus::Used).then_some(accel_m_s2);
 
@@ -120,7 +121,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.acc_lp2_m_s2 = up;
         self.acc_at_inc_m_s2 = up;
         // Likewise for the inclination: the low-pass continues from gravity at normal gain.
-        self.acc_samples = u32::MAX;
+        self.acc_start = StartPhase::Set;
         self.trust_heading();
         self.estimate = q;
         self.phase.start();

@@ -81,6 +81,7 @@ mod mag_gate;
 mod mag_offset;
 mod params;
 mod rest;
+mod start;
 mod state;
 
 pub use params::DecoupledParams;
@@ -112,6 +113,7 @@ use kernels::{
 use mag_gate::{MagGate, MagUse};
 use mag_offset::MagOffset;
 use rest::RestBias;
+use start::StartPhase;
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
 ///
@@ -132,7 +134,8 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     /// First and second low-pass stage of the accelerometer in the gyro frame.
     acc_lp1_m_s2: V3<F>,
     acc_lp2_m_s2: V3<F>,
-    acc_samples: u32,
+    /// The inclination's start (running mean or low-pass).
+    acc_start: StartPhase,
     /// Whether the accelerometer low-pass is still a running mean (the inclination may be
     /// far off).
     acc_starting: bool,
@@ -143,7 +146,8 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     /// Rz(δ) as (cos δ/2, sin δ/2): kept as a unit pair rather than an angle, so that neither
     /// applying nor correcting it needs a sin/cos call in steady state.
     heading_half: [F; 2],
-    mag_samples: u32,
+    /// The heading's start (running mean or low-pass).
+    mag_start: StartPhase,
     /// The running mean of the magnetometer in the gyro frame during the heading start,
     /// expressed in the inclination-corrected frame of the current `q_inc`.
     mag_mean_nav: V3<F>,
@@ -173,14 +177,14 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             q_gyr: Quaternion::IDENTITY,
             acc_lp1_m_s2: [F::ZERO; 3],
             acc_lp2_m_s2: [F::ZERO; 3],
-            acc_samples: 0,
+            acc_start: StartPhase::FRESH,
             acc_starting: true,
             acc_at_inc_m_s2: [F::ZERO; 3],
             mag_mean_nav: [F::ZERO; 3],
             heading_steady: false,
             q_inc: [F::ONE, F::ZERO, F::ZERO],
             heading_half: [F::ONE, F::ZERO],
-            mag_samples: 0,
+            mag_start: StartPhase::FRESH,
             rest: RestBias::new(),
             mag_gate: MagGate::new::<M>(&params),
             mag_offset: MagOffset::new(),
@@ -268,10 +272,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         // Two equal stages of half the time constant: critically damped, no overshoot, and
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
         let k_lp = lowpass_gain(self.params.tau_acc_s * F::HALF, dt_s);
-        let count = F::from_u32(self.acc_samples) + F::ONE;
-        // 1/count > k_lp without the division, which the start alone needs.
-        self.acc_starting = k_lp * count < F::ONE;
-        if self.acc_starting {
+        let mean_count = self.acc_start.mean_count(k_lp);
+        self.acc_starting = mean_count.is_some();
+        if let Some(count) = mean_count {
             let k_mean = F::ONE / count;
             // Start: one running mean, the best estimate of gravity from what was seen (a
             // second running-mean stage would weight the first, least averaged samples most).
@@ -282,7 +285,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             let stage1 = self.acc_lp1_m_s2;
             lowpass(&mut self.acc_lp2_m_s2, stage1, k_lp);
         }
-        self.acc_samples = self.acc_samples.saturating_add(1);
+        self.acc_start.advance();
 
         let v = self.acc_lp2_m_s2;
         let n2 = dot(v, v);
@@ -355,13 +358,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.heading_steady = true;
         }
         let k_lp = gain * lowpass_gain(self.params.tau_mag_s, dt_s);
-        let count = F::from_u32(self.mag_samples) + F::ONE;
-        self.mag_samples = self.mag_samples.saturating_add(1);
+        let mean_count = self.mag_start.mean_count(k_lp);
+        self.mag_start.advance();
         // Start: the heading is set from the running mean of the field in the gyro frame
         // (almost inertial, like the accelerometer's), projected with today's inclination. A
         // mean of heading *errors* would keep those measured while the inclination was still
         // wrong, and averages ±179° to 0; the mean vector has neither fault.
-        let (field_nav, k) = if k_lp * count < F::ONE {
+        let (field_nav, k) = if let Some(count) = mean_count {
             // The mean of the field in the gyro frame, seen with today's q_inc: linear in the
             // samples, so it follows mag_nav directly (feed_accelerometer turns it with q_inc).
             lowpass(&mut self.mag_mean_nav, mag_nav, F::ONE / count);
@@ -373,7 +376,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             let h2 = mean_nav[0] * mean_nav[0] + mean_nav[1] * mean_nav[1];
             let n2 = h2 + mean_nav[2] * mean_nav[2];
             let w = if n2 > F::ZERO { h2 / n2 } else { F::ZERO };
-            let k = if self.mag_samples == 1 || !self.acc_starting {
+            // count = 1: the first sample, taken whole.
+            let k = if count == F::ONE || !self.acc_starting {
                 F::ONE
             } else {
                 at_least(w, k_lp)

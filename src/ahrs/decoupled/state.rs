@@ -3,6 +3,7 @@
 //! across a reboot, and a restored filter continues bit for bit as if it had never stopped.
 
 use super::mag_gate::NormDip;
+use super::start::StartPhase;
 use super::DecoupledFilter;
 use crate::ahrs::elapsed::Elapsed;
 use crate::ahrs::phase::Phase;
@@ -55,8 +56,9 @@ pub struct DecoupledState<F: Real> {
     /// provisional rotation, offset learned, offset matched, saturation recovery left, time
     /// refused as disturbed.
     pub timers_s: [[F; 2]; 10],
-    /// Accelerometer and magnetometer samples seen since the start (saturated at 2²⁴, beyond
-    /// which only "many" matters).
+    /// The inclination's and the heading's start: samples seen (saturated at 2²⁴, beyond
+    /// which only "many" matters), or −1 for a value set from outside (`set_quaternion`,
+    /// `set_heading`).
     pub samples: [F; 2],
     /// Flags: accelerometer start running, heading set by a steady field, rest detector
     /// seeded, gate disturbed, filter started.
@@ -108,7 +110,10 @@ fn unit<F: Real>(x: &[F]) -> bool {
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// The whole state as plain data (see [`DecoupledState`]), e.g. to keep in flash.
     pub fn state(&self) -> DecoupledState<F> {
-        let count = |n: u32| F::from_u32(n.min(COUNT_MAX));
+        let count = |s: StartPhase| match s {
+            StartPhase::Counting(n) => F::from_u32(n.min(COUNT_MAX)),
+            StartPhase::Set => -F::ONE,
+        };
         let (started, recovery) = self.phase.parts();
         let g = &self.mag_gate;
         let o = &self.mag_offset;
@@ -145,7 +150,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 recovery.parts(),
                 self.mag_disturbed_s.parts(),
             ],
-            samples: [count(self.acc_samples), count(self.mag_samples)],
+            samples: [count(self.acc_start), count(self.mag_start)],
             flags: [
                 flag(self.acc_starting),
                 flag(self.heading_steady),
@@ -161,14 +166,20 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// Refused, state unchanged: `AttitudeError::NonFinite` for a NaN or ±∞ value,
     /// `AttitudeError::Zero` for a rotation that is not unit (or zero), and
     /// `AttitudeError::OutOfRange` for anything else outside what the filter can hold: another
-    /// [`format`](DecoupledState::format), a flag not 0 or 1, a negative or fractional counter,
+    /// [`format`](DecoupledState::format), a flag not 0 or 1, a fractional counter or one below −1,
     /// a negative timer, a bias beyond `bias_max_rad_s`, a magnetic value beyond the gate's
     /// `max_mag_ut`.
     pub fn set_state(&mut self, s: &DecoupledState<F>) -> Result<(), AttitudeError> {
         self.check_state(s)?;
         let b = |x: F| x == F::ONE;
         let t = |i: usize| Elapsed::from_parts(s.timers_s[i]);
-        let n = |x: F| x.to_f64() as u32;
+        let n = |x: F| {
+            if x < F::ZERO {
+                StartPhase::Set
+            } else {
+                StartPhase::Counting(x.to_f64() as u32)
+            }
+        };
         let [g0, g1, g2, g3] = s.gyro_frame;
         let [e0, e1, e2, e3] = s.estimate;
         self.q_gyr = Quaternion::new(g0, g1, g2, g3);
@@ -200,8 +211,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         g.disturbed = b(s.flags[3]);
         self.phase = Phase::from_parts(b(s.flags[4]), t(8));
         self.mag_disturbed_s = t(9);
-        self.acc_samples = n(s.samples[0]);
-        self.mag_samples = n(s.samples[1]);
+        self.acc_start = n(s.samples[0]);
+        self.mag_start = n(s.samples[1]);
         self.acc_starting = b(s.flags[0]);
         self.heading_steady = b(s.flags[1]);
         Ok(())
@@ -243,7 +254,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let max_mag = p.gate.max_mag_ut;
         let whole = |x: F| {
             let v = x.to_f64();
-            v >= 0.0 && v <= f64::from(COUNT_MAX) && v == f64::from(v as u32)
+            v == -1.0 || (v >= 0.0 && v <= f64::from(COUNT_MAX) && v == f64::from(v as u32))
         };
         let in_range = s.format == F::from_u32(DecoupledState::<F>::FORMAT)
             && s.flags
