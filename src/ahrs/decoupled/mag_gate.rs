@@ -34,8 +34,14 @@ use crate::ahrs::elapsed::Elapsed;
 use crate::math::Math;
 use crate::real::Real;
 
-/// 1/τ of the low-pass on the norm and dip that the gate compares (τ = 0.05 s): just enough
-/// to keep magnetometer noise from toggling the decision.
+/// 1/τ of the low-pass on the norm and dip that the gate compares (τ = 0.05 s). Not a tuning
+/// knob: its only job is noise. A MEMS magnetometer reads Earth's ~50 µT with 0.1–0.5 µT of
+/// noise (≤ 1 %), against a band of `mag_norm_rel` (10 %) and `mag_dip_rad` (10°); averaging
+/// the 5–50 samples of 0.05 s (100 Hz–1 kHz) keeps that noise from toggling the decision at
+/// the band's edge. It stays a tenth of `mag_min_undisturbed_s` and shorter than the
+/// 0.1–0.3 s in which a magnet carried past at hand speed changes the field, and each sample
+/// is judged too, so the smoothing never lets the start of a disturbance through. Longer
+/// would blur one disturbance into the next; shorter would not average the noise.
 const MAG_LOWPASS_PER_S: u32 = 20;
 
 /// What the gate lets a magnetometer sample do.
@@ -252,6 +258,12 @@ impl<F: Real> MagGate<F> {
         // the reduced gain, when nothing better exists.
         let steady = self.candidate_age_s.s() >= p.mag_min_undisturbed_s;
         if !self.disturbed {
+            // The budget refills at twice the rate it is spent: it runs out only when the
+            // field is refused more than two thirds of the time. The fallback is for a field
+            // that is wrong most of the time (else the heading would rest on the gyro for
+            // minutes); one that is Earth's a third of the time or more corrects the heading
+            // at full gain whenever it matches, and that is worth more than a reduced gain on
+            // every sample. Not a tuning knob: `mag_max_rejection_s` sets the time scale.
             self.rejected_s.sub_down_to_zero(F::TWO * dt_s);
             return MagUse::Used;
         }

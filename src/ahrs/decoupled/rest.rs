@@ -12,7 +12,13 @@ use crate::ahrs::elapsed::Elapsed;
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
 
-/// 1/τ of the low-pass values the deviations are measured from (τ = 0.5 s).
+/// 1/τ of the low-pass values the deviations are measured from (τ = 0.5 s). Not a tuning
+/// knob: the deviation from a low-pass of τ sees motion faster than about 1/(2πτ) = 0.3 Hz,
+/// which covers what a resting sensor must not do (hand tremor 4–12 Hz, walking 1–2 Hz, a
+/// vehicle's vibration far above); a slow sway below it is caught by the low-pass of the gyro
+/// itself exceeding `rest_gyro_rad_s`. And `rest_min_s` (1.5 s) is three time constants: the
+/// low-pass has settled (e⁻³ = 5 %) before rest is declared and its gyro value, the bias
+/// estimate's input, is trusted.
 const REST_LOWPASS_PER_S: u32 = 2;
 
 #[derive(Clone, Copy, Debug)]
