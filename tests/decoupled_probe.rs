@@ -316,3 +316,33 @@ fn a_wrong_field_at_the_start_does_not_lock_the_true_one_out() {
         }
     }
 }
+
+#[test]
+fn the_offset_estimate_stays_bounded_through_garbage() {
+    // Turning (so the offset learner runs) through 10 s of finite garbage up to 1e19 µT: no
+    // magnet is attached, so whatever it learned came from the garbage (1e17 µT before).
+    const DT: f64 = 0.01;
+    let mut sensor = Sensor::new(5);
+    let mut rng = SplitMix(55);
+    let mut f = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+    let axis = [0.0, 0.0, 1.0];
+    let step = q(axis, TURN_RATE_RAD_S.to_degrees() * DT);
+    let mut truth = q([1.0, 0.0, 0.0], 10.0);
+    let mut largest = 0.0f64;
+    for i in 0..6000 {
+        truth = (truth * step).normalize_or_identity().into_inner();
+        let (g, a, mut m) = sensor.sample(truth, axis.map(|x| x * TURN_RATE_RAD_S));
+        if (3000..4000).contains(&i) {
+            m = garbage_field(&mut rng);
+        }
+        if i == 0 {
+            f.initialize(cast(a), Some(cast(m))).unwrap();
+        } else {
+            f.update(cast(g), cast(a), Some(cast(m)), DT as f32);
+        }
+        let o = f.state().mag_offset.map(f64::from);
+        largest = largest.max(o.iter().fold(0.0, |a, x| a.max(x.abs())));
+    }
+    eprintln!("largest offset estimate: {largest:.3} µT");
+    assert!(largest <= 10.0, "{largest} µT");
+}
