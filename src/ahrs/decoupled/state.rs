@@ -22,6 +22,23 @@ use crate::real::Real;
 /// internals and may change between versions, which [`format`](Self::format) says. Flags are
 /// 0 or 1, counters whole numbers, and each timer is `[total_s, carry_s]` (a compensated sum,
 /// see the filter's timers).
+///
+/// ```
+/// use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
+/// let params = DecoupledParams::<f32>::default();
+/// let mut f = DecoupledFilter::<f32>::new(params).unwrap();
+/// for _ in 0..300 {
+///     f.update([0.0, 0.0, 0.01], [0.0, 0.0, 9.81], Some([0.0, 20.0, -40.0]), 0.01);
+/// }
+/// let saved = f.state(); // to flash (with `bytemuck`: `bytes_of(&saved)`)
+///
+/// // After the reboot: the same parameters, the saved state.
+/// let mut g = DecoupledFilter::<f32>::new(params).unwrap();
+/// g.set_state(&saved).unwrap();
+/// let a = f.update([0.0; 3], [0.0, 0.0, 9.81], None, 0.01);
+/// let b = g.update([0.0; 3], [0.0, 0.0, 9.81], None, 0.01);
+/// assert_eq!((a, f.quaternion()), (b, g.quaternion()));
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C)]
 pub struct DecoupledState<F: Real> {
