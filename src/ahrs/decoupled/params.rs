@@ -41,7 +41,11 @@ pub struct DecoupledParams<F: Real> {
     pub mag_dip_rad: F,
     /// Time a new, different but steady field must be seen during rotation before it replaces
     /// the reference (default 20 s): a homogeneous field looks the same from every attitude, a
-    /// local disturbance does not stay consistent while the sensor turns and moves.
+    /// local disturbance does not stay consistent while the sensor turns and moves. Before a
+    /// first reference is confirmed, it is also how long a different steady field must stay
+    /// consistent at rest to replace the provisional one (at rest rotation cannot decide, and
+    /// a wrong field seen at the start must not lock the true one out): the bound on that
+    /// delay.
     pub mag_new_s: F,
     /// The same for the first reference after a start (default 5 s): there is nothing better
     /// to keep meanwhile, so a shorter confirmation (a few turns of a hand-held sensor) is
