@@ -55,7 +55,7 @@ fn a_unit_quaternion_casts_to_bytes() {
     // The way back: as a Quaternion, normalized (there is no Pod cast into UnitQuaternion).
     let q: Quaternion<f32> = bytemuck::pod_read_unaligned(bytes);
     assert_eq!(q, *u.quaternion()); // the same bits
-    // Re-normalizing a unit value may move its last bit; angle_to resolves that (3.7e-9 rad).
+                                    // Re-normalizing a unit value may move its last bit; angle_to resolves that (3.7e-9 rad).
     assert!(q.try_normalize().unwrap().angle_to(&u) < 1e-7);
 }
 
@@ -75,4 +75,30 @@ fn calibrations_cast_to_and_from_flash_words() {
     };
     let back: AccelCalibration<f64> = bytemuck::pod_read_unaligned(bytemuck::bytes_of(&a));
     assert_eq!(back, a);
+}
+
+#[test]
+fn a_decoupled_state_casts_to_flash_words_and_back() {
+    use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams, DecoupledState};
+    let mut f = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+    for i in 0..500 {
+        let t = i as f32 * 0.01;
+        f.update(
+            [0.1, 0.0, 0.4],
+            [0.0, 0.3 * t.sin(), 9.8],
+            Some([3.0, 20.0, -40.0]),
+            0.01,
+        );
+    }
+    let state = f.state();
+    // As flash words (105 of them) and as bytes, the way firmware writes a page.
+    let words: &[f32] = bytemuck::cast_slice(core::slice::from_ref(&state));
+    assert_eq!(words.len(), 105);
+    assert_eq!(words[0], 2.0, "the format comes first");
+    let flash: Vec<u8> = bytemuck::cast_slice(words).to_vec();
+    let back: DecoupledState<f32> = bytemuck::pod_read_unaligned(&flash);
+    assert_eq!(back, state);
+    let mut g = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+    g.set_state(&back).unwrap();
+    assert_eq!(g.quaternion(), f.quaternion());
 }

@@ -13,6 +13,11 @@
 //! `mag_new_gyro_rad_s`: a homogeneous field looks the same from every attitude, a local
 //! disturbance does not stay consistent while the sensor turns and moves.
 //!
+//! Before any confirmation the first steady field is the provisional reference; a different
+//! one replaces it after more rotation, or, at rest, once it has stayed consistent for
+//! `mag_new_s`: so a wrong field seen at the start (a stuck gyro, a tilted accelerometer, a
+//! magnet since removed) delays the true one by at most that long.
+//!
 //! A sample that matches the reference is trusted only after the match has lasted
 //! `mag_min_undisturbed_s`: a disturbance that turns with the sensor sweeps its norm and dip
 //! through Earth's values by chance, for a moment at a time, and must not pass at full gain.
@@ -29,8 +34,14 @@ use crate::ahrs::elapsed::Elapsed;
 use crate::math::Math;
 use crate::real::Real;
 
-/// 1/τ of the low-pass on the norm and dip that the gate compares (τ = 0.05 s): just enough
-/// to keep magnetometer noise from toggling the decision.
+/// 1/τ of the low-pass on the norm and dip that the gate compares (τ = 0.05 s). Not a tuning
+/// knob: its only job is noise. A MEMS magnetometer reads Earth's ~50 µT with 0.1–0.5 µT of
+/// noise (≤ 1 %), against a band of `mag_norm_rel` (10 %) and `mag_dip_rad` (10°); averaging
+/// the 5–50 samples of 0.05 s (100 Hz–1 kHz) keeps that noise from toggling the decision at
+/// the band's edge. It stays a tenth of `mag_min_undisturbed_s` and shorter than the
+/// 0.1–0.3 s in which a magnet carried past at hand speed changes the field, and each sample
+/// is judged too, so the smoothing never lets the start of a disturbance through. Longer
+/// would blur one disturbance into the next; shorter would not average the noise.
 const MAG_LOWPASS_PER_S: u32 = 20;
 
 /// What the gate lets a magnetometer sample do.
@@ -52,12 +63,12 @@ pub(crate) enum MagUse {
 }
 
 #[derive(Clone, Copy, Debug)]
-struct NormDip<F: Real> {
-    norm: F,
+pub(super) struct NormDip<F: Real> {
+    pub(super) norm: F,
     /// The horizontal (≥ 0) and vertical components: they give the dip angle without an
     /// atan2 (see [`NormDip::close_to`]) and the field vector of a reference without sin/cos.
-    horizontal: F,
-    vertical: F,
+    pub(super) horizontal: F,
+    pub(super) vertical: F,
 }
 
 impl<F: Real> NormDip<F> {
@@ -89,26 +100,28 @@ impl<F: Real> NormDip<F> {
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagGate<F: Real> {
-    current: Option<NormDip<F>>,
-    reference: Option<NormDip<F>>,
+    pub(super) current: Option<NormDip<F>>,
+    pub(super) reference: Option<NormDip<F>>,
     /// How long the field has matched the reference without a break.
-    undisturbed_s: Elapsed<F>,
+    pub(super) undisturbed_s: Elapsed<F>,
     /// `false` once the match has lasted `mag_min_undisturbed_s`.
-    disturbed: bool,
-    candidate: Option<NormDip<F>>,
+    pub(super) disturbed: bool,
+    pub(super) candidate: Option<NormDip<F>>,
     /// Rotation time during which the candidate has stayed consistent.
-    candidate_s: Elapsed<F>,
-    /// Time (rotating or not, saturated at `mag_min_undisturbed_s`) it has stayed consistent.
-    candidate_age_s: Elapsed<F>,
+    pub(super) candidate_s: Elapsed<F>,
+    /// Time (rotating or not, saturated at `settled_s`) it has stayed consistent.
+    pub(super) candidate_age_s: Elapsed<F>,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
-    rejected_s: Elapsed<F>,
+    pub(super) rejected_s: Elapsed<F>,
     /// Before a reference is confirmed: the last steady field the heading used.
-    provisional: Option<NormDip<F>>,
+    pub(super) provisional: Option<NormDip<F>>,
     /// The rotation time during which the provisional field stayed consistent: a new steady
     /// field replaces it once it has stayed consistent during more rotation.
-    provisional_s: Elapsed<F>,
+    pub(super) provisional_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
-    cos_dip_max: F,
+    pub(super) cos_dip_max: F,
+    /// `settled_s` of the parameters, computed once.
+    pub(super) settled_s: F,
 }
 
 impl<F: Real> MagGate<F> {
@@ -130,6 +143,7 @@ impl<F: Real> MagGate<F> {
             provisional: None,
             provisional_s: Elapsed::zero(),
             cos_dip_max,
+            settled_s: Self::settled_s(p),
         }
     }
 
@@ -159,6 +173,21 @@ impl<F: Real> MagGate<F> {
     pub(super) fn reference_nav(&self) -> Option<[F; 3]> {
         let r = self.best_reference()?;
         Some([F::ZERO, r.horizontal, r.vertical])
+    }
+
+    /// Makes `field_nav` (finite, with a horizontal part) the confirmed reference, matched
+    /// from now on: a reference saved before a reboot.
+    pub(super) fn set_reference<M: Math<F>>(
+        &mut self,
+        field_nav: [F; 3],
+        horizontal2: F,
+        p: &DecoupledParams<F>,
+    ) {
+        let r = NormDip::of::<M>(field_nav, horizontal2);
+        self.reference = Some(r);
+        self.candidate = None;
+        self.disturbed = false;
+        self.undisturbed_s.set(p.mag_min_undisturbed_s);
     }
 
     /// Whether one field vector (inclination-corrected frame) matches the best reference.
@@ -229,22 +258,60 @@ impl<F: Real> MagGate<F> {
         // the reduced gain, when nothing better exists.
         let steady = self.candidate_age_s.s() >= p.mag_min_undisturbed_s;
         if !self.disturbed {
+            // The budget refills at twice the rate it is spent: it runs out only when the
+            // field is refused more than two thirds of the time. The fallback is for a field
+            // that is wrong most of the time (else the heading would rest on the gyro for
+            // minutes); one that is Earth's a third of the time or more corrects the heading
+            // at full gain whenever it matches, and that is worth more than a reduced gain on
+            // every sample. Not a tuning knob: `mag_max_rejection_s` sets the time scale.
             self.rejected_s.sub_down_to_zero(F::TWO * dt_s);
-            MagUse::Used
-        } else if steady
-            && self.reference.is_none()
-            && (self.like_provisional(current, sample, p)
-                || self.candidate_s.s() > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s))
-        {
-            self.provisional = self.candidate;
-            self.provisional_s = self.candidate_s;
-            MagUse::Unconfirmed
-        } else if self.rejected_s.s() < p.mag_max_rejection_s {
+            return MagUse::Used;
+        }
+        if steady && self.reference.is_none() {
+            // A different steady field replaces the provisional one after more rotation, or,
+            // at rest (where rotation cannot decide), once it has stayed consistent for
+            // `mag_new_s` (`settled_s`): the provisional field is itself unproven, and a wrong
+            // one from the start (a stuck gyro, a tilted accelerometer, a magnet that went
+            // away) must not lock the true one out until a rotation comes. A magnet brought
+            // close at rest for less than that is refused; one that stays is used only at
+            // the reduced gain until rotation decides. The candidate itself must differ: a
+            // sample that does while the smoothed field has not caught up yet is not a new
+            // field, only a doubtful sample.
+            // Evaluated lazily: the start runs through here every sample.
+            let replaces = || {
+                let by_rotation = self.candidate_s.s()
+                    > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s);
+                let resting = rate2_rad2_s2 < p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s;
+                by_rotation
+                    || (resting
+                        && self.candidate_age_s.s() >= self.settled_s
+                        && match (self.provisional, self.candidate) {
+                            (Some(old), Some(c)) => !c.close_to(&old, p, cos),
+                            _ => false,
+                        })
+            };
+            if self.like_provisional(current, sample, p) || replaces() {
+                self.provisional = self.candidate;
+                self.provisional_s = self.candidate_s;
+                return MagUse::Unconfirmed;
+            }
+        }
+        if self.rejected_s.s() < p.mag_max_rejection_s {
             self.rejected_s.add_up_to(dt_s, p.mag_max_rejection_s);
             MagUse::Disturbed
         } else {
             MagUse::Fallback
         }
+    }
+
+    /// Where the age of the candidate saturates, and how long it must stay consistent at rest
+    /// to replace the provisional field: the longest confirmation time (`mag_new_s`,
+    /// `mag_new_first_s` or `mag_min_undisturbed_s`).
+    fn settled_s(p: &DecoupledParams<F>) -> F {
+        at_least(
+            at_least(p.mag_new_s, p.mag_new_first_s),
+            p.mag_min_undisturbed_s,
+        )
     }
 
     /// Follows a field that differs from the reference and adopts it once it has stayed
@@ -268,8 +335,8 @@ impl<F: Real> MagGate<F> {
             self.candidate_age_s = Elapsed::zero();
             return;
         };
-        self.candidate_age_s
-            .add_up_to(dt_s, p.mag_min_undisturbed_s);
+        let settled_s = self.settled_s;
+        self.candidate_age_s.add_up_to(dt_s, settled_s);
         if rate2_rad2_s2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
             self.candidate_s

@@ -51,13 +51,16 @@
 //!   from every attitude, a local one changes as the sensor turns and moves. Until then a
 //!   steady field is used at `mag_fallback_gain` (and the first steady one stays the
 //!   provisional reference: a different one, at rest, is a magnet coming close as likely as
-//!   Earth's field coming back); a field that changes within `mag_min_undisturbed_s` is not
-//!   used at all. After `mag_max_rejection_s` of refusal the reduced gain resumes, so the
+//!   Earth's field coming back, until it has stayed consistent at rest for `mag_new_s`, so
+//!   that a wrong field from the start cannot lock the true one out); a field that changes
+//!   within `mag_min_undisturbed_s` is not used at all. A field above the gate's
+//!   `max_mag_ut` never reaches any of this. After `mag_max_rejection_s` of refusal the reduced gain resumes, so the
 //!   heading cannot drift on the gyro alone forever.
 //! - *A magnet that turns with the sensor* (`mag_offset`): in the sensor frame it is a
 //!   constant offset, estimated (like a hard-iron offset) from the difference between the
 //!   reading and the reference at the estimated attitude while the sensor turns; the reading
-//!   without it is used once it passes the same gate.
+//!   without it is used once it passes the same gate. A reading that jumps by more than the
+//!   rotation explains teaches it nothing, and it is bounded per axis by `max_mag_ut`.
 //! - *Start*: the accelerometer low-pass starts as one running mean (gain 1/(n+1)) until its
 //!   own gain is larger, so inclination is right within about `tau_acc_s`/2 from any start,
 //!   moving or tilted. The heading starts from the running mean of the field in the gyro
@@ -89,8 +92,11 @@ mod mag_offset;
 mod motion_bias;
 mod params;
 mod rest;
+mod start;
+mod state;
 
 pub use params::DecoupledParams;
+pub use state::DecoupledState;
 
 /// 1/INC_STALE_RAD²: `q_inc` is rebuilt once the low-passed gravity has turned by
 /// INC_STALE_RAD = 2⁻¹³ rad (0.007°) since it was last built.
@@ -104,6 +110,7 @@ const INC_FOLD_INV2: u32 = 16;
 use super::elapsed::Elapsed;
 use super::phase::Phase;
 use super::ConfigError;
+use crate::error::AttitudeError;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
@@ -118,6 +125,7 @@ use mag_gate::{MagGate, MagUse};
 use mag_offset::MagOffset;
 use motion_bias::MotionBias;
 use rest::RestBias;
+use start::StartPhase;
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
 ///
@@ -138,7 +146,8 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     /// First and second low-pass stage of the accelerometer in the gyro frame.
     acc_lp1_m_s2: V3<F>,
     acc_lp2_m_s2: V3<F>,
-    acc_samples: u32,
+    /// The inclination's start (running mean or low-pass).
+    acc_start: StartPhase,
     /// Whether the accelerometer low-pass is still a running mean (the inclination may be
     /// far off).
     acc_starting: bool,
@@ -149,7 +158,8 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     /// Rz(δ) as (cos δ/2, sin δ/2): kept as a unit pair rather than an angle, so that neither
     /// applying nor correcting it needs a sin/cos call in steady state.
     heading_half: [F; 2],
-    mag_samples: u32,
+    /// The heading's start (running mean or low-pass).
+    mag_start: StartPhase,
     /// The running mean of the magnetometer in the gyro frame during the heading start,
     /// expressed in the inclination-corrected frame of the current `q_inc`.
     mag_mean_nav: V3<F>,
@@ -180,14 +190,14 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             q_gyr: Quaternion::IDENTITY,
             acc_lp1_m_s2: [F::ZERO; 3],
             acc_lp2_m_s2: [F::ZERO; 3],
-            acc_samples: 0,
+            acc_start: StartPhase::FRESH,
             acc_starting: true,
             acc_at_inc_m_s2: [F::ZERO; 3],
             mag_mean_nav: [F::ZERO; 3],
             heading_steady: false,
             q_inc: [F::ONE, F::ZERO, F::ZERO],
             heading_half: [F::ONE, F::ZERO],
-            mag_samples: 0,
+            mag_start: StartPhase::FRESH,
             rest: RestBias::new(),
             motion_bias: MotionBias::new(),
             mag_gate: MagGate::new::<M>(&params),
@@ -222,15 +232,63 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.mag_disturbed_s.s()
     }
 
+    /// Sets the gyro bias estimate (rad/s, sensor frame), e.g. one saved in flash before a
+    /// reboot, so that the filter need not learn it again at the next rest. Refused
+    /// (`AttitudeError::NonFinite`, state unchanged) if a component is NaN or ±∞; each axis
+    /// is clipped to `bias_max_rad_s`, as the learned estimate is.
+    pub fn set_gyro_bias_rad_s(&mut self, bias_rad_s: [F; 3]) -> Result<(), AttitudeError> {
+        if !bias_rad_s.iter().all(|b| b.is_finite()) {
+            return Err(AttitudeError::NonFinite);
+        }
+        let max = self.params.bias_max_rad_s;
+        self.rest.bias_rad_s = bias_rad_s.map(|b| at_most(at_least(b, -max), max));
+        Ok(())
+    }
+
+    /// The magnetic reference in use (ENU, x east, y north, z up; pointing north and down,
+    /// the magnetometer's unit): the confirmed one, else the provisional one; `None` before
+    /// any steady field was seen.
+    pub fn mag_reference_enu(&self) -> Option<[F; 3]> {
+        self.mag_gate.reference_nav()
+    }
+
+    /// Sets a confirmed magnetic reference (ENU; only its norm and dip matter, its bearing is
+    /// north by definition), e.g. one saved before a reboot: the disturbance gate judges the
+    /// next fields against it at once instead of waiting for a rotation to confirm one, and
+    /// a field it refuses no longer feeds the start's heading. `initialize` and `reset`
+    /// clear it, like everything learned: set it after them.
+    /// Refused, state unchanged: `AttitudeError::NonFinite` if a component is NaN or ±∞,
+    /// `Zero` if it has no horizontal part (no bearing), `OutOfRange` if its norm is above
+    /// the gate's `max_mag_ut`.
+    pub fn set_mag_reference_enu(&mut self, field_enu: [F; 3]) -> Result<(), AttitudeError> {
+        if !field_enu.iter().all(|b| b.is_finite()) {
+            return Err(AttitudeError::NonFinite);
+        }
+        let horizontal2 = field_enu[0] * field_enu[0] + field_enu[1] * field_enu[1];
+        let n2 = horizontal2 + field_enu[2] * field_enu[2];
+        let max = self.params.gate.max_mag_ut;
+        if horizontal2 <= F::ZERO {
+            return Err(AttitudeError::Zero);
+        }
+        if n2 > max * max {
+            return Err(AttitudeError::OutOfRange);
+        }
+        self.mag_gate
+            .set_reference::<M>(field_enu, horizontal2, &self.params);
+        // With a known reference, a field it refuses is refused from the first sample on: it
+        // no longer feeds the start's heading as a better-than-nothing guess.
+        self.heading_steady = true;
+        Ok(())
+    }
+
     fn feed_accelerometer(&mut self, acc_m_s2: V3<F>, dt_s: F) {
         let acc_gyr = self.q_gyr.rotate_body_to_nav(acc_m_s2);
         // Two equal stages of half the time constant: critically damped, no overshoot, and
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
         let k_lp = lowpass_gain(self.params.tau_acc_s * F::HALF, dt_s);
-        let count = F::from_u32(self.acc_samples) + F::ONE;
-        // 1/count > k_lp without the division, which the start alone needs.
-        self.acc_starting = k_lp * count < F::ONE;
-        if self.acc_starting {
+        let mean_count = self.acc_start.mean_count(k_lp);
+        self.acc_starting = mean_count.is_some();
+        if let Some(count) = mean_count {
             let k_mean = F::ONE / count;
             // Start: one running mean, the best estimate of gravity from what was seen (a
             // second running-mean stage would weight the first, least averaged samples most).
@@ -241,7 +299,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             let stage1 = self.acc_lp1_m_s2;
             lowpass(&mut self.acc_lp2_m_s2, stage1, k_lp);
         }
-        self.acc_samples = self.acc_samples.saturating_add(1);
+        self.acc_start.advance();
 
         let v = self.acc_lp2_m_s2;
         let n2 = dot(v, v);
@@ -314,13 +372,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.heading_steady = true;
         }
         let k_lp = gain * lowpass_gain(self.params.tau_mag_s, dt_s);
-        let count = F::from_u32(self.mag_samples) + F::ONE;
-        self.mag_samples = self.mag_samples.saturating_add(1);
+        let mean_count = self.mag_start.mean_count(k_lp);
+        self.mag_start.advance();
         // Start: the heading is set from the running mean of the field in the gyro frame
         // (almost inertial, like the accelerometer's), projected with today's inclination. A
         // mean of heading *errors* would keep those measured while the inclination was still
         // wrong, and averages ±179° to 0; the mean vector has neither fault.
-        let (field_nav, k) = if k_lp * count < F::ONE {
+        let (field_nav, k) = if let Some(count) = mean_count {
             // The mean of the field in the gyro frame, seen with today's q_inc: linear in the
             // samples, so it follows mag_nav directly (feed_accelerometer turns it with q_inc).
             lowpass(&mut self.mag_mean_nav, mag_nav, F::ONE / count);
@@ -332,7 +390,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             let h2 = mean_nav[0] * mean_nav[0] + mean_nav[1] * mean_nav[1];
             let n2 = h2 + mean_nav[2] * mean_nav[2];
             let w = if n2 > F::ZERO { h2 / n2 } else { F::ZERO };
-            let k = if self.mag_samples == 1 || !self.acc_starting {
+            // count = 1: the first sample, taken whole.
+            let k = if count == F::ONE || !self.acc_starting {
                 F::ONE
             } else {
                 at_least(w, k_lp)
@@ -376,7 +435,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     ) -> Option<V3<F>> {
         let p = &self.params;
         let reference_nav = self.mag_gate.reference_nav()?;
-        if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
+        // `observe` only while turning (a reading kept from before a pause compares as a
+        // jump, and the first one after it teaches nothing: one sample lost).
+        if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s
+            && self.mag_offset.observe(mag, rate2, dt_s, p)
+        {
             let predicted = self.estimate.rotate_nav_to_body(reference_nav);
             self.mag_offset.learn(mag, predicted, dt_s, p);
         }

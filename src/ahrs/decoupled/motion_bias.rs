@@ -75,6 +75,34 @@ impl<F: Real> MotionBias<F> {
         }
     }
 
+    /// The state as plain numbers (for `DecoupledState`): the block time, the two stages of
+    /// both regressor rows, HᵀH, and 1 when the rows are seeded.
+    pub(super) fn parts(&self) -> [F; 20] {
+        let mut p = [F::ZERO; 20];
+        p[0] = self.block_s;
+        let rows = self.rows_lp1.iter().chain(&self.rows_lp2).flatten();
+        for (d, &x) in p[1..13].iter_mut().zip(rows) {
+            *d = x;
+        }
+        p[13..19].copy_from_slice(&self.info);
+        p[19] = if self.seeded { F::ONE } else { F::ZERO };
+        p
+    }
+
+    /// The inverse of [`parts`](Self::parts) (the caller has checked the values).
+    pub(super) fn from_parts(p: &[F; 20]) -> Self {
+        let row = |i: usize| [p[i], p[i + 1], p[i + 2]];
+        let mut info = [F::ZERO; 6];
+        info.copy_from_slice(&p[13..19]);
+        Self {
+            block_s: p[0],
+            rows_lp1: [row(1), row(4)],
+            rows_lp2: [row(7), row(10)],
+            info,
+            seeded: p[19] == F::ONE,
+        }
+    }
+
     /// Forgets H: the inclination-corrected frame jumped (`set_quaternion`), so the rotation's
     /// past is no longer comparable with its present.
     pub(super) fn restart(&mut self) {
