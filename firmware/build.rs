@@ -15,6 +15,8 @@ const ROW_BYTES: usize = 1 + 4 * 4 + 9 * 4;
 /// of at most 2^-30 ≈ 9.3e-10 rad, under 0.05 % of the tightest bound checked (2e-6 rad). The
 /// host parity test quantizes with the same constant.
 use attitude_eval::reference::ANGLE_UNITS_PER_RAD;
+/// Quaternions the bench times each function over (`table::bench_quaternions`).
+const BENCH_QUATERNIONS: usize = 32;
 
 fn main() {
     let out = PathBuf::from(env::var("OUT_DIR").expect("cargo sets OUT_DIR"));
@@ -63,6 +65,21 @@ fn main() {
         }
     }
     assert_eq!(table.len() % ROW_BYTES, 0);
+    // The bench's inputs, the first BENCH_QUATERNIONS `uniform` quaternions, in a file of their
+    // own: the bench links 512 bytes instead of the whole table, which the micro:bit's flash
+    // cannot hold beside the bench's code.
+    let uniform = kinds
+        .iter()
+        .position(|k| k == "uniform")
+        .expect("uniform rows") as u8;
+    let bench: Vec<u8> = table
+        .chunks_exact(ROW_BYTES)
+        .filter(|row| row[0] == uniform)
+        .take(BENCH_QUATERNIONS)
+        .flat_map(|row| row[1..17].to_vec())
+        .collect();
+    assert_eq!(bench.len(), 16 * BENCH_QUATERNIONS, "too few uniform rows");
+    fs::write(out.join("bench_quaternions.bin"), &bench).expect("write bench_quaternions.bin");
     assert!(table.len() / ROW_BYTES > 2000, "reference file truncated");
     fs::write(out.join("reference.bin"), &table).expect("write reference.bin");
 
@@ -71,6 +88,12 @@ fn main() {
     writeln!(src, "pub const KINDS: &[&str] = &{kinds:?};").unwrap();
     writeln!(src, "/// Bytes per row in `reference.bin`.").unwrap();
     writeln!(src, "pub const ROW_BYTES: usize = {ROW_BYTES};").unwrap();
+    writeln!(src, "/// Quaternions in `bench_quaternions.bin`.").unwrap();
+    writeln!(
+        src,
+        "pub const BENCH_QUATERNIONS: usize = {BENCH_QUATERNIONS};"
+    )
+    .unwrap();
     fs::write(out.join("reference_layout.rs"), src).expect("write reference_layout.rs");
 
     write_broad_slice(&out);

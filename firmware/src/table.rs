@@ -11,6 +11,19 @@ pub fn rows() -> impl Iterator<Item = Row<'static>> {
     TABLE.chunks_exact(ROW_BYTES).map(decode)
 }
 
+/// The first `BENCH_QUATERNIONS` quaternions of kind `uniform`, `[w, x, y, z]`, in file order:
+/// the bench's inputs, stored apart so that the bench does not link the whole table.
+pub fn bench_quaternions() -> [[f32; 4]; BENCH_QUATERNIONS] {
+    static BENCH: &[u8] = include_bytes!(concat!(env!("OUT_DIR"), "/bench_quaternions.bin"));
+    let mut out = [[0.0; 4]; BENCH_QUATERNIONS];
+    for (q, bytes) in out.iter_mut().zip(BENCH.chunks_exact(16)) {
+        for (c, b) in q.iter_mut().zip(bytes.chunks_exact(4)) {
+            *c = f32::from_le_bytes(b.try_into().unwrap_or([0; 4]));
+        }
+    }
+    out
+}
+
 /// Number of rows.
 pub fn len() -> usize {
     TABLE.len() / ROW_BYTES

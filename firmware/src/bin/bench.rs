@@ -27,7 +27,7 @@ use cortex_m_rt::entry;
 use cortex_m_semihosting::hprintln;
 
 /// Distinct inputs (unit quaternions from the reference file, kind `uniform`).
-const INPUTS: usize = 32;
+const INPUTS: usize = table::BENCH_QUATERNIONS;
 /// SysTick is a 24-bit down counter.
 const SYST_MASK: u32 = 0x00FF_FFFF;
 
@@ -243,14 +243,7 @@ fn main() -> ! {
         milli_instr_per_tick: milli,
     };
 
-    let mut quats = [Quaternion::<f32>::IDENTITY; INPUTS];
-    let mut uniform = table::rows().filter(|r| r.kind == "uniform");
-    for slot in quats.iter_mut() {
-        if let Some(r) = uniform.next() {
-            let [a, b, c, d] = r.q;
-            *slot = Quaternion::new(a, b, c, d);
-        }
-    }
+    let quats = table::bench_quaternions().map(|[a, b, c, d]| Quaternion::<f32>::new(a, b, c, d));
     // Drifted by 0.1 %, as an integrator leaves them between normalizations.
     let drifted =
         quats.map(|q| Quaternion::new(q.q0 * 1.001, q.q1 * 1.001, q.q2 * 1.001, q.q3 * 1.001));
@@ -261,10 +254,8 @@ fn main() -> ! {
     // z_sensor = −z_frd = z_rfu. The same numbers.
     let marg_frd = &marg;
     // The same samples in FRD axes of an unmounted sensor (x ↔ y, z negated): the convention
-    // alone, without a mounting. M4F only: the M0's flash has no room for another row.
-    #[cfg(target_abi = "eabihf")]
+    // alone, without a mounting.
     let frd = |v: [f32; 3]| [v[1], v[0], -v[2]];
-    #[cfg(target_abi = "eabihf")]
     let marg_ned = marg.map(|s| hot::ImuSample {
         gyro_rad_s: frd(s.gyro_rad_s),
         accel_m_s2: frd(s.accel_m_s2),
@@ -402,7 +393,6 @@ fn main() -> ! {
                         &marg,
                         hot::decoupled_update::<f32, $backend>,
                     );
-                    #[cfg(target_abi = "eabihf")]
                     bench.report_mut(
                         $name,
                         "decoupled_marg_ned",
@@ -443,7 +433,7 @@ fn main() -> ! {
 }
 
 /// The calibration rows (f32 through its default backend, so one column "-"). Cortex-M4F only:
-/// the Cortex-M0's 256 KiB of flash holds the bench's other rows but not the soft-float fit.
+/// on the Cortex-M0 the fit overflows the stack in the micro:bit's 16 KiB of RAM.
 #[cfg(target_abi = "eabihf")]
 fn bench_calibration(bench: &mut Bench, marg: &[hot::ImuSample<f32>; INPUTS]) {
     let marg = *marg;
