@@ -232,8 +232,12 @@ impl<F: Real, const N: usize> MagCalibrator<F, N> {
         let mut kept = 0;
         for i in 0..self.len.min(N) {
             let s = self.samples[i];
+            // kept ≤ i < N, but the optimizer does not see it: `get_mut` keeps the loop free
+            // of a panic path (the firmware's link-time proof).
             if self.far_from_all(s, kept) {
-                self.samples[kept] = s;
+                if let Some(slot) = self.samples.get_mut(kept) {
+                    *slot = s;
+                }
                 kept += 1;
             }
         }
