@@ -3,8 +3,14 @@
 //!
 //! A plain `t += dt` in f32 stops counting once dt falls below half an ulp of t: at 3 s for
 //! dt < 1.2e-7 s, at 32768 s (9 h) for dt < 2 ms. The rounding error of each addition is
-//! kept instead (the two-sum of Møller and Knuth) and added back with the next step, so the
-//! sum is exact to one ulp of the total for any number of steps of any size.
+//! kept instead and added back with the next step (compensated summation), so the sum is
+//! exact to about one ulp of the total for any number of steps of any size.
+//!
+//! The error is taken with Fast2Sum (Dekker: 3 operations), not the 6 of the two-sum: it is
+//! exact whenever the total is at least as large as the step, which is the only case in which
+//! a step can be lost. A step larger than the total (the first steps, a jump of dt) adds at
+//! most half an ulp of the new total; such a step at least doubles the total, so all of them
+//! together stay within one ulp of it. A timer at its cap does not add at all.
 
 use crate::real::Real;
 
@@ -31,21 +37,28 @@ impl<F: Real> Elapsed<F> {
         self.s
     }
 
-    /// Adds `dt_s` (finite, ≥ 0) exactly.
-    #[inline]
-    pub(crate) fn add(&mut self, dt_s: F) {
-        let y = dt_s + self.carry;
+    /// Adds `y` (the step plus the carry) and keeps the new carry: Fast2Sum, exact when
+    /// |s| ≥ |y| (see the module docs for the other case).
+    #[inline(always)]
+    fn add_carried(&mut self, y: F) {
         let t = self.s + y;
-        // Two-sum: the exact rounding error of s + y, whichever is larger.
-        let z = t - self.s;
-        self.carry = (self.s - (t - z)) + (y - z);
+        self.carry = y - (t - self.s);
         self.s = t;
     }
 
+    /// Adds `dt_s` (finite, ≥ 0) exactly.
+    #[inline]
+    pub(crate) fn add(&mut self, dt_s: F) {
+        self.add_carried(dt_s + self.carry);
+    }
+
     /// Adds `dt_s`, but never beyond `cap_s` (a timer that only needs to reach a threshold
-    /// need not grow without bound).
+    /// need not grow without bound). At the cap it costs a comparison.
     #[inline]
     pub(crate) fn add_up_to(&mut self, dt_s: F, cap_s: F) {
+        if self.s >= cap_s {
+            return;
+        }
         self.add(dt_s);
         if self.s >= cap_s {
             *self = Self {
@@ -58,8 +71,11 @@ impl<F: Real> Elapsed<F> {
     /// Subtracts `dt_s` (finite, ≥ 0), never below zero.
     #[inline]
     pub(crate) fn sub_down_to_zero(&mut self, dt_s: F) {
-        self.add(F::ZERO - dt_s);
-        if self.s <= F::ZERO {
+        let y = self.carry - dt_s;
+        // Above zero after the step means s > |y|: Fast2Sum is exact.
+        if self.s + y > F::ZERO {
+            self.add_carried(y);
+        } else {
             *self = Self::zero();
         }
     }
@@ -91,6 +107,43 @@ mod tests {
             left.sub_down_to_zero(1e-7);
         }
         assert!((left.s() - 2.9).abs() < 1e-6, "{}", left.s());
+    }
+
+    #[test]
+    fn steps_of_any_size_sum_to_within_an_ulp() {
+        // Steps from 1e-9 s to 0.5 s in a fixed pseudo-random order, including steps far
+        // larger than the total (where Fast2Sum is not exact): the sum stays within a few
+        // ulp of the exact (f64) one.
+        let mut t = Elapsed::<f32>::zero();
+        let mut exact = 0.0f64;
+        let mut x = 12345u32;
+        for _ in 0..200_000 {
+            x = x.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            let dt =
+                10f32.powi(-((x >> 28) as i32 % 10)) * 0.5 * ((x >> 8) & 0xFFFF) as f32 / 65536.0;
+            t.add(dt);
+            exact += f64::from(dt);
+        }
+        let ulp = f64::from(f32::EPSILON) * exact;
+        let err = (f64::from(t.s()) + f64::from(t.carry) - exact).abs();
+        assert!(
+            err <= 2.0 * ulp,
+            "error {err} s, ulp {ulp} s, total {exact} s"
+        );
+        assert!(
+            (f64::from(t.s()) - exact).abs() <= ulp,
+            "{} vs {exact}",
+            t.s()
+        );
+    }
+
+    #[test]
+    fn a_capped_timer_stays_at_its_cap() {
+        let mut t = Elapsed::<f32>::zero();
+        t.add_up_to(2.0, 1.5);
+        assert_eq!((t.s(), t.carry), (1.5, 0.0));
+        t.add_up_to(1e-3, 1.5);
+        assert_eq!((t.s(), t.carry), (1.5, 0.0));
     }
 
     #[test]

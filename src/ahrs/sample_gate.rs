@@ -155,6 +155,15 @@ impl<F: Real> SampleGate<F> {
         // NaN and ±∞ fail `≤ max`, so the finite check is only needed to name the reason.
         let [x, y, z] = gyro_rad_s.map(|w| w.abs());
         let max = self.max_rate_rad_s;
+        // Nearly every sample is below both limits: one comparison per axis against the
+        // lower of the two decides it, the reason is looked for only otherwise.
+        let below = match self.gyro_range_rad_s {
+            Some(r) if r < max => r,
+            _ => max,
+        };
+        if x < below && y < below && z < below {
+            return GyroStatus::Integrated;
+        }
         if !(x <= max && y <= max && z <= max) {
             return if vec3::is_finite(gyro_rad_s) {
                 GyroStatus::OverRange

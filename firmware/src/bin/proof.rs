@@ -288,7 +288,11 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(gate.judge_mag(Some(mag), || accel));
     keep(gate.judge_start::<M>(accel, Some(mag)));
 
-    calibration::<F>(gyro, accel, mag, dt);
+    // f64 calibration (soft-double on both targets) does not fit the micro:bit's 256 KiB beside
+    // everything else; the Cortex-M4F build proves it. The condition is constant per build.
+    if cfg!(target_abi = "eabihf") || core::mem::size_of::<F>() == 4 {
+        calibration::<F>(gyro, accel, mag, dt);
+    }
 }
 
 /// The calibration API (it picks its backend from `F`, so once per scalar type is enough; it
