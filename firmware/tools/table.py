@@ -45,6 +45,9 @@ SYMBOL = {
     "decoupled_marg_ned_yaw45": "framed_decoupled_update",
 }
 
+# Flash rows of a wrapper whose first bench row's label does not name it.
+SYMBOL_LABEL = {"framed_decoupled_update": "`Framed<DecoupledFilter, NedFrd>` update"}
+
 
 def bench(path):
     out = {}
@@ -103,7 +106,9 @@ def main(m4f_log, m0_log, m4f_graph, m0_graph):
         if sym in seen:
             continue
         seen.add(sym)
-        if sym != fn:
+        if sym in SYMBOL_LABEL:
+            label = SYMBOL_LABEL[sym]
+        elif sym != fn:
             label = label.split(" update")[0] + " update"
         cells = [(lookup(g, sym, be) or ("",))[0] for g in (g4, g0) for be in backends]
         if fn == "all f32 hot functions":

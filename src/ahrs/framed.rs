@@ -17,16 +17,16 @@ use crate::real::Real;
 ///
 /// Cost: the relabelling is a permutation with signs fixed by the type; an axis-aligned
 /// mounting is a 3×3 product with exact 0/±1 entries (exact), any other one rotation per
-/// vector, both one branch-free product per vector. Measured on the emulated Cortex-M4F
-/// (`firmware/bench.sh`, f32, `Fast`, `DecoupledFilter` MARG): 928.7 instructions plain,
-/// 962.7 `framed::<NedFrd>` without a mounting (the relabelled samples are copied before the
-/// filter's update is called), 1009.7 with `roll_180_yaw_90` or `yaw_45` (the product costs
-/// the same for both). Every sample is turned into the body frame before the filter, so
-/// the filter runs as it would on an unmounted sensor; the gyro's clipping
+/// vector, both one branch-free product per vector. On the emulated Cortex-M4F (f32, `Fast`,
+/// `DecoupledFilter` MARG) the relabelling adds 34 instructions per update to the plain
+/// filter's (the relabelled samples are copied before its update is called) and a mounting 47
+/// more, the same for an axis-aligned and any other one (figures and command in
+/// `docs/firmware.md`). Every sample is turned into the body frame before the filter, so the
+/// filter runs as it would on an unmounted sensor, and its start, its heading without a
+/// magnetometer included, is the body's; the gyro's clipping
 /// ([`SampleGate::gyro_range_rad_s`](crate::ahrs::SampleGate::gyro_range_rad_s)) is then judged
 /// on the body's axes, which for an axis-aligned mounting are the sensor's axes renamed, and
 /// for any other mixes two sensor axes (set the range lower by the factor cos 45° to be safe).
-///
 /// ```
 /// use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
 /// use attitude::frames::{BoardRotation, Mounting, NedFrd};
