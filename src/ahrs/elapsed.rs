@@ -53,7 +53,8 @@ impl<F: Real> Elapsed<F> {
     }
 
     /// Adds `dt_s`, but never beyond `cap_s` (a timer that only needs to reach a threshold
-    /// need not grow without bound). At the cap it costs a comparison.
+    /// need not grow without bound). At the cap it costs a comparison. Every caller passes
+    /// the same cap at every call (a parameter fixed at construction).
     #[inline]
     pub(crate) fn add_up_to(&mut self, dt_s: F, cap_s: F) {
         if self.s >= cap_s {
