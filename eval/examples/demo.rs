@@ -5,6 +5,11 @@
 //! ```text
 //! cargo run --release --example demo [-- FILE.csv.gz]
 //! ```
+//!
+//! It is an example of `attitude-eval` (whose loader and metric it uses), not of the crate: an
+//! example builds every dev-dependency of its package, and the crate's (proptest and the rest
+//! of the test tooling) would double the first build. `cargo run --example demo` finds it from
+//! the repository's root as well, since `eval/` is a default member of the workspace.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -14,7 +19,7 @@ use attitude::frames::{Attitude, EnuRfu, NedFrd, NwuFlu};
 use attitude::Quaternion;
 use attitude_eval::{metric, trial};
 
-const SAMPLE: &str = "examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
+const SAMPLE: &str = "../examples/data/07_undisturbed_fast_rotation_B_first60s.csv.gz";
 
 fn main() -> ExitCode {
     let path = std::env::args_os()
