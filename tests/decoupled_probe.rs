@@ -144,8 +144,8 @@ fn worst_error_turning_with_a_bias<F: Real>() -> f64 {
     const DT: f64 = 0.002;
     let mut sensor = Sensor::new(17);
     sensor.gyro_bias_rad_s = [0.5f64.to_radians(); 3];
-    let axis = [0.5, -0.3, 1.0];
-    let n = (axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]) as f64;
+    let axis: [f64; 3] = [0.5, -0.3, 1.0];
+    let n = axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2];
     let w_body = axis.map(|x: f64| x / n.sqrt() * 30f64.to_radians());
     let step = UnitQuaternion::from_axis_angle(w_body, 30f64.to_radians() * DT).into_inner();
     let mut truth = q([1.0, 0.0, 0.0], 10.0);
@@ -196,7 +196,7 @@ fn garbage_field(rng: &mut SplitMix) -> [f64; 3] {
 /// The truth of the garbage runs: turning about a tilted axis at 30 °/s, so that the
 /// magnetic reference is confirmed by rotation and the offset learner runs.
 const TURN_AXIS: [f64; 3] = [0.3, -0.2, 1.0];
-const TURN_RATE_RAD_S: f64 = 0.5236;
+const TURN_RATE_RAD_S: f64 = core::f64::consts::FRAC_PI_6; // 30 °/s
 
 /// What happens to each sample in a scripted run.
 #[derive(Clone, Copy, PartialEq)]

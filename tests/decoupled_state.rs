@@ -148,6 +148,9 @@ fn a_restored_filter_continues_bit_for_bit() {
     continues_bit_for_bit::<f64>();
 }
 
+/// A change that makes a saved state invalid.
+type Spoil = fn(&mut DecoupledState<f32>);
+
 #[test]
 fn bad_states_are_refused_and_change_nothing() {
     let mut rng = SplitMix(3);
@@ -157,7 +160,7 @@ fn bad_states_are_refused_and_change_nothing() {
         f.update(cast(g), cast(a), Some(cast(m)), DT as f32);
     }
     let good = f.state();
-    let cases: [(fn(&mut DecoupledState<f32>), AttitudeError); 12] = [
+    let cases: [(Spoil, AttitudeError); 12] = [
         (|s| s.gyro_frame[1] = f32::NAN, AttitudeError::NonFinite),
         (
             |s| s.timers_s[3][1] = f32::INFINITY,
