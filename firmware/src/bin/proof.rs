@@ -182,7 +182,14 @@ fn exercise<F: Real, M: Math<F>>() {
     keep(attitude::WithMath::<F, M>::new(input(1.5)).safe_asin());
     keep(attitude::safe_asin(input::<F>(-0.3)));
 
-    exercise_ahrs::<F, M>(q);
+    // The Cortex-M0's 256 KiB of flash hold the f32 filters and calibration beside every
+    // conversion of both scalars, not the f64 filters as well (soft-double, tens of KiB): there
+    // the estimation is proven in f32, the scalar a target without an FPU runs it in, and the
+    // Cortex-M4F build proves the f64 instances. The condition is a constant, so the f64
+    // instance is not linked on the M0 at all.
+    if cfg!(target_abi = "eabihf") || core::mem::size_of::<F>() == 4 {
+        exercise_ahrs::<F, M>(q);
+    }
 }
 
 /// The attitude filters and gyro integration: construction, initialization, updates (IMU and
@@ -288,13 +295,7 @@ fn exercise_ahrs<F: Real, M: Math<F>>(q: Quaternion<F>) {
     keep(gate.judge_mag(Some(mag), || accel));
     keep(gate.judge_start::<M>(accel, Some(mag)));
 
-    // The Cortex-M0's 256 KiB of flash hold the f32 calibration beside the rest of the proof,
-    // not the f64 one as well (its soft-double fit is some 30 KiB): there the calibration is
-    // proven in f32, the scalar a target without an FPU calibrates in. The condition is a
-    // constant, so the f64 instance is not linked there at all.
-    if cfg!(target_abi = "eabihf") || core::mem::size_of::<F>() == 4 {
-        calibration::<F>(gyro, accel, mag, dt);
-    }
+    calibration::<F>(gyro, accel, mag, dt);
 }
 
 /// The calibration API (it picks its backend from `F`, so once per scalar type is enough; it
