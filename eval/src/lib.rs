@@ -4,7 +4,7 @@
 //! `euler` example's line parser, the benchmark inputs and the firmware's reference-vector check.
 //!
 //! The `no_std` core (the BROAD [`Sample`](sample::Sample), the [`metric`], the firmware's
-//! [`slice`] and [`slice_run`], the [`reference`] check, the [`euler_line`] parser and the update
+//! [`slice`](mod@slice) and [`slice_run`], the [`reference`](mod@reference) check, the [`euler_line`] parser and the update
 //! [`tally`]) builds without the default `std` feature, so the firmware uses the same code as the
 //! host. The loader, runs, command line, plot, sweep and benchmark inputs need `std`.
 #![cfg_attr(not(feature = "std"), no_std)]

@@ -1,5 +1,5 @@
 //! The recommended filter (`DecoupledFilter`, f32, default backend) over the BROAD slice of
-//! [`slice`](crate::slice), scored with BROAD's [`metric`](crate::metric): the run the
+//! [`slice`](mod@crate::slice), scored with BROAD's [`metric`]: the run the
 //! firmware does on the target and `tests/broad_firmware_slice.rs` repeats on the host.
 //!
 //! The filter is used through `new`, `update` and `quaternion` only, so a change of its other
