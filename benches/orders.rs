@@ -11,8 +11,7 @@
 
 use attitude::{Fast, Libm, Math, Micromath, Quaternion};
 use attitude_eval::bench_inputs;
-use std::hint::black_box;
-use std::time::Instant;
+use attitude_eval::interleave::{median, ratios, seconds_per_round};
 
 type Contender = (&'static str, &'static str, fn(&Quaternion<f32>) -> [f32; 3]);
 
@@ -44,30 +43,6 @@ const CONTENDERS: [Contender; 9] = [
     ("zyx", "micromath", zyx::<Micromath>),
 ];
 
-/// Seconds for `passes` passes of `f` over `qs`.
-fn time(f: fn(&Quaternion<f32>) -> [f32; 3], qs: &[Quaternion<f32>], passes: u32) -> f64 {
-    let start = Instant::now();
-    for _ in 0..passes {
-        for q in qs {
-            black_box(f(black_box(q)));
-        }
-    }
-    start.elapsed().as_secs_f64()
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n == 0 {
-        return f64::NAN;
-    }
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
 fn main() {
     let smoke = std::env::args().any(|a| a == "--test");
     let (rounds, passes) = if smoke { (3, 1) } else { (101, 20) };
@@ -75,17 +50,8 @@ fn main() {
         .into_iter()
         .map(Quaternion::from_array)
         .collect();
-    // Warm the caches and the branch predictors once for every contender.
-    for (_, _, f) in CONTENDERS {
-        time(f, &qs, passes);
-    }
-    let mut seconds: Vec<Vec<f64>> = vec![Vec::new(); CONTENDERS.len()];
-    for round in 0..rounds {
-        for k in 0..CONTENDERS.len() {
-            let i = (round + k) % CONTENDERS.len();
-            seconds[i].push(time(CONTENDERS[i].2, &qs, passes));
-        }
-    }
+    let functions = CONTENDERS.map(|(_, _, f)| f);
+    let seconds = seconds_per_round(&functions, &qs, rounds, passes);
     let calls = f64::from(passes) * qs.len() as f64;
     println!(
         "to_euler (f32), {rounds} interleaved rounds of {passes} passes over {} quaternions",
@@ -96,15 +62,10 @@ fn main() {
             .iter()
             .position(|(o, _, _)| o == order)
             .unwrap_or(i);
-        let ratios = seconds[i]
-            .iter()
-            .zip(&seconds[reference])
-            .map(|(t, r)| t / r)
-            .collect();
         println!(
             "  {order:<9} {backend:<10} {:7.2} ns/call (median)  {:.2}x fast (median ratio)",
             median(seconds[i].clone()) / calls * 1e9,
-            median(ratios)
+            median(ratios(&seconds[i], &seconds[reference]))
         );
     }
 }

@@ -28,6 +28,8 @@ pub mod filters;
 #[cfg(feature = "std")]
 pub mod frame;
 #[cfg(feature = "std")]
+pub mod interleave;
+#[cfg(feature = "std")]
 pub mod plot;
 #[cfg(feature = "std")]
 pub mod run;

@@ -13,8 +13,7 @@ use attitude_eval::bench_inputs as inputs;
 use attitude_peers::zyx as peers;
 
 use attitude::Quaternion;
-use std::hint::black_box;
-use std::time::Instant;
+use attitude_eval::interleave::{median, ratios, seconds_per_round};
 
 type Contender = (&'static str, fn(&[f32; 4]) -> [f32; 3]);
 
@@ -29,42 +28,12 @@ const CONTENDERS: [Contender; 3] = [
     ("nalgebra", peers::nalgebra_zyx),
 ];
 
-/// Seconds for `passes` passes of `f` over `qs`.
-fn time(f: fn(&[f32; 4]) -> [f32; 3], qs: &[[f32; 4]], passes: u32) -> f64 {
-    let start = Instant::now();
-    for _ in 0..passes {
-        for q in qs {
-            black_box(f(black_box(q)));
-        }
-    }
-    start.elapsed().as_secs_f64()
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    let n = v.len();
-    if n % 2 == 1 {
-        v[n / 2]
-    } else {
-        0.5 * (v[n / 2 - 1] + v[n / 2])
-    }
-}
-
 fn main() {
     let smoke = std::env::args().any(|a| a == "--test");
     let (rounds, passes) = if smoke { (3, 1) } else { (201, 20) };
     let qs = inputs::quaternions();
-    // Warm the caches and the branch predictors once for every contender.
-    for (_, f) in CONTENDERS {
-        time(f, &qs, passes);
-    }
-    let mut seconds: Vec<Vec<f64>> = vec![Vec::new(); CONTENDERS.len()];
-    for round in 0..rounds {
-        for k in 0..CONTENDERS.len() {
-            let i = (round + k) % CONTENDERS.len();
-            seconds[i].push(time(CONTENDERS[i].1, &qs, passes));
-        }
-    }
+    let functions = CONTENDERS.map(|(_, f)| f);
+    let seconds = seconds_per_round(&functions, &qs, rounds, passes);
     let calls = f64::from(passes) * qs.len() as f64;
     println!(
         "Z-Y-X to_euler, {rounds} interleaved rounds of {passes} passes over {} quaternions",
@@ -77,14 +46,9 @@ fn main() {
         );
     }
     for (i, (name, _)) in CONTENDERS.iter().enumerate().skip(1) {
-        let ratios = seconds[i]
-            .iter()
-            .zip(&seconds[0])
-            .map(|(p, a)| p / a)
-            .collect();
         println!(
             "  {name} / attitude: {:.2}x (median of the per-round ratios)",
-            median(ratios)
+            median(ratios(&seconds[i], &seconds[0]))
         );
     }
 }
