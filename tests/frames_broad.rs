@@ -362,28 +362,22 @@ fn the_command_line_reads_a_rewritten_file_with_frame_and_mounting() {
             );
         }
     }
-    // A name outside PX4's list is a usage error that lists the valid ones.
-    let out = Command::new(common::example_binary("broad"))
-        .args(["--mounting", "yaw_46", TRIAL])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(
-        stderr.contains("roll_180_yaw_90") && stderr.contains("pitch_270"),
-        "{stderr}"
-    );
-    let out = Command::new(common::example_binary("broad"))
-        .args(["--frame", "ned", TRIAL])
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("runs");
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(out.status.code(), Some(2), "{stderr}");
-    assert!(
-        stderr.contains("ned-frd") && stderr.contains("nwu-flu"),
-        "{stderr}"
-    );
+    // A name outside PX4's list, or a frame not spelled as listed, is a usage error that lists
+    // the valid ones.
+    let usage_error_lists = |args: [&str; 2], valid: [&str; 2]| {
+        let out = Command::new(common::example_binary("broad"))
+            .args([args[0], args[1], TRIAL])
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("runs");
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{stderr}");
+        assert!(
+            stderr.contains(valid[0]) && stderr.contains(valid[1]),
+            "{stderr}"
+        );
+    };
+    usage_error_lists(["--mounting", "yaw_46"], ["roll_180_yaw_90", "pitch_270"]);
+    usage_error_lists(["--frame", "ned"], ["ned-frd", "nwu-flu"]);
     std::fs::remove_dir_all(&dir).ok();
 }
