@@ -57,13 +57,15 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         mag: Option<[F; 3]>,
         dt_s: F,
     ) -> UpdateReport {
-        let gate = self.params.gate;
-        let mut report = gate.judge(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
+        let mut report = self
+            .params
+            .gate
+            .judge(gyro_rad_s, accel_m_s2, mag, dt_s, &self.estimate);
         if report.is_rejected() {
             return report;
         }
         // Before any start, the running-mean low-passes start from this sample by themselves.
-        self.phase.step(&mut report, dt_s, &gate);
+        self.phase.step(&mut report, dt_s, &self.params.gate);
         if report.gyro == GyroStatus::Saturated {
             // The clipped rate turned the gyro frame wrongly: what the low-passes hold is stale.
             // Restarted as running means, inclination and heading re-converge as at start-up.
