@@ -46,9 +46,13 @@ proptest! {
         prop_assert!(rotation_error(&q.to_zyx_euler().to_quaternion(), &q) < 1e-14);
         prop_assert!(rotation_error(&q.to_ano_euler().to_quaternion(), &q) < 1e-6
             || q.to_ano_euler().roll_rad.cos().abs() < 1e-3 || q.to_ano_euler().pitch_rad.cos() < 1e-3);
+        // f32 with the default backend, Fast: its atan2 is off by up to 5.5e-7 rad (absolute),
+        // pitch is twice an arctangent, and the rotation error is at most the sum of the three
+        // angles' errors plus the sin/cos of the way back (≈2e-7): 2.4e-6 at worst. 1.09e-6 is
+        // the worst of 10⁷ random quaternions; 1e-6 here failed one case in about 10⁶.
         let q32 = to_f32(&q);
-        prop_assert!(rotation_error(&q32.to_textbook_euler().to_quaternion(), &q32) < 1e-6);
-        prop_assert!(rotation_error(&q32.to_zyx_euler().to_quaternion(), &q32) < 1e-6);
+        prop_assert!(rotation_error(&q32.to_textbook_euler().to_quaternion(), &q32) < 2.5e-6);
+        prop_assert!(rotation_error(&q32.to_zyx_euler().to_quaternion(), &q32) < 2.5e-6);
     }
 
     /// At ±90° and within 1e-9 rad of it: the quaternion survives the round trip in both orders,
