@@ -122,6 +122,15 @@ pub trait Real:
     fn copysign(self, sign: Self) -> Self;
 }
 
+/// `0 < x < ∞` (false for NaN), in two float comparisons: x − x is 0 exactly for every finite
+/// x and NaN for ±∞ and NaN. Written as `x > 0 && x.is_finite()`, the two tests are merged by
+/// LLVM into a class test that a Cortex-M4F evaluates with about 20 integer instructions.
+#[inline]
+#[allow(clippy::eq_op)] // x − x is the point: it is not 0 for ±∞ and NaN.
+pub(crate) fn positive_finite<F: Real>(x: F) -> bool {
+    x > F::ZERO && x - x == F::ZERO
+}
+
 impl Real for f32 {
     type DefaultMath = Fast;
     const ZERO: Self = 0.0;
@@ -282,7 +291,23 @@ impl sealed::Sealed for f64 {
 #[cfg(test)]
 mod tests {
     use super::sealed::Sealed;
-    use super::Real;
+    use super::{positive_finite, Real};
+
+    #[test]
+    fn positive_finite_is_greater_than_zero_and_finite() {
+        for x in [f32::MIN_POSITIVE / 4.0, 1e-30, 1.0, f32::MAX] {
+            assert!(positive_finite(x), "{x}");
+        }
+        for x in [0.0, -0.0, -1.0, f32::INFINITY, f32::NEG_INFINITY, f32::NAN] {
+            assert!(!positive_finite(x), "{x}");
+        }
+        for x in [f64::MIN_POSITIVE / 4.0, 1.0, f64::MAX] {
+            assert!(positive_finite(x), "{x}");
+        }
+        for x in [0.0, -f64::MAX, f64::INFINITY, f64::NAN] {
+            assert!(!positive_finite(x), "{x}");
+        }
+    }
 
     #[test]
     fn recip_pow2_brings_every_normal_magnitude_into_one_two() {

@@ -48,7 +48,7 @@ use crate::ahrs::init_error::InitError;
 use crate::ahrs::report::{AccelStatus, DtStatus, GyroStatus, MagStatus, UpdateReport};
 use crate::math::Math;
 use crate::quaternion::Quaternion;
-use crate::real::Real;
+use crate::real::{positive_finite, Real};
 use crate::vec3;
 
 /// Standard gravity, m/s² (the accelerometer norm of a sensor at rest).
@@ -237,7 +237,7 @@ impl<F: Real> SampleGate<F> {
         let m2 = vec3::dot(m, m);
         // A NaN or ±∞ component makes m2 NaN or ∞; so does a finite field whose square
         // overflows, which would turn a disturbance detector's state infinite: NonFinite too.
-        if !(m2 > F::ZERO && m2.is_finite()) {
+        if !positive_finite(m2) {
             return if m2 <= F::ZERO {
                 MagStatus::Zero
             } else {

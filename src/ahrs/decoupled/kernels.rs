@@ -58,10 +58,16 @@ fn newton_near_one<F: Real>(n2: F) -> Option<F> {
 }
 
 /// 1/|v| for a squared norm `n2` known to be close to 1: [`newton_near_one`], else the
-/// backend's root. Per-sample renormalisations almost always take the first branch.
+/// backend's root; `None` for a degenerate norm (zero, tiny or non-finite). Per-sample
+/// renormalisations almost always take the first branch, which needs no other test: a NaN
+/// or a degenerate norm falls through to the checks.
 #[inline]
-pub(super) fn inv_norm_near_one<F: Real, M: Math<F>>(n2: F) -> F {
-    newton_near_one(n2).unwrap_or_else(|| M::inv_sqrt(n2))
+pub(super) fn inv_norm_near_one<F: Real, M: Math<F>>(n2: F) -> Option<F> {
+    match newton_near_one(n2) {
+        Some(r) => Some(r),
+        None if !n2.is_finite() || n2 <= F::EPSILON => None,
+        None => Some(M::inv_sqrt(n2)),
+    }
 }
 
 /// Normalises a quaternion that is known to be close to unit length; a degenerate result
@@ -71,13 +77,8 @@ pub(super) fn renormalize<F: Real, M: Math<F>>(
     q: Quaternion<F>,
     fallback: Quaternion<F>,
 ) -> Quaternion<F> {
-    let n2 = q.norm_squared();
-    // Near unit norm (every per-sample call) the Newton step alone needs no other test: a
-    // NaN or a degenerate norm falls through to the checks.
-    let r = match newton_near_one(n2) {
-        Some(r) => r,
-        None if !n2.is_finite() || n2 <= F::EPSILON => return fallback,
-        None => M::inv_sqrt(n2),
+    let Some(r) = inv_norm_near_one::<F, M>(q.norm_squared()) else {
+        return fallback;
     };
     Quaternion::new(q.q0 * r, q.q1 * r, q.q2 * r, q.q3 * r)
 }
@@ -129,9 +130,12 @@ mod tests {
     #[test]
     fn inv_norm_near_one_is_close_on_both_branches() {
         for n2 in [0.999, 0.9995, 1.0, 1.0004, 1.002, 4.0, 1e-3] {
-            let got = inv_norm_near_one::<f64, Libm>(n2);
+            let got = inv_norm_near_one::<f64, Libm>(n2).unwrap_or(f64::NAN);
             let want = 1.0 / f64::sqrt(n2);
             assert!((got - want).abs() <= 4e-7 * want, "{n2}: {got} vs {want}");
+        }
+        for n2 in [0.0, 1e-20, -1.0, f64::NAN, f64::INFINITY] {
+            assert_eq!(inv_norm_near_one::<f64, Libm>(n2), None, "{n2}");
         }
     }
 }

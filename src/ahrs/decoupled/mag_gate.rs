@@ -32,7 +32,7 @@ use super::kernels::{at_least, lowpass_gain};
 use super::params::DecoupledParams;
 use crate::ahrs::elapsed::Elapsed;
 use crate::math::Math;
-use crate::real::Real;
+use crate::real::{positive_finite, Real};
 
 /// 1/τ of the low-pass on the norm and dip that the gate compares (τ = 0.05 s). Not a tuning
 /// knob: its only job is noise. A MEMS magnetometer reads Earth's ~50 µT with 0.1–0.5 µT of
@@ -209,7 +209,7 @@ impl<F: Real> MagGate<F> {
         p: &DecoupledParams<F>,
     ) -> MagUse {
         let horizontal2 = mag_nav[0] * mag_nav[0] + mag_nav[1] * mag_nav[1];
-        if !horizontal2.is_finite() || horizontal2 <= F::ZERO {
+        if !positive_finite(horizontal2) {
             return MagUse::NoHorizontal;
         }
         let sample = NormDip::of::<M>(mag_nav, horizontal2);

@@ -416,9 +416,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
         let (sp, cp) = small_sin_cos::<F, M>(k * error_rad * F::HALF);
         let (c, s) = (c * cp - s * sp, s * cp + c * sp);
-        let n2 = c * c + s * s;
-        if n2.is_finite() && n2 > F::EPSILON {
-            let r = inv_norm_near_one::<F, M>(n2);
+        if let Some(r) = inv_norm_near_one::<F, M>(c * c + s * s) {
             self.heading_half = [c * r, s * r];
         }
         verdict
