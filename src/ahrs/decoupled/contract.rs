@@ -16,7 +16,7 @@ use crate::math::{Math, WithMath};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
-use crate::vec3::sub;
+use crate::vec3::{dot, sub};
 
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// After `set_quaternion` / `set_heading` the given heading is trusted: the magnetometer
@@ -43,7 +43,8 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.feed_accelerometer(up_b.map(|x| x * g), F::ONE);
         if let Some(m) = mag {
             // The raw field: its norm becomes the disturbance gate's first reference.
-            self.feed_magnetometer(m, &self.q_6d(), F::ONE);
+            let rate = self.rest.gyro_lp_rad_s();
+            self.feed_magnetometer(m, &self.q_6d(), dot(rate, rate), F::ONE);
         }
         self.refresh_estimate(&self.q_6d());
         self.phase.start();
@@ -74,7 +75,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         }
         let acc = (report.accel == AccelStatus::Used).then_some(accel_m_s2);
 
-        self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
+        let rate2 = self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
         let omega = sub(gyro_rad_s, self.rest.bias_rad_s);
         let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
         // Finite and bounded (each axis ≤ max_rate_rad_s, dt ≤ max_dt_s), so this cannot
@@ -89,7 +90,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         let q_6d = self.q_6d();
         self.learn_tilt_bias(acc, &q_6d, dt_s);
         if let (MagStatus::Used, Some(m)) = (report.mag, mag) {
-            match self.feed_magnetometer(m, &q_6d, dt_s) {
+            match self.feed_magnetometer(m, &q_6d, rate2, dt_s) {
                 MagUse::Disturbed => {
                     report.mag = MagStatus::Disturbed;
                     self.mag_disturbed_s.add(dt_s);

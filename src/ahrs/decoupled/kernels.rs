@@ -10,11 +10,15 @@ use crate::real::Real;
 pub(super) type V3<F> = [F; 3];
 
 /// `state += k·(x − state)`: one step of a first-order low-pass filter with gain `k` in (0, 1].
+/// Returns the new state, so that a caller that goes on with it keeps it in registers
+/// (read back from `state`, it is stored and loaded again: the compiler copies a `[f32; 3]`
+/// through integer registers and does not see that it just wrote it).
 #[inline]
-pub(super) fn lowpass<F: Real>(state: &mut V3<F>, x: V3<F>, k: F) {
+pub(super) fn lowpass<F: Real>(state: &mut V3<F>, x: V3<F>, k: F) -> V3<F> {
     state[0] += k * (x[0] - state[0]);
     state[1] += k * (x[1] - state[1]);
     state[2] += k * (x[2] - state[2]);
+    *state
 }
 
 /// The smaller of `x` and `limit`, by a comparison: `f32::min` is a library call (`fminf`) on

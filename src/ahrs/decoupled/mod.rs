@@ -288,20 +288,20 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let k_lp = lowpass_gain(self.params.tau_acc_s * F::HALF, dt_s);
         let mean_count = self.acc_start.mean_count(k_lp);
         self.acc_starting = mean_count.is_some();
-        if let Some(count) = mean_count {
+        // `v`: the second stage's new value.
+        let v = if let Some(count) = mean_count {
             let k_mean = F::ONE / count;
             // Start: one running mean, the best estimate of gravity from what was seen (a
             // second running-mean stage would weight the first, least averaged samples most).
-            lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_mean);
-            self.acc_lp2_m_s2 = self.acc_lp1_m_s2;
+            let mean = lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_mean);
+            self.acc_lp2_m_s2 = mean;
+            mean
         } else {
-            lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_lp);
-            let stage1 = self.acc_lp1_m_s2;
-            lowpass(&mut self.acc_lp2_m_s2, stage1, k_lp);
-        }
+            let stage1 = lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_lp);
+            lowpass(&mut self.acc_lp2_m_s2, stage1, k_lp)
+        };
         self.acc_start.advance();
 
-        let v = self.acc_lp2_m_s2;
         let n2 = dot(v, v);
         // The low-pass moves by ~k·|deviation| per sample (10⁻⁵ of g at 1 kHz in steady
         // state): q_inc is rebuilt (two roots) only once the low-pass has moved by
@@ -343,13 +343,12 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// The heading the magnetometer asks for: the angle by which the horizontal field, seen
     /// in the inclination-corrected frame, must turn about the vertical to point north (+y),
     /// applied with the gain the disturbance gate allows.
-    /// `q_6d` is `q_inc ⊗ q_gyr`, shared with [`Self::refresh_estimate`].
-    fn feed_magnetometer(&mut self, mag: V3<F>, q_6d: &Quaternion<F>, dt_s: F) -> MagUse {
+    /// `q_6d` is `q_inc ⊗ q_gyr`, shared with [`Self::refresh_estimate`]; `rate2` is
+    /// |`rest.gyro_lp_rad_s()`|², which `RestBias::update` returns.
+    fn feed_magnetometer(&mut self, mag: V3<F>, q_6d: &Quaternion<F>, rate2: F, dt_s: F) -> MagUse {
         let q_6d = *q_6d;
         let mut mag = mag;
         let mut mag_nav = q_6d.rotate_body_to_nav(mag);
-        let rate = self.rest.gyro_lp_rad_s();
-        let rate2 = dot(rate, rate);
         let mut verdict = self.mag_gate.judge::<M>(mag_nav, rate2, dt_s, &self.params);
         if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
             if let Some(corrected) = self.without_sensor_offset(mag, &q_6d, rate2, dt_s) {

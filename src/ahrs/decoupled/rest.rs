@@ -55,17 +55,18 @@ impl<F: Real> RestBias<F> {
     }
 
     /// One sample; `acc` is `None` when the accelerometer sample is unusable (then rest cannot
-    /// be confirmed and the timer restarts).
+    /// be confirmed and the timer restarts). Returns |`gyro_lp_rad_s`|² after it (rad²/s²), which
+    /// the rest test computes anyway and the magnetic gate needs too.
     pub(super) fn update(
         &mut self,
         gyro_rad_s: V3<F>,
         acc_m_s2: Option<V3<F>>,
         dt_s: F,
         p: &DecoupledParams<F>,
-    ) {
+    ) -> F {
         let Some(acc) = acc_m_s2 else {
             self.still_s = Elapsed::zero();
-            return;
+            return dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s);
         };
         if !self.seeded {
             self.gyro_lp_rad_s = gyro_rad_s;
@@ -80,11 +81,12 @@ impl<F: Real> RestBias<F> {
 
         let th_g2 = p.rest_gyro_rad_s * p.rest_gyro_rad_s;
         let th_a2 = p.rest_acc_m_s2 * p.rest_acc_m_s2;
+        let rate2 = dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s);
         let dg = sub(gyro_rad_s, self.gyro_lp_rad_s);
         let da = sub(acc, self.acc_lp_m_s2);
-        let still = dot(dg, dg) < th_g2
-            && dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s) < th_g2
-            && dot(da, da) < th_a2;
+        // The turn rate first: it is needed anyway, and while the sensor turns (most of the
+        // time outside rest) it decides alone.
+        let still = rate2 < th_g2 && dot(dg, dg) < th_g2 && dot(da, da) < th_a2;
         if still {
             // Saturated: only reaching `rest_min_s` matters.
             self.still_s.add_up_to(dt_s, p.rest_min_s + p.rest_min_s);
@@ -100,6 +102,7 @@ impl<F: Real> RestBias<F> {
                 *b = at_most(at_least(*b, -max), max);
             }
         }
+        rate2
     }
 
     /// Outside rest: subtracts `step_rad_s` (sensor frame), an integral step of a correction
