@@ -87,13 +87,14 @@ impl<F: Real> RestBias<F> {
         // The turn rate first: it is needed anyway, and while the sensor turns (most of the
         // time outside rest) it decides alone.
         let still = rate2 < th_g2 && dot(dg, dg) < th_g2 && dot(da, da) < th_a2;
-        if still {
-            // Saturated: only reaching `rest_min_s` matters.
-            self.still_s.add_up_to(dt_s, p.rest_min_s + p.rest_min_s);
-        } else {
+        if !still {
+            // The timer restarts, and with it rest ends (`rest_min_s` > 0, checked by `new`):
+            // nothing to learn.
             self.still_s = Elapsed::zero();
+            return rate2;
         }
-
+        // Saturated: only reaching `rest_min_s` matters.
+        self.still_s.add_up_to(dt_s, p.rest_min_s + p.rest_min_s);
         if self.at_rest(p) {
             let kb = lowpass_gain(p.tau_bias_s, dt_s);
             lowpass(&mut self.bias_rad_s, self.gyro_lp_rad_s, kb);
