@@ -60,13 +60,21 @@ impl<F: Real> Elapsed<F> {
         if self.s >= cap_s {
             return;
         }
-        self.add(dt_s);
-        if self.s >= cap_s {
-            *self = Self {
+        // `add`, with the cap tested on the new total before anything is stored: each
+        // branch writes the timer once.
+        let y = dt_s + self.carry;
+        let t = self.s + y;
+        *self = if t >= cap_s {
+            Self {
                 s: cap_s,
                 carry: F::ZERO,
-            };
-        }
+            }
+        } else {
+            Self {
+                s: t,
+                carry: y - (t - self.s),
+            }
+        };
     }
 
     /// Subtracts `dt_s` (finite, ≥ 0), never below zero.

@@ -63,12 +63,17 @@ impl<F: Real> Phase<F> {
         if start_now {
             self.started = true;
         }
-        if report.gyro == GyroStatus::Saturated {
+        // Tested again only where the timer changed: outside a recovery (every sample but a
+        // few) it stays at zero.
+        report.recovering = if report.gyro == GyroStatus::Saturated {
             self.recovery_left_s.set(gate.recovery_s);
+            self.recovery_left_s.s() > F::ZERO
         } else if self.recovery_left_s.s() > F::ZERO {
             self.recovery_left_s.sub_down_to_zero(dt_s);
-        }
-        report.recovering = self.recovery_left_s.s() > F::ZERO;
+            self.recovery_left_s.s() > F::ZERO
+        } else {
+            false
+        };
         start_now
     }
 
