@@ -195,11 +195,9 @@ fn rejects_a_magnetic_disturbance() {
     assert!(outcomes.iter().all(|o| o.mag == MagStatus::Disturbed));
     // The same field with the gate opened wide (thresholds far above the change) does pull:
     // the gate is what protects the heading.
-    let open = DecoupledParams {
-        mag_norm_rel: 10.0,
-        mag_dip_rad: 3.0,
-        ..DecoupledParams::default()
-    };
+    let mut open = DecoupledParams::default();
+    open.heading.mag_norm_rel = 10.0;
+    open.heading.mag_dip_rad = 3.0;
     let (heading_open, _) = run(open);
     assert!(heading_open > 10.0, "open gate: {heading_open:.2}°");
 }
@@ -315,18 +313,20 @@ fn every_invalid_parameter_is_refused_by_name() {
     type P = DecoupledParams<f64>;
     type Setter = fn(&mut P, f64);
     let setters: [(&str, Setter); 13] = [
-        ("tau_acc_s", |p, v| p.tau_acc_s = v),
-        ("tau_mag_s", |p, v| p.tau_mag_s = v),
-        ("rest_gyro_rad_s", |p, v| p.rest_gyro_rad_s = v),
-        ("rest_acc_m_s2", |p, v| p.rest_acc_m_s2 = v),
-        ("rest_min_s", |p, v| p.rest_min_s = v),
-        ("tau_bias_s", |p, v| p.tau_bias_s = v),
-        ("bias_max_rad_s", |p, v| p.bias_max_rad_s = v),
-        ("mag_norm_rel", |p, v| p.mag_norm_rel = v),
-        ("mag_dip_rad", |p, v| p.mag_dip_rad = v),
-        ("mag_new_s", |p, v| p.mag_new_s = v),
-        ("mag_new_gyro_rad_s", |p, v| p.mag_new_gyro_rad_s = v),
-        ("tau_mag_ref_s", |p, v| p.tau_mag_ref_s = v),
+        ("inclination.tau_acc_s", |p, v| p.inclination.tau_acc_s = v),
+        ("heading.tau_mag_s", |p, v| p.heading.tau_mag_s = v),
+        ("bias.rest_gyro_rad_s", |p, v| p.bias.rest_gyro_rad_s = v),
+        ("bias.rest_acc_m_s2", |p, v| p.bias.rest_acc_m_s2 = v),
+        ("bias.rest_min_s", |p, v| p.bias.rest_min_s = v),
+        ("bias.tau_bias_s", |p, v| p.bias.tau_bias_s = v),
+        ("bias.bias_max_rad_s", |p, v| p.bias.bias_max_rad_s = v),
+        ("heading.mag_norm_rel", |p, v| p.heading.mag_norm_rel = v),
+        ("heading.mag_dip_rad", |p, v| p.heading.mag_dip_rad = v),
+        ("heading.mag_new_s", |p, v| p.heading.mag_new_s = v),
+        ("heading.mag_new_gyro_rad_s", |p, v| {
+            p.heading.mag_new_gyro_rad_s = v
+        }),
+        ("heading.tau_mag_ref_s", |p, v| p.heading.tau_mag_ref_s = v),
         ("max_dt_s", |p, v| p.gate.max_dt_s = v),
     ];
     assert!(DecoupledFilter::<f64>::new(P::default()).is_ok());

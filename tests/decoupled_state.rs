@@ -195,7 +195,7 @@ fn the_bias_and_the_magnetic_reference_can_be_set() {
     assert_eq!(f.gyro_bias_rad_s(), bias);
     // Clipped to bias_max_rad_s (2 °/s), as the learned one.
     f.set_gyro_bias_rad_s([1.0, 0.0, 0.0]).unwrap();
-    let max = f.params().bias_max_rad_s;
+    let max = f.params().bias.bias_max_rad_s;
     assert_eq!(f.gyro_bias_rad_s(), [max, 0.0, 0.0]);
     assert_eq!(
         f.set_gyro_bias_rad_s([f64::NAN, 0.0, 0.0]),

@@ -19,6 +19,8 @@ pub const HELP: &str = "\
                      mag_new_first_s=5 mag_min_undisturbed_s=0.5 mag_max_rejection_s=60
                      mag_fallback_gain=0.5
                      mag_new_gyro_deg_s=20 tau_mag_ref_s=30 max_dt_s=0.5
+             switches (1 on, 0 off): bias_at_rest=1 bias_in_motion=1 reject_disturbances=1
+                     learn_sensor_offset=1
   mahony     the x-io Mahony complementary filter as BROAD ran it (no accelerometer gate, no
              integral clamp). params: kp=0.74 ki=0.0012 (BROAD's reference parameters)
   madgwick   Madgwick's gradient-descent filter with the paper's reference field (2·bx, 2·bz).
@@ -61,22 +63,26 @@ fn build_decoupled<F: Real, M: Math<F> + 'static>(
         let v = F::from_f64(*value);
         let deg = F::from_f64(value.to_radians());
         match key.as_str() {
-            "tau_acc_s" => p.tau_acc_s = v,
-            "tau_mag_s" => p.tau_mag_s = v,
-            "rest_gyro_deg_s" => p.rest_gyro_rad_s = deg,
-            "rest_acc_m_s2" => p.rest_acc_m_s2 = v,
-            "rest_min_s" => p.rest_min_s = v,
-            "tau_bias_s" => p.tau_bias_s = v,
-            "bias_max_deg_s" => p.bias_max_rad_s = deg,
-            "mag_norm_rel" => p.mag_norm_rel = v,
-            "mag_dip_deg" => p.mag_dip_rad = deg,
-            "mag_new_s" => p.mag_new_s = v,
-            "mag_new_first_s" => p.mag_new_first_s = v,
-            "mag_min_undisturbed_s" => p.mag_min_undisturbed_s = v,
-            "mag_max_rejection_s" => p.mag_max_rejection_s = v,
-            "mag_fallback_gain" => p.mag_fallback_gain = v,
-            "mag_new_gyro_deg_s" => p.mag_new_gyro_rad_s = deg,
-            "tau_mag_ref_s" => p.tau_mag_ref_s = v,
+            "tau_acc_s" => p.inclination.tau_acc_s = v,
+            "tau_mag_s" => p.heading.tau_mag_s = v,
+            "rest_gyro_deg_s" => p.bias.rest_gyro_rad_s = deg,
+            "rest_acc_m_s2" => p.bias.rest_acc_m_s2 = v,
+            "rest_min_s" => p.bias.rest_min_s = v,
+            "tau_bias_s" => p.bias.tau_bias_s = v,
+            "bias_max_deg_s" => p.bias.bias_max_rad_s = deg,
+            "mag_norm_rel" => p.heading.mag_norm_rel = v,
+            "mag_dip_deg" => p.heading.mag_dip_rad = deg,
+            "mag_new_s" => p.heading.mag_new_s = v,
+            "mag_new_first_s" => p.heading.mag_new_first_s = v,
+            "mag_min_undisturbed_s" => p.heading.mag_min_undisturbed_s = v,
+            "mag_max_rejection_s" => p.heading.mag_max_rejection_s = v,
+            "mag_fallback_gain" => p.heading.mag_fallback_gain = v,
+            "mag_new_gyro_deg_s" => p.heading.mag_new_gyro_rad_s = deg,
+            "tau_mag_ref_s" => p.heading.tau_mag_ref_s = v,
+            "bias_at_rest" => p.bias.at_rest = *value != 0.0,
+            "bias_in_motion" => p.bias.in_motion = *value != 0.0,
+            "reject_disturbances" => p.heading.reject_disturbances = *value != 0.0,
+            "learn_sensor_offset" => p.heading.learn_sensor_offset = *value != 0.0,
             "max_dt_s" => p.gate.max_dt_s = v,
             _ => return Err(unknown_param("decoupled", key)),
         }

@@ -149,7 +149,9 @@ pub trait AttitudeFilter<F: Real> {
 }
 
 pub mod decoupled;
-pub use decoupled::{DecoupledFilter, DecoupledParams, DecoupledState};
+pub use decoupled::{
+    BiasParams, DecoupledFilter, DecoupledParams, DecoupledState, HeadingParams, InclinationParams,
+};
 
 pub(crate) mod config_error;
 mod elapsed;

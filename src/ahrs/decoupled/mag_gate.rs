@@ -92,7 +92,7 @@ impl<F: Real> NormDip<F> {
     /// falls monotonically: |Δdip| ≤ `mag_dip_rad` ⇔ cos Δdip = (h·h_r + v·v_r)/(|m|·|m_r|)
     /// ≥ `cos_dip_max`, with no atan2 per sample.
     fn close_to(&self, r: &NormDip<F>, p: &DecoupledParams<F>, cos_dip_max: F) -> bool {
-        (self.norm - r.norm).abs() <= p.mag_norm_rel * r.norm
+        (self.norm - r.norm).abs() <= p.heading.mag_norm_rel * r.norm
             && self.horizontal * r.horizontal + self.vertical * r.vertical
                 >= cos_dip_max * self.norm * r.norm
     }
@@ -126,8 +126,8 @@ pub(super) struct MagGate<F: Real> {
 
 impl<F: Real> MagGate<F> {
     pub(super) fn new<M: Math<F>>(p: &DecoupledParams<F>) -> Self {
-        let cos_dip_max = if p.mag_dip_rad < F::PI {
-            M::sin_cos(p.mag_dip_rad).1
+        let cos_dip_max = if p.heading.mag_dip_rad < F::PI {
+            M::sin_cos(p.heading.mag_dip_rad).1
         } else {
             -F::ONE
         };
@@ -187,7 +187,7 @@ impl<F: Real> MagGate<F> {
         self.reference = Some(r);
         self.candidate = None;
         self.disturbed = false;
-        self.undisturbed_s.set(p.mag_min_undisturbed_s);
+        self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
     }
 
     /// Whether one field vector (inclination-corrected frame) matches the best reference.
@@ -222,7 +222,7 @@ impl<F: Real> MagGate<F> {
             }
             None => *self.current.insert(sample),
         };
-        let k_ref = lowpass_gain(p.tau_mag_ref_s, dt_s);
+        let k_ref = lowpass_gain(p.heading.tau_mag_ref_s, dt_s);
 
         // Both the smoothed value and the sample itself must agree with the reference: the
         // low-pass alone would let the first samples of a sudden disturbance through.
@@ -232,8 +232,9 @@ impl<F: Real> MagGate<F> {
             .as_ref()
             .is_some_and(|r| current.close_to(r, p, cos) && sample.close_to(r, p, cos));
         if matches {
-            self.undisturbed_s.add_up_to(dt_s, p.mag_min_undisturbed_s);
-            if self.undisturbed_s.s() >= p.mag_min_undisturbed_s {
+            self.undisturbed_s
+                .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
+            if self.undisturbed_s.s() >= p.heading.mag_min_undisturbed_s {
                 self.disturbed = false;
                 if let Some(r) = self.reference.as_mut() {
                     // Follow a slow change of the place (walking to another room).
@@ -256,7 +257,7 @@ impl<F: Real> MagGate<F> {
         // A field that has not even stayed the same for `mag_min_undisturbed_s` is certainly
         // not Earth's (that one changes only with the place): never used. A steady one is, at
         // the reduced gain, when nothing better exists.
-        let steady = self.candidate_age_s.s() >= p.mag_min_undisturbed_s;
+        let steady = self.candidate_age_s.s() >= p.heading.mag_min_undisturbed_s;
         if !self.disturbed {
             // The budget refills at twice the rate it is spent: it runs out only when the
             // field is refused more than two thirds of the time. The fallback is for a field
@@ -280,8 +281,9 @@ impl<F: Real> MagGate<F> {
             // Evaluated lazily: the start runs through here every sample.
             let replaces = || {
                 let by_rotation = self.candidate_s.s()
-                    > at_least(self.provisional_s.s(), p.mag_min_undisturbed_s);
-                let resting = rate2_rad2_s2 < p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s;
+                    > at_least(self.provisional_s.s(), p.heading.mag_min_undisturbed_s);
+                let resting =
+                    rate2_rad2_s2 < p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s;
                 by_rotation
                     || (resting
                         && self.candidate_age_s.s() >= self.settled_s
@@ -296,8 +298,9 @@ impl<F: Real> MagGate<F> {
                 return MagUse::Unconfirmed;
             }
         }
-        if self.rejected_s.s() < p.mag_max_rejection_s {
-            self.rejected_s.add_up_to(dt_s, p.mag_max_rejection_s);
+        if self.rejected_s.s() < p.heading.mag_max_rejection_s {
+            self.rejected_s
+                .add_up_to(dt_s, p.heading.mag_max_rejection_s);
             MagUse::Disturbed
         } else {
             MagUse::Fallback
@@ -309,8 +312,8 @@ impl<F: Real> MagGate<F> {
     /// `mag_new_first_s` or `mag_min_undisturbed_s`).
     fn settled_s(p: &DecoupledParams<F>) -> F {
         at_least(
-            at_least(p.mag_new_s, p.mag_new_first_s),
-            p.mag_min_undisturbed_s,
+            at_least(p.heading.mag_new_s, p.heading.mag_new_first_s),
+            p.heading.mag_min_undisturbed_s,
         )
     }
 
@@ -337,21 +340,23 @@ impl<F: Real> MagGate<F> {
         };
         let settled_s = self.settled_s;
         self.candidate_age_s.add_up_to(dt_s, settled_s);
-        if rate2_rad2_s2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s {
+        if rate2_rad2_s2 >= p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
-            self.candidate_s
-                .add_up_to(dt_s, at_least(p.mag_new_s, p.mag_new_first_s));
+            self.candidate_s.add_up_to(
+                dt_s,
+                at_least(p.heading.mag_new_s, p.heading.mag_new_first_s),
+            );
         }
         c.follow(current, k_ref);
         let needed_s = if self.reference.is_none() {
-            p.mag_new_first_s
+            p.heading.mag_new_first_s
         } else {
-            p.mag_new_s
+            p.heading.mag_new_s
         };
         if self.disturbed && self.candidate_s.s() >= needed_s {
             self.reference = Some(*c);
             self.disturbed = false;
-            self.undisturbed_s.set(p.mag_min_undisturbed_s);
+            self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
         }
     }
 }

@@ -46,7 +46,7 @@ impl<F: Real> MagOffset<F> {
         }
         // Running mean first, so that a fresh disturbance is estimated within a few turns.
         let n = self.learned_s.s() / dt_s + F::ONE;
-        let k = at_least(lowpass_gain(p.tau_mag_s, dt_s), F::ONE / n);
+        let k = at_least(lowpass_gain(p.heading.tau_mag_s, dt_s), F::ONE / n);
         lowpass(&mut self.offset, d, k);
         // An offset beyond the range of a magnetometer axis could not have been measured:
         // each axis is bounded by the gate's largest field, whatever the samples were.
@@ -54,7 +54,7 @@ impl<F: Real> MagOffset<F> {
         for b in self.offset.iter_mut() {
             *b = at_most(at_least(*b, -max), max);
         }
-        self.learned_s.add_up_to(dt_s, p.tau_mag_s);
+        self.learned_s.add_up_to(dt_s, p.heading.tau_mag_s);
     }
 
     /// Whether a refused reading can teach the offset: it did not jump from the previous
@@ -76,7 +76,7 @@ impl<F: Real> MagOffset<F> {
         let jump = sub(mag, last);
         // (a + b)² ≤ 2a² + 2b²: a bound without a square root.
         let allowed2 = F::TWO
-            * (rate2_rad2_s2 * dt_s * dt_s + p.mag_norm_rel * p.mag_norm_rel)
+            * (rate2_rad2_s2 * dt_s * dt_s + p.heading.mag_norm_rel * p.heading.mag_norm_rel)
             * dot(last, last);
         dot(jump, jump) <= allowed2
     }
@@ -90,18 +90,19 @@ impl<F: Real> MagOffset<F> {
     /// The reading without the estimated offset, once the estimate has seen `tau_mag_s` of
     /// rotation.
     pub(super) fn corrected(&self, mag: V3<F>, p: &DecoupledParams<F>) -> Option<V3<F>> {
-        (self.learned_s.s() >= p.tau_mag_s).then(|| sub(mag, self.offset))
+        (self.learned_s.s() >= p.heading.tau_mag_s).then(|| sub(mag, self.offset))
     }
 
     /// Whether the corrected field may be used: it matched the reference (`matches`) for
     /// `mag_min_undisturbed_s` without a break.
     pub(super) fn confirm(&mut self, matches: bool, dt_s: F, p: &DecoupledParams<F>) -> bool {
         if matches {
-            self.matched_s.add_up_to(dt_s, p.mag_min_undisturbed_s);
+            self.matched_s
+                .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
         } else {
             self.matched_s = Elapsed::zero();
         }
-        self.matched_s.s() >= p.mag_min_undisturbed_s
+        self.matched_s.s() >= p.heading.mag_min_undisturbed_s
     }
 }
 

@@ -95,7 +95,7 @@ mod rest;
 mod start;
 mod state;
 
-pub use params::DecoupledParams;
+pub use params::{BiasParams, DecoupledParams, HeadingParams, InclinationParams};
 pub use state::DecoupledState;
 
 /// 1/INC_STALE_RAD²: `q_inc` is rebuilt once the low-passed gravity has turned by
@@ -240,7 +240,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         if !bias_rad_s.iter().all(|b| b.is_finite()) {
             return Err(AttitudeError::NonFinite);
         }
-        let max = self.params.bias_max_rad_s;
+        let max = self.params.bias.bias_max_rad_s;
         self.rest.bias_rad_s = bias_rad_s.map(|b| at_most(at_least(b, -max), max));
         Ok(())
     }
@@ -285,7 +285,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let acc_gyr = self.q_gyr.rotate_body_to_nav(acc_m_s2);
         // Two equal stages of half the time constant: critically damped, no overshoot, and
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
-        let k_lp = lowpass_gain(self.params.tau_acc_s * F::HALF, dt_s);
+        let k_lp = lowpass_gain(self.params.inclination.tau_acc_s * F::HALF, dt_s);
         let mean_count = self.acc_start.mean_count(k_lp);
         self.acc_starting = mean_count.is_some();
         // `v`: the second stage's new value.
@@ -349,8 +349,15 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let q_6d = *q_6d;
         let mut mag = mag;
         let mut mag_nav = q_6d.rotate_body_to_nav(mag);
-        let mut verdict = self.mag_gate.judge::<M>(mag_nav, rate2, dt_s, &self.params);
-        if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
+        let h = &self.params.heading;
+        let mut verdict = if h.reject_disturbances {
+            self.mag_gate.judge::<M>(mag_nav, rate2, dt_s, &self.params)
+        } else {
+            MagUse::Used
+        };
+        if self.params.heading.learn_sensor_offset
+            && matches!(verdict, MagUse::Disturbed | MagUse::Fallback)
+        {
             if let Some(corrected) = self.without_sensor_offset(mag, &q_6d, rate2, dt_s) {
                 mag = corrected;
                 mag_nav = q_6d.rotate_body_to_nav(mag);
@@ -359,9 +366,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         let (verdict, gain) = match verdict {
             MagUse::Used | MagUse::Offset => (verdict, F::ONE),
-            MagUse::Unconfirmed | MagUse::Fallback => {
-                (verdict, at_most(self.params.mag_fallback_gain, F::ONE))
-            }
+            MagUse::Unconfirmed | MagUse::Fallback => (
+                verdict,
+                at_most(self.params.heading.mag_fallback_gain, F::ONE),
+            ),
             // Until a steady field is seen, even doubtful ones are a better guess than an
             // arbitrary heading: they feed the start's running mean (never the low-pass).
             MagUse::Disturbed if !self.heading_steady => (MagUse::Unconfirmed, F::ZERO),
@@ -370,7 +378,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         if gain > F::ZERO {
             self.heading_steady = true;
         }
-        let k_lp = gain * lowpass_gain(self.params.tau_mag_s, dt_s);
+        let k_lp = gain * lowpass_gain(self.params.heading.tau_mag_s, dt_s);
         let mean_count = self.mag_start.mean_count(k_lp);
         self.mag_start.advance();
         // Start: the heading is set from the running mean of the field in the gyro frame
@@ -434,7 +442,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let reference_nav = self.mag_gate.reference_nav()?;
         // `observe` only while turning (a reading kept from before a pause compares as a
         // jump, and the first one after it teaches nothing: one sample lost).
-        if rate2 >= p.mag_new_gyro_rad_s * p.mag_new_gyro_rad_s
+        if rate2 >= p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s
             && self.mag_offset.observe(mag, rate2, dt_s, p)
         {
             let predicted = self.estimate.rotate_nav_to_body(reference_nav);
@@ -453,7 +461,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// integral time 4·`tau_mag_s` makes that loop critically damped (characteristic
     /// s² + s/τ + 1/(τ·T_i), ζ = ½·√(T_i/τ) = 1), so no new parameter is needed.
     fn learn_vertical_bias(&mut self, step_rad: F, q_6d: &Quaternion<F>) {
-        let tau_i = self.params.tau_mag_s * F::TWO * F::TWO;
+        let tau_i = self.params.heading.tau_mag_s * F::TWO * F::TWO;
         let up = up_in_sensor(q_6d);
         let z = step_rad / tau_i;
         self.rest

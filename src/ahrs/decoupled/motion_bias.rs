@@ -158,6 +158,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         q_6d: &Quaternion<F>,
         dt_s: F,
     ) {
+        if !self.params.bias.in_motion {
+            return;
+        }
         let mb = &mut self.motion_bias;
         mb.block_s += dt_s;
         if mb.block_s * F::from_u32(BLOCK_PER_S) < F::ONE {
@@ -213,7 +216,7 @@ impl<F: Real> MotionBias<F> {
             mb.seeded = !acc_starting;
             return;
         }
-        let tau_acc_s = params.tau_acc_s;
+        let tau_acc_s = params.inclination.tau_acc_s;
         let k_lp = lowpass_gain(tau_acc_s * F::HALF, dt_block_s);
         for (lp1, (lp2, row)) in mb.rows_lp1.iter_mut().zip(mb.rows_lp2.iter_mut().zip(rows)) {
             lowpass(lp1, row, k_lp);
@@ -227,7 +230,7 @@ impl<F: Real> MotionBias<F> {
         // second stage's lag τ·|ε|, below τ·bias_max (as a fraction of g). A larger difference
         // is a linear acceleration, which also tilts the low-pass: no measurement of the bias
         // then (a vehicle's sustained acceleration would otherwise be learned as one).
-        let limit = tau_acc_s * params.bias_max_rad_s * g;
+        let limit = tau_acc_s * params.bias.bias_max_rad_s * g;
         let Some(acc) = acc_m_s2 else { return };
         let up = up_in_sensor(&q_6d);
         let dev = [acc[0] - g * up[0], acc[1] - g * up[1], acc[2] - g * up[2]];

@@ -5,20 +5,58 @@ use crate::ahrs::config_error::{check_positive, ConfigError};
 use crate::ahrs::sample_gate::SampleGate;
 use crate::real::Real;
 
-/// Tuning of [`DecoupledFilter`](super::DecoupledFilter). Every time is in seconds, every rate
-/// in rad/s. The defaults are chosen from the physics of a hand-held or vehicle-mounted MEMS
-/// IMU, not fitted to any data set: see each field.
+/// Tuning of [`DecoupledFilter`](super::DecoupledFilter), one group per stage of the filter:
+/// the inclination from the accelerometer, the gyro bias, the heading from the magnetometer,
+/// and the sample gate all filters share. Every time is in seconds, every rate in rad/s. The
+/// defaults are chosen from the physics of a hand-held or vehicle-mounted MEMS IMU, not fitted
+/// to any data set: see each field. Each stage's switches turn a part of it off (all on by
+/// default); what is left runs as before.
+///
+/// ```
+/// use attitude::ahrs::{DecoupledFilter, DecoupledParams};
+/// let mut p = DecoupledParams::<f32>::default();
+/// p.heading.tau_mag_s = 20.0; // a heading slower than the default 9 s
+/// p.bias.in_motion = false; // the bias learned at rest only
+/// assert!(DecoupledFilter::<f32>::new(p).is_ok());
+/// p.inclination.tau_acc_s = -1.0;
+/// assert_eq!(DecoupledFilter::<f32>::new(p).unwrap_err().parameter(), "inclination.tau_acc_s");
+/// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct DecoupledParams<F: Real> {
+    /// The inclination: how the accelerometer corrects the tilt.
+    pub inclination: InclinationParams<F>,
+    /// The gyro bias: learned at rest and in motion.
+    pub bias: BiasParams<F>,
+    /// The heading: how the magnetometer corrects it, and which fields are trusted.
+    pub heading: HeadingParams<F>,
+    /// Which samples are used, shared with the other filters (the longest dt, the gyro range
+    /// and saturation limit, the accelerometer band): see [`SampleGate`].
+    pub gate: SampleGate<F>,
+}
+
+/// The inclination stage of [`DecoupledParams`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct InclinationParams<F: Real> {
     /// Time constant of the inclination correction (default 3 s). The accelerometer is
     /// low-pass filtered in an almost-inertial frame, where gravity is constant and the linear
     /// acceleration is the derivative of a bounded velocity, so its filtered value shrinks like
     /// Δv/τ: with τ = 3 s a 1 m/s swing leaves ≈ 2° before the second filter stage removes most
     /// of that too, while gyro drift of 0.1 °/s costs only ≈ 0.3°.
     pub tau_acc_s: F,
-    /// Time constant of the heading correction (default 9 s): slower than inclination because
-    /// indoor magnetic fields are less trustworthy than gravity.
-    pub tau_mag_s: F,
+}
+
+/// The gyro-bias stage of [`DecoupledParams`]: rest detection, the bias learned at rest, and
+/// the bias learned in motion (from the inclination and heading corrections, see
+/// `docs/estimation.md`), which has no parameter of its own beyond its switch.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BiasParams<F: Real> {
+    /// Learn the bias while at rest (default on). Rest is detected either way
+    /// ([`DecoupledFilter::at_rest`](super::DecoupledFilter::at_rest)).
+    pub at_rest: bool,
+    /// Learn the bias in motion, on every axis a turn shows (default on). Off: a sensor that
+    /// never rests keeps the bias it started with (see
+    /// [`DecoupledFilter::set_gyro_bias_rad_s`](super::DecoupledFilter::set_gyro_bias_rad_s)).
+    pub in_motion: bool,
     /// Rest detection: largest deviation of the gyro from its 0.5 s low-pass value, and largest
     /// low-pass value itself, for the sensor to count as resting (default 2 °/s). A real MEMS
     /// bias is well below this; a hand holding still is not.
@@ -33,6 +71,22 @@ pub struct DecoupledParams<F: Real> {
     pub tau_bias_s: F,
     /// Largest credible gyro bias per axis (default 2 °/s): the estimate is clipped to it.
     pub bias_max_rad_s: F,
+}
+
+/// The heading stage of [`DecoupledParams`]: the magnetometer correction, the disturbance
+/// gate that decides which fields are Earth's, and the sensor-fixed offset it learns.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HeadingParams<F: Real> {
+    /// Refuse fields whose norm or dip differ from the learned reference (default on). Off:
+    /// every usable field corrects the heading at full gain, as in a plain complementary
+    /// filter, and no reference is learned.
+    pub reject_disturbances: bool,
+    /// Learn a magnet fixed to the sensor (a constant offset in the sensor frame) while the
+    /// sensor turns, and remove it from refused fields once it explains them (default on).
+    pub learn_sensor_offset: bool,
+    /// Time constant of the heading correction (default 9 s): slower than inclination because
+    /// indoor magnetic fields are less trustworthy than gravity.
+    pub tau_mag_s: F,
     /// Magnetic disturbance: largest relative deviation of the field norm from the reference
     /// (default 0.1, i.e. 10 %; Earth's field varies far less than that within a room).
     pub mag_norm_rel: F,
@@ -69,31 +123,38 @@ pub struct DecoupledParams<F: Real> {
     /// Time constant with which the reference norm and dip follow an undisturbed field
     /// (default 30 s).
     pub tau_mag_ref_s: F,
-    /// Which samples are used, shared with the other filters (the longest dt, the gyro range
-    /// and saturation limit, the accelerometer band): see [`SampleGate`].
-    pub gate: SampleGate<F>,
 }
 
 impl<F: Real> Default for DecoupledParams<F> {
     fn default() -> Self {
         let deg = F::RAD_PER_DEG;
         Self {
-            tau_acc_s: F::from_f64(3.0),
-            tau_mag_s: F::from_f64(9.0),
-            rest_gyro_rad_s: F::from_f64(2.0) * deg,
-            rest_acc_m_s2: F::from_f64(0.5),
-            rest_min_s: F::from_f64(1.5),
-            tau_bias_s: F::from_f64(3.0),
-            bias_max_rad_s: F::from_f64(2.0) * deg,
-            mag_norm_rel: F::from_f64(0.1),
-            mag_dip_rad: F::from_f64(10.0) * deg,
-            mag_new_s: F::from_f64(20.0),
-            mag_new_first_s: F::from_f64(5.0),
-            mag_min_undisturbed_s: F::HALF,
-            mag_max_rejection_s: F::from_f64(60.0),
-            mag_fallback_gain: F::HALF,
-            mag_new_gyro_rad_s: F::from_f64(20.0) * deg,
-            tau_mag_ref_s: F::from_f64(30.0),
+            inclination: InclinationParams {
+                tau_acc_s: F::from_f64(3.0),
+            },
+            bias: BiasParams {
+                at_rest: true,
+                in_motion: true,
+                rest_gyro_rad_s: F::from_f64(2.0) * deg,
+                rest_acc_m_s2: F::from_f64(0.5),
+                rest_min_s: F::from_f64(1.5),
+                tau_bias_s: F::from_f64(3.0),
+                bias_max_rad_s: F::from_f64(2.0) * deg,
+            },
+            heading: HeadingParams {
+                reject_disturbances: true,
+                learn_sensor_offset: true,
+                tau_mag_s: F::from_f64(9.0),
+                mag_norm_rel: F::from_f64(0.1),
+                mag_dip_rad: F::from_f64(10.0) * deg,
+                mag_new_s: F::from_f64(20.0),
+                mag_new_first_s: F::from_f64(5.0),
+                mag_min_undisturbed_s: F::HALF,
+                mag_max_rejection_s: F::from_f64(60.0),
+                mag_fallback_gain: F::HALF,
+                mag_new_gyro_rad_s: F::from_f64(20.0) * deg,
+                tau_mag_ref_s: F::from_f64(30.0),
+            },
             gate: SampleGate::default(),
         }
     }
@@ -101,25 +162,26 @@ impl<F: Real> Default for DecoupledParams<F> {
 
 impl<F: Real> DecoupledParams<F> {
     /// Checks every field: finite and strictly positive (and the gate valid), else the first
-    /// offending field.
+    /// offending field, named with its group (`"heading.tau_mag_s"`).
     pub fn validate(&self) -> Result<(), ConfigError> {
+        let (i, b, h) = (&self.inclination, &self.bias, &self.heading);
         let fields = [
-            ("tau_acc_s", self.tau_acc_s),
-            ("tau_mag_s", self.tau_mag_s),
-            ("rest_gyro_rad_s", self.rest_gyro_rad_s),
-            ("rest_acc_m_s2", self.rest_acc_m_s2),
-            ("rest_min_s", self.rest_min_s),
-            ("tau_bias_s", self.tau_bias_s),
-            ("bias_max_rad_s", self.bias_max_rad_s),
-            ("mag_norm_rel", self.mag_norm_rel),
-            ("mag_dip_rad", self.mag_dip_rad),
-            ("mag_new_s", self.mag_new_s),
-            ("mag_new_first_s", self.mag_new_first_s),
-            ("mag_min_undisturbed_s", self.mag_min_undisturbed_s),
-            ("mag_max_rejection_s", self.mag_max_rejection_s),
-            ("mag_fallback_gain", self.mag_fallback_gain),
-            ("mag_new_gyro_rad_s", self.mag_new_gyro_rad_s),
-            ("tau_mag_ref_s", self.tau_mag_ref_s),
+            ("inclination.tau_acc_s", i.tau_acc_s),
+            ("bias.rest_gyro_rad_s", b.rest_gyro_rad_s),
+            ("bias.rest_acc_m_s2", b.rest_acc_m_s2),
+            ("bias.rest_min_s", b.rest_min_s),
+            ("bias.tau_bias_s", b.tau_bias_s),
+            ("bias.bias_max_rad_s", b.bias_max_rad_s),
+            ("heading.tau_mag_s", h.tau_mag_s),
+            ("heading.mag_norm_rel", h.mag_norm_rel),
+            ("heading.mag_dip_rad", h.mag_dip_rad),
+            ("heading.mag_new_s", h.mag_new_s),
+            ("heading.mag_new_first_s", h.mag_new_first_s),
+            ("heading.mag_min_undisturbed_s", h.mag_min_undisturbed_s),
+            ("heading.mag_max_rejection_s", h.mag_max_rejection_s),
+            ("heading.mag_fallback_gain", h.mag_fallback_gain),
+            ("heading.mag_new_gyro_rad_s", h.mag_new_gyro_rad_s),
+            ("heading.tau_mag_ref_s", h.tau_mag_ref_s),
         ];
         for (field, v) in fields {
             check_positive(field, v)?;

@@ -51,7 +51,7 @@ impl<F: Real> RestBias<F> {
 
     /// `true` while the sensor is considered at rest.
     pub(super) fn at_rest(&self, p: &DecoupledParams<F>) -> bool {
-        self.still_s.s() >= p.rest_min_s
+        self.still_s.s() >= p.bias.rest_min_s
     }
 
     /// One sample; `acc` is `None` when the accelerometer sample is unusable (then rest cannot
@@ -79,8 +79,8 @@ impl<F: Real> RestBias<F> {
         lowpass(&mut self.gyro_lp_rad_s, gyro_rad_s, k);
         lowpass(&mut self.acc_lp_m_s2, acc, k);
 
-        let th_g2 = p.rest_gyro_rad_s * p.rest_gyro_rad_s;
-        let th_a2 = p.rest_acc_m_s2 * p.rest_acc_m_s2;
+        let th_g2 = p.bias.rest_gyro_rad_s * p.bias.rest_gyro_rad_s;
+        let th_a2 = p.bias.rest_acc_m_s2 * p.bias.rest_acc_m_s2;
         let rate2 = dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s);
         let dg = sub(gyro_rad_s, self.gyro_lp_rad_s);
         let da = sub(acc, self.acc_lp_m_s2);
@@ -94,11 +94,12 @@ impl<F: Real> RestBias<F> {
             return rate2;
         }
         // Saturated: only reaching `rest_min_s` matters.
-        self.still_s.add_up_to(dt_s, p.rest_min_s + p.rest_min_s);
-        if self.at_rest(p) {
-            let kb = lowpass_gain(p.tau_bias_s, dt_s);
+        self.still_s
+            .add_up_to(dt_s, p.bias.rest_min_s + p.bias.rest_min_s);
+        if p.bias.at_rest && self.at_rest(p) {
+            let kb = lowpass_gain(p.bias.tau_bias_s, dt_s);
             lowpass(&mut self.bias_rad_s, self.gyro_lp_rad_s, kb);
-            let max = p.bias_max_rad_s;
+            let max = p.bias.bias_max_rad_s;
             for b in self.bias_rad_s.iter_mut() {
                 *b = at_most(at_least(*b, -max), max);
             }
@@ -110,10 +111,10 @@ impl<F: Real> RestBias<F> {
     /// rate that in steady state equals minus the bias error, clipped to `bias_max_rad_s`.
     pub(super) fn learn_in_motion(&mut self, step_rad_s: V3<F>, p: &DecoupledParams<F>) {
         // The clamps below are comparisons, which would pass a NaN on: refuse it here.
-        if self.at_rest(p) || !is_finite(step_rad_s) {
+        if !p.bias.in_motion || self.at_rest(p) || !is_finite(step_rad_s) {
             return;
         }
-        let max = p.bias_max_rad_s;
+        let max = p.bias.bias_max_rad_s;
         for (b, d) in self.bias_rad_s.iter_mut().zip(step_rad_s) {
             *b = at_most(at_least(*b - d, -max), max);
         }

@@ -293,7 +293,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             && s.motion_bias[0] >= F::ZERO
             && s.gyro_bias_rad_s
                 .iter()
-                .all(|b| b.abs() <= p.bias_max_rad_s)
+                .all(|b| b.abs() <= p.bias.bias_max_rad_s)
             && s.mag_offset.iter().all(|b| b.abs() <= max_mag)
             && s.mag_fields.iter().all(|f| f[0].abs() <= max_mag * F::TWO);
         if in_range {
