@@ -314,8 +314,9 @@ fn initialize_refuses_unusable_vectors_and_keeps_the_state() {
 fn every_invalid_parameter_is_refused_by_name() {
     type P = DecoupledParams<f64>;
     type Setter = fn(&mut P, f64);
-    let setters: [(&str, Setter); 13] = [
+    let setters: [(&str, Setter); 14] = [
         ("tau_acc_s", |p, v| p.tau_acc_s = v),
+        ("tau_acc_max_s", |p, v| p.tau_acc_max_s = v),
         ("tau_mag_s", |p, v| p.tau_mag_s = v),
         ("rest_gyro_rad_s", |p, v| p.rest_gyro_rad_s = v),
         ("rest_acc_m_s2", |p, v| p.rest_acc_m_s2 = v),
@@ -342,13 +343,14 @@ fn every_invalid_parameter_is_refused_by_name() {
 
 #[test]
 fn state_is_small_enough_for_a_flight_controller() {
-    // The whole filter, parameters included, is a plain Copy struct: 536 bytes in f32 (108 of
-    // them parameters, 116 the magnetic gate, 80 the bias learner in motion). The budget set for
-    // it was 512; the learner in motion took it 24 bytes over, so this guards against growth
-    // beyond today's size rather than holding the budget.
+    // The whole filter, parameters included, is a plain Copy struct: 564 bytes in f32 (116 of
+    // them parameters, 116 the magnetic gate, 80 the bias learner in motion, 20 the
+    // accelerometer trust). The budget set for it was 512; the learner in motion took it 24
+    // bytes over and the accelerometer trust 28 more (its state and two parameters), so this
+    // guards against growth beyond today's size rather than holding the budget.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
-    assert!(bytes <= 536, "{bytes} bytes");
+    assert!(bytes <= 564, "{bytes} bytes");
 }
 
 /// A magnet's field beside the sensor: 1.5× Earth's and turned 120° about the vertical.

@@ -160,7 +160,7 @@ fn bad_states_are_refused_and_change_nothing() {
         f.update(cast(g), cast(a), Some(cast(m)), DT as f32);
     }
     let good = f.state();
-    let cases: [(Spoil, AttitudeError); 12] = [
+    let cases: [(Spoil, AttitudeError); 17] = [
         (|s| s.gyro_frame[1] = f32::NAN, AttitudeError::NonFinite),
         (
             |s| s.timers_s[3][1] = f32::INFINITY,
@@ -169,6 +169,11 @@ fn bad_states_are_refused_and_change_nothing() {
         (|s| s.estimate = [0.0; 4], AttitudeError::Zero),
         (|s| s.heading_half = [0.9, 0.0], AttitudeError::Zero),
         (|s| s.format = 1.0, AttitudeError::OutOfRange), // the layout before the motion learner
+        (|s| s.format = 2.0, AttitudeError::OutOfRange), // the layout before the accelerometer trust
+        (|s| s.acc_trust[0] = f32::NAN, AttitudeError::NonFinite),
+        (|s| s.acc_trust[3] = -1.0, AttitudeError::OutOfRange),
+        (|s| s.acc_trust[4] = 2.0, AttitudeError::OutOfRange), // below tau_acc_s
+        (|s| s.acc_trust[4] = 21.0, AttitudeError::OutOfRange), // above tau_acc_max_s
         (|s| s.motion_bias[5] = f32::NAN, AttitudeError::NonFinite),
         (|s| s.motion_bias[19] = 0.5, AttitudeError::OutOfRange),
         (|s| s.motion_bias[0] = -1.0, AttitudeError::OutOfRange),

@@ -14,8 +14,8 @@ pub const HELP: &str = "\
   decoupled  (recommended) inclination from the accelerometer low-passed in an almost-inertial
              frame, heading from the magnetometer with disturbance rejection, gyro bias at rest
              and in motion.
-             params: tau_acc_s=3 tau_mag_s=9 rest_gyro_deg_s=2 rest_acc_m_s2=0.5 rest_min_s=1.5
-                     tau_bias_s=3 bias_max_deg_s=2 mag_norm_rel=0.1 mag_dip_deg=10 mag_new_s=20
+             params: tau_acc_s=3 adaptive_acc=1 tau_acc_max_s=20 tau_mag_s=9 rest_gyro_deg_s=2
+                     rest_acc_m_s2=0.5 rest_min_s=1.5 tau_bias_s=3 bias_max_deg_s=2 mag_norm_rel=0.1 mag_dip_deg=10 mag_new_s=20
                      mag_new_first_s=5 mag_min_undisturbed_s=0.5 mag_max_rejection_s=60
                      mag_fallback_gain=0.5
                      mag_new_gyro_deg_s=20 tau_mag_ref_s=30 max_dt_s=0.5
@@ -62,6 +62,8 @@ fn build_decoupled<F: Real, M: Math<F> + 'static>(
         let deg = F::from_f64(value.to_radians());
         match key.as_str() {
             "tau_acc_s" => p.tau_acc_s = v,
+            "adaptive_acc" => p.adaptive_acc = *value != 0.0,
+            "tau_acc_max_s" => p.tau_acc_max_s = v,
             "tau_mag_s" => p.tau_mag_s = v,
             "rest_gyro_deg_s" => p.rest_gyro_rad_s = deg,
             "rest_acc_m_s2" => p.rest_acc_m_s2 = v,

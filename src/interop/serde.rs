@@ -186,6 +186,7 @@ through_mirror!(
         timers_s: [[F; 2]; 10],
         samples: [F; 2],
         flags: [F; 5],
-        motion_bias: [F; 20]
+        motion_bias: [F; 20],
+        acc_trust: [F; 5]
     }
 );

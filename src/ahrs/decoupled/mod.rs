@@ -94,6 +94,7 @@ mod params;
 mod rest;
 mod start;
 mod state;
+mod trust;
 
 pub use params::DecoupledParams;
 pub use state::DecoupledState;
@@ -126,6 +127,7 @@ use mag_offset::MagOffset;
 use motion_bias::MotionBias;
 use rest::RestBias;
 use start::StartPhase;
+use trust::AccTrust;
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
 ///
@@ -167,6 +169,7 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     heading_steady: bool,
     rest: RestBias<F>,
     motion_bias: MotionBias<F>,
+    acc_trust: AccTrust<F>,
     mag_gate: MagGate<F>,
     mag_offset: MagOffset<F>,
     estimate: Quaternion<F>,
@@ -200,6 +203,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             mag_start: StartPhase::FRESH,
             rest: RestBias::new(),
             motion_bias: MotionBias::new(),
+            acc_trust: AccTrust::new(&params),
             mag_gate: MagGate::new::<M>(&params),
             mag_offset: MagOffset::new(),
             estimate: Quaternion::IDENTITY,
@@ -212,6 +216,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// The parameters in use.
     pub fn params(&self) -> &DecoupledParams<F> {
         &self.params
+    }
+
+    /// The time constant of the inclination correction in use (s): `tau_acc_s`, or up to
+    /// `tau_acc_max_s` while the accelerometer persistently disagrees with the estimated
+    /// gravity by more than a gyro bias explains (`adaptive_acc`).
+    pub fn tau_acc_in_use_s(&self) -> F {
+        self.acc_trust.tau_acc_s()
     }
 
     /// `true` while the rest detector holds the sensor still (the bias is being learned).
@@ -285,7 +296,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let acc_gyr = self.q_gyr.rotate_body_to_nav(acc_m_s2);
         // Two equal stages of half the time constant: critically damped, no overshoot, and
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
-        let k_lp = lowpass_gain(self.params.tau_acc_s * F::HALF, dt_s);
+        let k_lp = lowpass_gain(self.acc_trust.tau_acc_s() * F::HALF, dt_s);
         let mean_count = self.acc_start.mean_count(k_lp);
         self.acc_starting = mean_count.is_some();
         if let Some(count) = mean_count {
@@ -336,6 +347,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.acc_lp1_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp1_m_s2);
         self.acc_lp2_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp2_m_s2);
         self.acc_at_inc_m_s2 = self.acc_lp2_m_s2;
+        self.acc_trust.turn(&q_inc);
         // `mag_mean_nav` is in the inclination-corrected frame, which does not change.
         self.q_inc = [F::ONE, F::ZERO, F::ZERO];
     }

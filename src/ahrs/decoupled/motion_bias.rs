@@ -165,15 +165,19 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         let dt_block_s = mb.block_s;
         mb.block_s = F::ZERO;
+        let lag_gyr_m_s2 = sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2);
         let input = Block {
             dt_block_s,
             acc_m_s2,
             q_6d: *q_6d,
             acc_starting: self.acc_starting,
-            lag_gyr_m_s2: sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2),
+            lag_gyr_m_s2,
             q_inc: self.q_inc_quaternion(),
+            tau_acc_s: self.acc_trust.tau_acc_s(),
         };
         self.motion_bias.learn(&mut self.rest, &self.params, input);
+        self.acc_trust
+            .update(lag_gyr_m_s2, self.acc_starting, dt_block_s, &self.params);
     }
 }
 
@@ -187,6 +191,8 @@ struct Block<F: Real> {
     /// Stage 1 − stage 2 of the accelerometer low-pass, gyro frame.
     lag_gyr_m_s2: V3<F>,
     q_inc: Quaternion<F>,
+    /// The accelerometer low-pass's time constant in use (`AccTrust`).
+    tau_acc_s: F,
 }
 
 impl<F: Real> MotionBias<F> {
@@ -201,6 +207,7 @@ impl<F: Real> MotionBias<F> {
             acc_starting,
             lag_gyr_m_s2,
             q_inc,
+            tau_acc_s,
         } = input;
         let mb = self;
         let rows = horizontal_rows(&q_6d);
@@ -213,7 +220,6 @@ impl<F: Real> MotionBias<F> {
             mb.seeded = !acc_starting;
             return;
         }
-        let tau_acc_s = params.tau_acc_s;
         let k_lp = lowpass_gain(tau_acc_s * F::HALF, dt_block_s);
         for (lp1, (lp2, row)) in mb.rows_lp1.iter_mut().zip(mb.rows_lp2.iter_mut().zip(rows)) {
             lowpass(lp1, row, k_lp);

@@ -16,6 +16,17 @@ pub struct DecoupledParams<F: Real> {
     /// Δv/τ: with τ = 3 s a 1 m/s swing leaves ≈ 2° before the second filter stage removes most
     /// of that too, while gyro drift of 0.1 °/s costs only ≈ 0.3°.
     pub tau_acc_s: F,
+    /// Whether the inclination's time constant adapts to the motion (default on): between
+    /// `tau_acc_s` and `tau_acc_max_s`, in proportion to how far the accelerometer's low-pass
+    /// lags persistently beyond what a gyro bias explains (see `docs/estimation.md`). Off, the
+    /// time constant is `tau_acc_s` always.
+    pub adaptive_acc: bool,
+    /// The longest time constant of the inclination correction (default 20 s): the gyro frame
+    /// is left to the gyro for that long, so a residual bias of 0.05 °/s after learning (a
+    /// MEMS gyro's random walk over minutes) costs up to 1° of tilt, while a multicopter's or a
+    /// car's accelerations, which last seconds to a minute, average out. Values below
+    /// `tau_acc_s` act as `tau_acc_s`.
+    pub tau_acc_max_s: F,
     /// Time constant of the heading correction (default 9 s): slower than inclination because
     /// indoor magnetic fields are less trustworthy than gravity.
     pub tau_mag_s: F,
@@ -79,6 +90,8 @@ impl<F: Real> Default for DecoupledParams<F> {
         let deg = F::RAD_PER_DEG;
         Self {
             tau_acc_s: F::from_f64(3.0),
+            adaptive_acc: true,
+            tau_acc_max_s: F::from_f64(20.0),
             tau_mag_s: F::from_f64(9.0),
             rest_gyro_rad_s: F::from_f64(2.0) * deg,
             rest_acc_m_s2: F::from_f64(0.5),
@@ -105,6 +118,7 @@ impl<F: Real> DecoupledParams<F> {
     pub fn validate(&self) -> Result<(), ConfigError> {
         let fields = [
             ("tau_acc_s", self.tau_acc_s),
+            ("tau_acc_max_s", self.tau_acc_max_s),
             ("tau_mag_s", self.tau_mag_s),
             ("rest_gyro_rad_s", self.rest_gyro_rad_s),
             ("rest_acc_m_s2", self.rest_acc_m_s2),

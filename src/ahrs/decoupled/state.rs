@@ -5,6 +5,7 @@
 use super::mag_gate::NormDip;
 use super::motion_bias::MotionBias;
 use super::start::StartPhase;
+use super::trust::AccTrust;
 use super::DecoupledFilter;
 use crate::ahrs::elapsed::Elapsed;
 use crate::ahrs::phase::Phase;
@@ -85,6 +86,9 @@ pub struct DecoupledState<F: Real> {
     /// sensor's two horizontal rotation rows, HᵀH (a, b, c, d, e, f of the symmetric matrix),
     /// and 1 when the rows are seeded.
     pub motion_bias: [F; 20],
+    /// The accelerometer trust: the mean square lag of its low-pass's second stage (m²/s⁴)
+    /// and the time constant in use (s).
+    pub acc_trust: [F; 5],
 }
 
 /// Counters above this are saved as it: exact in f32, and every decision that reads a counter
@@ -93,7 +97,7 @@ const COUNT_MAX: u32 = 1 << 24;
 
 impl<F: Real> DecoupledState<F> {
     /// The layout version this crate writes and reads.
-    pub const FORMAT: u32 = 2;
+    pub const FORMAT: u32 = 3;
 }
 
 fn flag<F: Real>(b: bool) -> F {
@@ -181,6 +185,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 flag(started),
             ],
             motion_bias: self.motion_bias.parts(),
+            acc_trust: self.acc_trust.parts(),
         }
     }
 
@@ -239,6 +244,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.acc_starting = b(s.flags[0]);
         self.heading_steady = b(s.flags[1]);
         self.motion_bias = MotionBias::from_parts(&s.motion_bias);
+        self.acc_trust = AccTrust::from_parts(s.acc_trust);
         Ok(())
     }
 
@@ -258,7 +264,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             .chain(s.timers_s.into_iter().flatten())
             .chain(s.samples)
             .chain(s.flags)
-            .chain(s.motion_bias);
+            .chain(s.motion_bias)
+            .chain(s.acc_trust);
         let mut all_finite = true;
         for x in scalars {
             all_finite &= x.is_finite();
@@ -291,6 +298,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             && s.samples.iter().all(|&c| whole(c))
             && s.timers_s.iter().all(|t| t[0] >= F::ZERO)
             && s.motion_bias[0] >= F::ZERO
+            && s.acc_trust[3] >= F::ZERO
+            && s.acc_trust[4] >= p.tau_acc_s
+            && s.acc_trust[4] <= p.tau_acc_max_s.max(p.tau_acc_s)
             && s.gyro_bias_rad_s
                 .iter()
                 .all(|b| b.abs() <= p.bias_max_rad_s)
