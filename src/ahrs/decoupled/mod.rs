@@ -18,6 +18,11 @@
 //!   is the derivative of a bounded velocity, so a low-pass (two first-order stages, together
 //!   `tau_acc_s`) removes it, while the attitude changes themselves never pass through the
 //!   filter: there is no lag from fast rotation, unlike a low-pass in the sensor frame.
+//!   The time constant adapts to the motion (`adaptive_acc`, `trust`): it grows from
+//!   `tau_acc_s` up to `tau_acc_max_s` in proportion to how far the low-pass's second stage lags
+//!   its first, after shaking is filtered out, persistently and beyond 0.01·g (a
+//!   multicopter's manoeuvres, a car's turns), so that slow accelerations average out; shaking
+//!   and rotation keep the short one.
 //! - `Rz(δ)`: a rotation about the vertical only. The magnetometer, rotated into the
 //!   inclination-corrected frame, gives the heading error; δ follows it with the time constant
 //!   `tau_mag_s`, so the magnetometer can never tilt the estimate.
@@ -76,7 +81,7 @@
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: at most 512 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: 564 bytes in `f32`, parameters
 //! included.
 //!
 //! Bad samples are judged by the [`SampleGate`](crate::ahrs::SampleGate) in
@@ -219,8 +224,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     }
 
     /// The time constant of the inclination correction in use (s): `tau_acc_s`, or up to
-    /// `tau_acc_max_s` while the accelerometer persistently disagrees with the estimated
-    /// gravity by more than a gyro bias explains (`adaptive_acc`).
+    /// `tau_acc_max_s` while the low-passed accelerometer persistently disagrees with the
+    /// estimated gravity by more than 0.01·g (`adaptive_acc`).
     pub fn tau_acc_in_use_s(&self) -> F {
         self.acc_trust.tau_acc_s()
     }
