@@ -343,14 +343,14 @@ fn every_invalid_parameter_is_refused_by_name() {
 
 #[test]
 fn state_is_small_enough_for_a_flight_controller() {
-    // The whole filter, parameters included, is a plain Copy struct: 564 bytes in f32 (116 of
-    // them parameters, 116 the magnetic gate, 80 the bias learner in motion, 20 the
+    // The whole filter, parameters included, is a plain Copy struct: 588 bytes in f32 (116 of
+    // them parameters, 116 the magnetic gate, 80 the bias learner in motion, 44 the
     // accelerometer trust). The budget set for it was 512; the learner in motion took it 24
-    // bytes over and the accelerometer trust 28 more (its state and two parameters), so this
+    // bytes over and the accelerometer trust 52 more (its state and two parameters), so this
     // guards against growth beyond today's size rather than holding the budget.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
-    assert!(bytes <= 564, "{bytes} bytes");
+    assert!(bytes <= 588, "{bytes} bytes");
 }
 
 /// A magnet's field beside the sensor: 1.5× Earth's and turned 120° about the vertical.

@@ -171,9 +171,9 @@ fn bad_states_are_refused_and_change_nothing() {
         (|s| s.format = 1.0, AttitudeError::OutOfRange), // the layout before the motion learner
         (|s| s.format = 2.0, AttitudeError::OutOfRange), // the layout before the accelerometer trust
         (|s| s.acc_trust[0] = f32::NAN, AttitudeError::NonFinite),
-        (|s| s.acc_trust[3] = -1.0, AttitudeError::OutOfRange),
-        (|s| s.acc_trust[4] = 2.0, AttitudeError::OutOfRange), // below tau_acc_s
-        (|s| s.acc_trust[4] = 21.0, AttitudeError::OutOfRange), // above tau_acc_max_s
+        (|s| s.acc_trust[9] = -1.0, AttitudeError::OutOfRange),
+        (|s| s.acc_trust[10] = 2.0, AttitudeError::OutOfRange), // below tau_acc_s
+        (|s| s.acc_trust[10] = 21.0, AttitudeError::OutOfRange), // above tau_acc_max_s
         (|s| s.motion_bias[5] = f32::NAN, AttitudeError::NonFinite),
         (|s| s.motion_bias[19] = 0.5, AttitudeError::OutOfRange),
         (|s| s.motion_bias[0] = -1.0, AttitudeError::OutOfRange),

@@ -187,6 +187,6 @@ through_mirror!(
         samples: [F; 2],
         flags: [F; 5],
         motion_bias: [F; 20],
-        acc_trust: [F; 5]
+        acc_trust: [F; 11]
     }
 );

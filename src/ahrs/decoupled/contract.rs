@@ -123,6 +123,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.acc_lp1_m_s2 = up;
         self.acc_lp2_m_s2 = up;
         self.acc_at_inc_m_s2 = up;
+        self.acc_trust.seed(up);
         // Likewise for the inclination: the low-pass continues from gravity at normal gain.
         self.acc_start = StartPhase::Set;
         self.motion_bias.restart();

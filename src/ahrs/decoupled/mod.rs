@@ -310,10 +310,12 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             // second running-mean stage would weight the first, least averaged samples most).
             lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_mean);
             self.acc_lp2_m_s2 = self.acc_lp1_m_s2;
+            self.acc_trust.seed(self.acc_lp1_m_s2);
         } else {
             lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_lp);
             let stage1 = self.acc_lp1_m_s2;
             lowpass(&mut self.acc_lp2_m_s2, stage1, k_lp);
+            self.acc_trust.feed(acc_gyr, dt_s, &self.params);
         }
         self.acc_start.advance();
 

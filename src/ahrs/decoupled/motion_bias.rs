@@ -165,19 +165,18 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         let dt_block_s = mb.block_s;
         mb.block_s = F::ZERO;
-        let lag_gyr_m_s2 = sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2);
         let input = Block {
             dt_block_s,
             acc_m_s2,
             q_6d: *q_6d,
             acc_starting: self.acc_starting,
-            lag_gyr_m_s2,
+            lag_gyr_m_s2: sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2),
             q_inc: self.q_inc_quaternion(),
             tau_acc_s: self.acc_trust.tau_acc_s(),
         };
         self.motion_bias.learn(&mut self.rest, &self.params, input);
         self.acc_trust
-            .update(lag_gyr_m_s2, self.acc_starting, dt_block_s, &self.params);
+            .update(self.acc_starting, dt_block_s, &self.params);
     }
 }
 

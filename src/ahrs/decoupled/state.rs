@@ -86,9 +86,9 @@ pub struct DecoupledState<F: Real> {
     /// sensor's two horizontal rotation rows, HᵀH (a, b, c, d, e, f of the symmetric matrix),
     /// and 1 when the rows are seeded.
     pub motion_bias: [F; 20],
-    /// The accelerometer trust: the mean square lag of its low-pass's second stage (m²/s⁴)
-    /// and the time constant in use (s).
-    pub acc_trust: [F; 5],
+    /// The accelerometer trust: its three low-pass stages (gyro frame, m/s²), the mean square
+    /// lag of the third behind the second (m²/s⁴) and the time constant in use (s).
+    pub acc_trust: [F; 11],
 }
 
 /// Counters above this are saved as it: exact in f32, and every decision that reads a counter
@@ -244,7 +244,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.acc_starting = b(s.flags[0]);
         self.heading_steady = b(s.flags[1]);
         self.motion_bias = MotionBias::from_parts(&s.motion_bias);
-        self.acc_trust = AccTrust::from_parts(s.acc_trust);
+        self.acc_trust = AccTrust::from_parts(&s.acc_trust);
         Ok(())
     }
 
@@ -298,9 +298,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             && s.samples.iter().all(|&c| whole(c))
             && s.timers_s.iter().all(|t| t[0] >= F::ZERO)
             && s.motion_bias[0] >= F::ZERO
-            && s.acc_trust[3] >= F::ZERO
-            && s.acc_trust[4] >= p.tau_acc_s
-            && s.acc_trust[4] <= p.tau_acc_max_s.max(p.tau_acc_s)
+            && s.acc_trust[9] >= F::ZERO
+            && s.acc_trust[10] >= p.tau_acc_s
+            && s.acc_trust[10] <= p.tau_acc_max_s.max(p.tau_acc_s)
             && s.gyro_bias_rad_s
                 .iter()
                 .all(|b| b.abs() <= p.bias_max_rad_s)

@@ -9,30 +9,32 @@
 //! by a/g, several degrees. A hand-held sensor's shaking (1.5–4 Hz) is removed by any of these
 //! time constants, and its fast rotations need the short one against gyro scale errors.
 //!
-//! The statistic: stage 1 − stage 2 of the accelerometer low-pass, the part of the measured
-//! gravity that the estimate has not yet followed, low-passed once more with `tau_acc_s`/2 (at
-//! the block cadence) in the gyro frame. The lag alone passes shaking attenuated only as
-//! 2/(ω·τ) (0.4 m/s² of a 6 m/s² shake at 1.5 Hz, as much as a flight's manoeuvres leave); the
-//! extra stage takes another 1/(ω·τ/2) off what oscillates faster than the inclination filter,
-//! which that filter removes anyway and so needs no longer time constant, and keeps the slow
-//! accelerations that pass it. A gyro bias ε leaves (τ/2)·ε·g there (0.06 m/s² for 0.5 °/s at
-//! 3 s, before the bias is learned). Its mean square over `tau_acc_max_s` (the longest time the
-//! inclination is left to the gyro, so the statistic forgets no faster than the filter it
-//! sets) gives the RMS lag r, and the time constant is τ = `tau_acc_s`·r/r₀, clipped to
-//! [`tau_acc_s`, `tau_acc_max_s`], r₀ = 0.01·g (see [`ACCEPTED_LAG_INV`]): the lag, and with it
-//! the tilt slow accelerations leave, shrinks about as τ_min/τ, so a persistent lag beyond r₀
-//! buys the time constant that brings it back towards r₀, until the gyro drift over
+//! The statistic: three equal low-pass stages of `tau_acc_s`/2 of the accelerometer in the
+//! gyro frame, the first per sample, the other two per 40 ms block, and the lag of the third
+//! behind the second. With the short time constant, fixed, they are the inclination's own two
+//! stages followed by one more: the lag is the part of the measured gravity a 3 s filter has not
+//! yet followed, with shaking taken down once more by the extra stage (the lag of two stages
+//! passes it attenuated only as 2/(ω·τ): 0.4 m/s² of a 6 m/s² shake at 1.5 Hz, as much as a
+//! flight leaves; the third takes another 1/(ω·τ/2) off what oscillates faster than the
+//! inclination filter, which that filter removes anyway). Fixed, they do not depend on the time
+//! constant they set: a statistic taken from the inclination's own stages also measured their
+//! convergence after a start or a fault (the lag of a tilt error e converging is about g·e/2
+//! whatever τ), and a longer τ then slowed the convergence that kept it long. A gyro bias ε
+//! leaves (τ/2)·ε·g there (0.06 m/s² for 0.5 °/s, before the bias is learned). The mean square
+//! over `tau_acc_max_s`/2 gives the RMS lag r, and the time constant is τ = `tau_acc_s`·r/r₀,
+//! clipped to [`tau_acc_s`, `tau_acc_max_s`], r₀ = 0.01·g (see [`ACCEPTED_LAG_INV`]): slow
+//! accelerations leave a tilt that shrinks about as `tau_acc_s`/τ, so a persistent lag beyond r₀
+//! buys the time constant that brings the tilt back towards r₀/g, until the gyro drift over
 //! `tau_acc_max_s` bounds it.
 //!
-//! It runs once per motion-bias block (40 ms): r moves with `tau_acc_max_s`, so one Newton step
-//! of the square root per block follows it, and the per-sample cost is unchanged (the low-pass
-//! gain already divides by τ every sample).
+//! It runs once per motion-bias block (40 ms): one Newton step of the square root per block
+//! follows r; per sample it adds one low-pass stage.
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
-use crate::vec3::{dot, is_finite};
+use crate::vec3::{dot, sub};
 
 /// 1/θ₀ of the lag angle θ₀ = 0.01 rad (0.6°) accepted at the short time constant: the
 /// reference r₀ = g·θ₀ = 0.098 m/s² the RMS lag is compared with. It is the size of the
@@ -47,9 +49,10 @@ const ACCEPTED_LAG_INV: u32 = 100;
 /// State of the accelerometer trust (see the module documentation).
 #[derive(Clone, Copy, Debug)]
 pub(super) struct AccTrust<F: Real> {
-    /// Stage 1 − stage 2, low-passed again with `tau_acc_s`/2, gyro frame, m/s².
-    lag_lp_m_s2: V3<F>,
-    /// The mean square of `lag_lp_m_s2`, m²/s⁴, over `tau_acc_max_s`.
+    /// Three equal low-pass stages of `tau_acc_s`/2 of the accelerometer in the gyro frame, m/s²:
+    /// the first per sample, the other two per block.
+    stages_m_s2: [V3<F>; 3],
+    /// The mean square of stage 2 − stage 3, m²/s⁴, over `tau_acc_max_s`.
     lag2_m2_s4: F,
     /// The time constant in use, s (`tau_acc_s` until the first block, and always when the
     /// adaptation is off).
@@ -59,16 +62,33 @@ pub(super) struct AccTrust<F: Real> {
 impl<F: Real> AccTrust<F> {
     pub(super) fn new(p: &DecoupledParams<F>) -> Self {
         Self {
-            lag_lp_m_s2: [F::ZERO; 3],
+            stages_m_s2: [[F::ZERO; 3]; 3],
             lag2_m2_s4: F::ZERO,
             tau_acc_s: p.tau_acc_s,
         }
     }
 
-    /// The gyro frame was re-anchored by `q_inc` (`fold_inclination`): the low-passed lag turns
-    /// with it.
+    /// Sets every stage to `acc_m_s2` (gyro frame): during the inclination's start, whose
+    /// running mean is the best gravity there is, and after `set_quaternion`.
+    pub(super) fn seed(&mut self, acc_m_s2: V3<F>) {
+        self.stages_m_s2 = [acc_m_s2; 3];
+    }
+
+    /// One accelerometer sample in the gyro frame: the first stage.
+    #[inline]
+    pub(super) fn feed(&mut self, acc_gyr_m_s2: V3<F>, dt_s: F, p: &DecoupledParams<F>) {
+        if p.adaptive_acc {
+            let k = lowpass_gain(p.tau_acc_s * F::HALF, dt_s);
+            lowpass(&mut self.stages_m_s2[0], acc_gyr_m_s2, k);
+        }
+    }
+
+    /// The gyro frame was re-anchored by `q_inc` (`fold_inclination`): the stages turn with
+    /// it.
     pub(super) fn turn(&mut self, q_inc: &Quaternion<F>) {
-        self.lag_lp_m_s2 = q_inc.rotate_body_to_nav(self.lag_lp_m_s2);
+        for v in &mut self.stages_m_s2 {
+            *v = q_inc.rotate_body_to_nav(*v);
+        }
     }
 
     /// The time constant of the accelerometer low-pass in use, s.
@@ -77,31 +97,30 @@ impl<F: Real> AccTrust<F> {
         self.tau_acc_s
     }
 
-    /// The state as plain numbers (for `DecoupledState`): the mean square lag and the time
-    /// constant.
-    pub(super) fn parts(&self) -> [F; 5] {
-        let [x, y, z] = self.lag_lp_m_s2;
-        [x, y, z, self.lag2_m2_s4, self.tau_acc_s]
+    /// The state as plain numbers (for `DecoupledState`): the three stages, the mean square
+    /// lag and the time constant.
+    pub(super) fn parts(&self) -> [F; 11] {
+        let mut p = [F::ZERO; 11];
+        for (d, &x) in p.iter_mut().zip(self.stages_m_s2.iter().flatten()) {
+            *d = x;
+        }
+        p[9] = self.lag2_m2_s4;
+        p[10] = self.tau_acc_s;
+        p
     }
 
     /// The inverse of [`parts`](Self::parts) (the caller has checked the values).
-    pub(super) fn from_parts(p: [F; 5]) -> Self {
+    pub(super) fn from_parts(p: &[F; 11]) -> Self {
+        let v = |i: usize| [p[i], p[i + 1], p[i + 2]];
         Self {
-            lag_lp_m_s2: [p[0], p[1], p[2]],
-            lag2_m2_s4: p[3],
-            tau_acc_s: p[4],
+            stages_m_s2: [v(0), v(3), v(6)],
+            lag2_m2_s4: p[9],
+            tau_acc_s: p[10],
         }
     }
 
-    /// One block of `dt_block_s`: `lag_m_s2` is stage 1 − stage 2 of the accelerometer
-    /// low-pass (gyro frame), not yet meaningful while `acc_starting`.
-    pub(super) fn update(
-        &mut self,
-        lag_m_s2: V3<F>,
-        acc_starting: bool,
-        dt_block_s: F,
-        p: &DecoupledParams<F>,
-    ) {
+    /// One block of `dt_block_s` (nothing to learn while the inclination is `acc_starting`).
+    pub(super) fn update(&mut self, acc_starting: bool, dt_block_s: F, p: &DecoupledParams<F>) {
         let tau_min = p.tau_acc_s;
         let tau_max = at_least(p.tau_acc_max_s, tau_min);
         if !p.adaptive_acc || acc_starting {
@@ -110,30 +129,43 @@ impl<F: Real> AccTrust<F> {
             }
             return;
         }
-        if !is_finite(lag_m_s2) {
+        let k = lowpass_gain(tau_min * F::HALF, dt_block_s);
+        let [s1, mut s2, mut s3] = self.stages_m_s2;
+        lowpass(&mut s2, s1, k);
+        lowpass(&mut s3, s2, k);
+        let lag = sub(s2, s3);
+        let lag2 = dot(lag, lag);
+        // (A NaN would stay: refuse it, and the stages with it.)
+        if !lag2.is_finite() {
             return;
         }
-        lowpass(
-            &mut self.lag_lp_m_s2,
-            lag_m_s2,
-            lowpass_gain(tau_min * F::HALF, dt_block_s),
-        );
-        let lag2 = dot(self.lag_lp_m_s2, self.lag_lp_m_s2);
-        self.lag2_m2_s4 += lowpass_gain(tau_max, dt_block_s) * (lag2 - self.lag2_m2_s4);
-        // r₀ = (τ/2)·bias_max·g: the largest lag a gyro bias explains.
+        self.stages_m_s2 = [s1, s2, s3];
         // r₀ = g/ACCEPTED_LAG_INV: the lag (a tilt of 0.01 rad) accepted at the short time
         // constant.
         let r0 = p.gate.gravity / F::from_u32(ACCEPTED_LAG_INV);
-        // (τ/τ_min)² = r²/r₀², bounded before the root so that the Newton step stays in range.
         let ratio_max = tau_max / tau_min;
+        // A lag beyond the one that already asks for `tau_acc_max_s` says nothing more, and
+        // would keep the time constant long for longer once it ends.
+        let lag2 = at_most(lag2, ratio_max * ratio_max * r0 * r0);
+        // Averaged over `tau_acc_max_s`/2: long against the manoeuvres (a flight's accelerations
+        // persist over their 10–60 s periods, a car's turns recur), and short enough that an
+        // accelerometer that disagreed for a while (a fault, a start) is forgotten before the
+        // time constant it set has grown far: with 20 s it kept a 30° fault of 10 s for 48 s.
+        let k = lowpass_gain(tau_max * F::HALF, dt_block_s);
+        self.lag2_m2_s4 += k * (lag2 - self.lag2_m2_s4);
+        // (τ/τ_min)² = r²/r₀², bounded before the root so that the Newton step stays in range.
         let target2 = at_most(
             at_least(self.lag2_m2_s4 / (r0 * r0), F::ONE),
             ratio_max * ratio_max,
         );
         // One Newton step of √target2 from the previous ratio (≥ 1, so no division by zero):
-        // the statistic moves by a fraction dt/τ_max per block, which the step follows.
+        // the statistic moves by a fraction 2·dt/τ_max per block, which the step follows.
         let x = at_least(self.tau_acc_s / tau_min, F::ONE);
-        let x = (x + target2 / x) * F::HALF;
+        // It may grow by at most a factor 1 + dt/τ_max per block (e-fold in τ_max), so that a
+        // single event (a start, a fault that ends: the measured gravity jumps once) moves it
+        // little before the statistic forgets it; a sustained acceleration keeps the lag that
+        // long. Falling back is not limited.
+        let x = at_most((x + target2 / x) * F::HALF, x + x * dt_block_s / tau_max);
         self.tau_acc_s = at_most(at_least(x * tau_min, tau_min), tau_max);
     }
 }
