@@ -19,10 +19,10 @@
 //!   `tau_acc_s`) removes it, while the attitude changes themselves never pass through the
 //!   filter: there is no lag from fast rotation, unlike a low-pass in the sensor frame.
 //!   The time constant adapts to the motion (`adaptive_acc`, `trust`): it grows from
-//!   `tau_acc_s` up to `tau_acc_max_s` in proportion to how far the low-pass's second stage lags
-//!   its first, after shaking is filtered out, persistently and beyond 0.01·g (a
-//!   multicopter's manoeuvres, a car's turns), so that slow accelerations average out; shaking
-//!   and rotation keep the short one.
+//!   `tau_acc_s` up to `tau_acc_max_s` in proportion to the RMS lag of fixed 3 s low-pass stages
+//!   of the accelerometer in the gyro frame (shaking filtered out) beyond 0.01·g, which slow
+//!   accelerations leave persistently (a multicopter's manoeuvres, a car's turns), so that they
+//!   average out; shaking and rotation keep the short one.
 //! - `Rz(δ)`: a rotation about the vertical only. The magnetometer, rotated into the
 //!   inclination-corrected frame, gives the heading error; δ follows it with the time constant
 //!   `tau_mag_s`, so the magnetometer can never tilt the estimate.
@@ -81,7 +81,7 @@
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: 564 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: 588 bytes in `f32`, parameters
 //! included.
 //!
 //! Bad samples are judged by the [`SampleGate`](crate::ahrs::SampleGate) in

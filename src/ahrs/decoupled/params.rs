@@ -17,9 +17,9 @@ pub struct DecoupledParams<F: Real> {
     /// of that too, while gyro drift of 0.1 °/s costs only ≈ 0.3°.
     pub tau_acc_s: F,
     /// Whether the inclination's time constant adapts to the motion (default on): between
-    /// `tau_acc_s` and `tau_acc_max_s`, in proportion to the RMS lag of the accelerometer
-    /// low-pass's second stage behind its first (shaking filtered out) beyond 0.01·g, a lag
-    /// that slow linear accelerations leave (see `docs/estimation.md`). Off, the time constant
+    /// `tau_acc_s` and `tau_acc_max_s`, in proportion to the RMS lag of fixed `tau_acc_s`
+    /// low-pass stages of the accelerometer (shaking filtered out) beyond 0.01·g, a lag that
+    /// slow linear accelerations leave (see `docs/estimation.md`). Off, the time constant
     /// is `tau_acc_s` always.
     pub adaptive_acc: bool,
     /// The longest time constant of the inclination correction (default 20 s): the gyro frame

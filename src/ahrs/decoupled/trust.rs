@@ -40,10 +40,10 @@ use crate::vec3::{dot, sub};
 /// reference r₀ = g·θ₀ = 0.098 m/s² the RMS lag is compared with. It is the size of the
 /// inclination error this filter reaches on hand-held motion (0.2–0.7° RMS), so that an
 /// acceleration that would spoil that accuracy buys a longer time constant, and it sits between
-/// what the two kinds of motion leave after the second low-pass of the lag: hand-held rotation
-/// and shaking at most 0.05 m/s² (simulated) to 0.14 m/s² (BROAD), a multicopter's manoeuvres
-/// and a car's turns 0.3–0.6 m/s². Among 0.07, 0.1 and 0.15 m/s² the tuning seeds favoured 0.1
-/// (7.80°, 7.74°, 7.82° mean total), a flat optimum.
+/// the lags of the two kinds of motion: hand-held rotation and shaking at most 0.06 m/s²
+/// (simulated) to 0.145 m/s² (BROAD), a multicopter's manoeuvres and a car's turns 0.35–0.6 m/s².
+/// On the tuning seeds r₀ = 0.07, 0.098 and 0.14 m/s² gave 7.75°, 7.78° and 8.04° mean total, a
+/// flat optimum; 0.098 keeps a margin over BROAD's hand-held lags.
 const ACCEPTED_LAG_INV: u32 = 100;
 
 /// State of the accelerometer trust (see the module documentation).
