@@ -18,6 +18,11 @@
 //!   is the derivative of a bounded velocity, so a low-pass (two first-order stages, together
 //!   `tau_acc_s`) removes it, while the attitude changes themselves never pass through the
 //!   filter: there is no lag from fast rotation, unlike a low-pass in the sensor frame.
+//!   The time constant adapts to the motion (`inclination.adaptive`, `trust`): it grows from
+//!   `tau_acc_s` up to `tau_acc_max_s` in proportion to the RMS lag of fixed 3 s low-pass stages
+//!   of the accelerometer in the gyro frame (shaking filtered out) beyond 0.01·g, which slow
+//!   accelerations leave persistently (a multicopter's manoeuvres, a car's turns), so that they
+//!   average out; shaking and rotation keep the short one.
 //! - `Rz(δ)`: a rotation about the vertical only. The magnetometer, rotated into the
 //!   inclination-corrected frame, gives the heading error; δ follows it with the time constant
 //!   `tau_mag_s`, so the magnetometer can never tilt the estimate.
@@ -76,7 +81,7 @@
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: at most 512 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: 588 bytes in `f32`, parameters
 //! included.
 //!
 //! Bad samples are judged by the [`SampleGate`](crate::ahrs::SampleGate) in
@@ -94,6 +99,7 @@ mod params;
 mod rest;
 mod start;
 mod state;
+mod trust;
 
 pub use params::{BiasParams, DecoupledParams, HeadingParams, InclinationParams};
 pub use state::DecoupledState;
@@ -126,6 +132,7 @@ use mag_offset::MagOffset;
 use motion_bias::MotionBias;
 use rest::RestBias;
 use start::StartPhase;
+use trust::AccTrust;
 
 /// The decoupled inclination/heading filter (see the [module documentation](self)).
 ///
@@ -167,6 +174,7 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     heading_steady: bool,
     rest: RestBias<F>,
     motion_bias: MotionBias<F>,
+    acc_trust: AccTrust<F>,
     mag_gate: MagGate<F>,
     mag_offset: MagOffset<F>,
     estimate: Quaternion<F>,
@@ -200,6 +208,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             mag_start: StartPhase::FRESH,
             rest: RestBias::new(),
             motion_bias: MotionBias::new(),
+            acc_trust: AccTrust::new(&params),
             mag_gate: MagGate::new::<M>(&params),
             mag_offset: MagOffset::new(),
             estimate: Quaternion::IDENTITY,
@@ -212,6 +221,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// The parameters in use.
     pub fn params(&self) -> &DecoupledParams<F> {
         &self.params
+    }
+
+    /// The time constant of the inclination correction in use (s): `tau_acc_s`, or up to
+    /// `tau_acc_max_s` while the low-passed accelerometer persistently disagrees with the
+    /// estimated gravity by more than 0.01·g (`inclination.adaptive`).
+    pub fn tau_acc_in_use_s(&self) -> F {
+        self.acc_trust.tau_acc_s()
     }
 
     /// `true` while the rest detector holds the sensor still (the bias is being learned).
@@ -285,7 +301,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let acc_gyr = self.q_gyr.rotate_body_to_nav(acc_m_s2);
         // Two equal stages of half the time constant: critically damped, no overshoot, and
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
-        let k_lp = lowpass_gain(self.params.inclination.tau_acc_s * F::HALF, dt_s);
+        let k_lp = lowpass_gain(self.acc_trust.tau_acc_s() * F::HALF, dt_s);
         let mean_count = self.acc_start.mean_count(k_lp);
         self.acc_starting = mean_count.is_some();
         // `v`: the second stage's new value.
@@ -295,9 +311,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             // second running-mean stage would weight the first, least averaged samples most).
             let mean = lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_mean);
             self.acc_lp2_m_s2 = mean;
+            self.acc_trust.seed(mean);
             mean
         } else {
             let stage1 = lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_lp);
+            self.acc_trust.feed(acc_gyr, dt_s, &self.params);
             lowpass(&mut self.acc_lp2_m_s2, stage1, k_lp)
         };
         self.acc_start.advance();
@@ -336,6 +354,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.acc_lp1_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp1_m_s2);
         self.acc_lp2_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp2_m_s2);
         self.acc_at_inc_m_s2 = self.acc_lp2_m_s2;
+        self.acc_trust.turn(&q_inc);
         // `mag_mean_nav` is in the inclination-corrected frame, which does not change.
         self.q_inc = [F::ONE, F::ZERO, F::ZERO];
     }

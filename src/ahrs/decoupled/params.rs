@@ -43,6 +43,18 @@ pub struct InclinationParams<F: Real> {
     /// Δv/τ: with τ = 3 s a 1 m/s swing leaves ≈ 2° before the second filter stage removes most
     /// of that too, while gyro drift of 0.1 °/s costs only ≈ 0.3°.
     pub tau_acc_s: F,
+    /// Whether the inclination's time constant adapts to the motion (default on): between
+    /// `tau_acc_s` and `tau_acc_max_s`, in proportion to the RMS lag of fixed `tau_acc_s`
+    /// low-pass stages of the accelerometer (shaking filtered out) beyond 0.01·g, a lag that
+    /// slow linear accelerations leave (see `docs/estimation.md`). Off, the time constant
+    /// is `tau_acc_s` always.
+    pub adaptive: bool,
+    /// The longest time constant of the inclination correction (default 20 s): the gyro frame
+    /// is left to the gyro for that long, so a residual bias of 0.05 °/s after learning (a
+    /// MEMS gyro's random walk over minutes) costs up to 1° of tilt, while a multicopter's or a
+    /// car's accelerations, which last seconds to a minute, average out. Values below
+    /// `tau_acc_s` act as `tau_acc_s`.
+    pub tau_acc_max_s: F,
 }
 
 /// The gyro-bias stage of [`DecoupledParams`]: rest detection, the bias learned at rest, and
@@ -131,6 +143,8 @@ impl<F: Real> Default for DecoupledParams<F> {
         Self {
             inclination: InclinationParams {
                 tau_acc_s: F::from_f64(3.0),
+                adaptive: true,
+                tau_acc_max_s: F::from_f64(20.0),
             },
             bias: BiasParams {
                 at_rest: true,
@@ -167,6 +181,7 @@ impl<F: Real> DecoupledParams<F> {
         let (i, b, h) = (&self.inclination, &self.bias, &self.heading);
         let fields = [
             ("inclination.tau_acc_s", i.tau_acc_s),
+            ("inclination.tau_acc_max_s", i.tau_acc_max_s),
             ("bias.rest_gyro_rad_s", b.rest_gyro_rad_s),
             ("bias.rest_acc_m_s2", b.rest_acc_m_s2),
             ("bias.rest_min_s", b.rest_min_s),
