@@ -314,7 +314,9 @@ fn every_invalid_parameter_is_refused_by_name() {
     type Setter = fn(&mut P, f64);
     let setters: [(&str, Setter); 14] = [
         ("inclination.tau_acc_s", |p, v| p.inclination.tau_acc_s = v),
-        ("inclination.tau_acc_max_s", |p, v| p.inclination.tau_acc_max_s = v),
+        ("inclination.tau_acc_max_s", |p, v| {
+            p.inclination.tau_acc_max_s = v
+        }),
         ("heading.tau_mag_s", |p, v| p.heading.tau_mag_s = v),
         ("bias.rest_gyro_rad_s", |p, v| p.bias.rest_gyro_rad_s = v),
         ("bias.rest_acc_m_s2", |p, v| p.bias.rest_acc_m_s2 = v),
@@ -343,14 +345,15 @@ fn every_invalid_parameter_is_refused_by_name() {
 
 #[test]
 fn state_is_small_enough_for_a_flight_controller() {
-    // The whole filter, parameters included, is a plain Copy struct: 588 bytes in f32 (116 of
+    // The whole filter, parameters included, is a plain Copy struct: 596 bytes in f32 (124 of
     // them parameters, 116 the magnetic gate, 80 the bias learner in motion, 44 the
     // accelerometer trust). The budget set for it was 512; the learner in motion took it 24
-    // bytes over and the accelerometer trust 52 more (its state and two parameters), so this
-    // guards against growth beyond today's size rather than holding the budget.
+    // bytes over, the accelerometer trust 52 more (its state and two parameters) and the stage
+    // switches 8 (four flags and the padding of three groups), so this guards against growth
+    // beyond today's size rather than holding the budget.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
-    assert!(bytes <= 588, "{bytes} bytes");
+    assert!(bytes <= 596, "{bytes} bytes");
 }
 
 /// A magnet's field beside the sensor: 1.5× Earth's and turned 120° about the vertical.

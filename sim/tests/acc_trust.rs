@@ -33,7 +33,10 @@ fn a_flight_tilts_less_with_the_adaptation_than_without() {
     let (on, tau_on) = run(true, &s);
     let (off, tau_off) = run(false, &s);
     eprintln!("flight seed 21: inclination {on:.2}° adaptive (tau {tau_on:.1} s), {off:.2}° fixed");
-    assert_eq!(tau_off, DecoupledParams::<f32>::default().inclination.tau_acc_s);
+    assert_eq!(
+        tau_off,
+        DecoupledParams::<f32>::default().inclination.tau_acc_s
+    );
     assert!(tau_on > 2.0 * tau_off, "tau in use {tau_on} s");
     assert!(on < 0.9 * off, "adaptive {on:.2}° against fixed {off:.2}°");
 }

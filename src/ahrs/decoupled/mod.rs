@@ -303,6 +303,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
         let k_lp = lowpass_gain(self.acc_trust.tau_acc_s() * F::HALF, dt_s);
         let mean_count = self.acc_start.mean_count(k_lp);
+        let was_starting = self.acc_starting;
         self.acc_starting = mean_count.is_some();
         // `v`: the second stage's new value.
         let v = if let Some(count) = mean_count {
@@ -311,9 +312,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             // second running-mean stage would weight the first, least averaged samples most).
             let mean = lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_mean);
             self.acc_lp2_m_s2 = mean;
-            self.acc_trust.seed(mean);
             mean
         } else {
+            if was_starting {
+                // The start's running mean (both stages hold it) is the best gravity there
+                // is: the trust's stages start from it, once, as the start ends.
+                self.acc_trust.seed(self.acc_lp1_m_s2);
+            }
             let stage1 = lowpass(&mut self.acc_lp1_m_s2, acc_gyr, k_lp);
             self.acc_trust.feed(acc_gyr, dt_s, &self.params);
             lowpass(&mut self.acc_lp2_m_s2, stage1, k_lp)
@@ -374,8 +379,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         } else {
             MagUse::Used
         };
-        if self.params.heading.learn_sensor_offset
-            && matches!(verdict, MagUse::Disturbed | MagUse::Fallback)
+        if matches!(verdict, MagUse::Disturbed | MagUse::Fallback)
+            && self.params.heading.learn_sensor_offset
         {
             if let Some(corrected) = self.without_sensor_offset(mag, &q_6d, rate2, dt_s) {
                 mag = corrected;

@@ -158,9 +158,6 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         q_6d: &Quaternion<F>,
         dt_s: F,
     ) {
-        if !self.params.bias.in_motion {
-            return;
-        }
         let mb = &mut self.motion_bias;
         mb.block_s += dt_s;
         if mb.block_s * F::from_u32(BLOCK_PER_S) < F::ONE {
@@ -177,7 +174,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             q_inc: self.q_inc_quaternion(),
             tau_acc_s: self.acc_trust.tau_acc_s(),
         };
-        self.motion_bias.learn(&mut self.rest, &self.params, input);
+        // The switch is read once a block, not once a sample.
+        if self.params.bias.in_motion {
+            self.motion_bias.learn(&mut self.rest, &self.params, input);
+        }
         self.acc_trust
             .update(self.acc_starting, dt_block_s, &self.params);
     }

@@ -68,8 +68,9 @@ impl<F: Real> AccTrust<F> {
         }
     }
 
-    /// Sets every stage to `acc_m_s2` (gyro frame): during the inclination's start, whose
-    /// running mean is the best gravity there is, and after `set_quaternion`.
+    /// Sets every stage to `acc_m_s2` (gyro frame): as the inclination's start ends, from its
+    /// running mean, the best gravity there is, and after `set_quaternion`. (During the start
+    /// the stages are not read.)
     pub(super) fn seed(&mut self, acc_m_s2: V3<F>) {
         self.stages_m_s2 = [acc_m_s2; 3];
     }
