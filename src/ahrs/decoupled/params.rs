@@ -18,6 +18,13 @@ use crate::real::Real;
 /// p.heading.tau_mag_s = 20.0; // a heading slower than the default 9 s
 /// p.bias.in_motion = false; // the bias learned at rest only
 /// assert!(DecoupledFilter::<f32>::new(p).is_ok());
+/// // Or built whole, group by group:
+/// use attitude::ahrs::HeadingParams;
+/// let q = DecoupledParams::<f32> {
+///     heading: HeadingParams { tau_mag_s: 20.0, ..HeadingParams::default() },
+///     ..DecoupledParams::default()
+/// };
+/// assert_eq!(q.heading.tau_mag_s, p.heading.tau_mag_s);
 /// p.inclination.tau_acc_s = -1.0;
 /// assert_eq!(DecoupledFilter::<f32>::new(p).unwrap_err().parameter(), "inclination.tau_acc_s");
 /// ```
@@ -139,37 +146,56 @@ pub struct HeadingParams<F: Real> {
 
 impl<F: Real> Default for DecoupledParams<F> {
     fn default() -> Self {
+        Self {
+            inclination: InclinationParams::default(),
+            bias: BiasParams::default(),
+            heading: HeadingParams::default(),
+            gate: SampleGate::default(),
+        }
+    }
+}
+
+impl<F: Real> Default for InclinationParams<F> {
+    fn default() -> Self {
+        Self {
+            tau_acc_s: F::from_f64(3.0),
+            adaptive: true,
+            tau_acc_max_s: F::from_f64(20.0),
+        }
+    }
+}
+
+impl<F: Real> Default for BiasParams<F> {
+    fn default() -> Self {
         let deg = F::RAD_PER_DEG;
         Self {
-            inclination: InclinationParams {
-                tau_acc_s: F::from_f64(3.0),
-                adaptive: true,
-                tau_acc_max_s: F::from_f64(20.0),
-            },
-            bias: BiasParams {
-                at_rest: true,
-                in_motion: true,
-                rest_gyro_rad_s: F::from_f64(2.0) * deg,
-                rest_acc_m_s2: F::from_f64(0.5),
-                rest_min_s: F::from_f64(1.5),
-                tau_bias_s: F::from_f64(3.0),
-                bias_max_rad_s: F::from_f64(2.0) * deg,
-            },
-            heading: HeadingParams {
-                reject_disturbances: true,
-                learn_sensor_offset: true,
-                tau_mag_s: F::from_f64(9.0),
-                mag_norm_rel: F::from_f64(0.1),
-                mag_dip_rad: F::from_f64(10.0) * deg,
-                mag_new_s: F::from_f64(20.0),
-                mag_new_first_s: F::from_f64(5.0),
-                mag_min_undisturbed_s: F::HALF,
-                mag_max_rejection_s: F::from_f64(60.0),
-                mag_fallback_gain: F::HALF,
-                mag_new_gyro_rad_s: F::from_f64(20.0) * deg,
-                tau_mag_ref_s: F::from_f64(30.0),
-            },
-            gate: SampleGate::default(),
+            at_rest: true,
+            in_motion: true,
+            rest_gyro_rad_s: F::from_f64(2.0) * deg,
+            rest_acc_m_s2: F::from_f64(0.5),
+            rest_min_s: F::from_f64(1.5),
+            tau_bias_s: F::from_f64(3.0),
+            bias_max_rad_s: F::from_f64(2.0) * deg,
+        }
+    }
+}
+
+impl<F: Real> Default for HeadingParams<F> {
+    fn default() -> Self {
+        let deg = F::RAD_PER_DEG;
+        Self {
+            reject_disturbances: true,
+            learn_sensor_offset: true,
+            tau_mag_s: F::from_f64(9.0),
+            mag_norm_rel: F::from_f64(0.1),
+            mag_dip_rad: F::from_f64(10.0) * deg,
+            mag_new_s: F::from_f64(20.0),
+            mag_new_first_s: F::from_f64(5.0),
+            mag_min_undisturbed_s: F::HALF,
+            mag_max_rejection_s: F::from_f64(60.0),
+            mag_fallback_gain: F::HALF,
+            mag_new_gyro_rad_s: F::from_f64(20.0) * deg,
+            tau_mag_ref_s: F::from_f64(30.0),
         }
     }
 }
