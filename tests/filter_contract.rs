@@ -58,6 +58,19 @@ fn filters<F: Real>() -> Vec<(&'static str, Make<F>)> {
             };
             Box::new(DecoupledFilter::<F>::new(p).unwrap())
         }),
+        // Every stage switch off: what is left answers bad input the same way.
+        ("decoupled, switches off", |gate| {
+            let mut p = DecoupledParams {
+                gate,
+                ..DecoupledParams::default()
+            };
+            p.inclination.adaptive = false;
+            p.bias.at_rest = false;
+            p.bias.in_motion = false;
+            p.heading.reject_disturbances = false;
+            p.heading.learn_sensor_offset = false;
+            Box::new(DecoupledFilter::<F>::new(p).unwrap())
+        }),
     ]
 }
 
