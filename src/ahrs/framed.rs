@@ -17,11 +17,10 @@ use crate::real::Real;
 ///
 /// Cost: the relabelling is a permutation with signs fixed by the type; an axis-aligned
 /// mounting is a 3×3 product with exact 0/±1 entries (exact), any other one rotation per
-/// vector, both one branch-free product per vector. On the emulated Cortex-M4F (f32, `Fast`,
-/// `DecoupledFilter` MARG) the relabelling adds 34 instructions per update to the plain
-/// filter's (the relabelled samples are copied before its update is called) and a mounting 47
-/// more, the same for an axis-aligned and any other one (figures and command in
-/// `docs/firmware.md`). Every sample is turned into the body frame before the filter, so the
+/// vector, both one branch-free product per vector. `DecoupledFilter` takes the samples in
+/// the FPU's registers, so a relabelling costs its sign changes and little else, and a
+/// mounting its three products, the same for an axis-aligned and any other one (figures and
+/// command in `docs/firmware.md`). Every sample is turned into the body frame before the filter, so the
 /// filter runs as it would on an unmounted sensor, and its start, its heading without a
 /// magnetometer included, is the body's; the gyro's clipping
 /// ([`SampleGate::gyro_range_rad_s`](crate::ahrs::SampleGate::gyro_range_rad_s)) is then judged

@@ -29,35 +29,31 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     }
 }
 
-impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
-    /// Restarts the filter (bias estimate and magnetic reference included) with tilt from
-    /// `accel_m_s2` and heading from `mag`, judged by the gate
-    /// ([`SampleGate::judge_start`]). On error the filter is left as it was.
-    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
-        let (up_b, _) = self.params.gate.judge_start::<M>(accel_m_s2, mag)?;
-        *self = Self::fresh(self.params);
-        // With no samples seen, the start gain is 1: the filters take these values exactly.
-        // Only the direction matters; scaling it to 1 g keeps an odd first magnitude out of
-        // the low-pass state.
-        let g = F::from_f64(STANDARD_GRAVITY_M_S2);
-        self.feed_accelerometer(up_b.map(|x| x * g), F::ONE);
-        if let Some(m) = mag {
-            // The raw field: its norm becomes the disturbance gate's first reference.
-            let rate = self.rest.gyro_lp_rad_s();
-            self.feed_magnetometer(m, &self.q_6d(), dot(rate, rate), F::ONE);
-        }
-        self.refresh_estimate(&self.q_6d());
-        self.phase.start();
-        Ok(())
-    }
-
-    fn update(
+impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
+    /// The update on the samples as ten scalars (gyro, accelerometer, magnetometer, dt):
+    /// floats pass in the FPU's registers, arrays through memory, so a caller that relabels
+    /// or mounts the samples first ([`Framed`](crate::ahrs::Framed)) hands them over as
+    /// cheaply as one that does not. Not inlined: one copy of the body serves both.
+    // Ten floats and a flag: one argument per register is the point.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
+    fn update_scalars(
         &mut self,
-        gyro_rad_s: [F; 3],
-        accel_m_s2: [F; 3],
-        mag: Option<[F; 3]>,
+        gx: F,
+        gy: F,
+        gz: F,
+        ax: F,
+        ay: F,
+        az: F,
+        mx: F,
+        my: F,
+        mz: F,
         dt_s: F,
+        mag_given: bool,
     ) -> UpdateReport {
+        let gyro_rad_s = [gx, gy, gz];
+        let accel_m_s2 = [ax, ay, az];
+        let mag = mag_given.then_some([mx, my, mz]);
         let mut report = self
             .params
             .gate
@@ -102,6 +98,43 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         }
         self.refresh_estimate(&q_6d);
         report
+    }
+}
+
+impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
+    /// Restarts the filter (bias estimate and magnetic reference included) with tilt from
+    /// `accel_m_s2` and heading from `mag`, judged by the gate
+    /// ([`SampleGate::judge_start`]). On error the filter is left as it was.
+    fn initialize(&mut self, accel_m_s2: [F; 3], mag: Option<[F; 3]>) -> Result<(), InitError> {
+        let (up_b, _) = self.params.gate.judge_start::<M>(accel_m_s2, mag)?;
+        *self = Self::fresh(self.params);
+        // With no samples seen, the start gain is 1: the filters take these values exactly.
+        // Only the direction matters; scaling it to 1 g keeps an odd first magnitude out of
+        // the low-pass state.
+        let g = F::from_f64(STANDARD_GRAVITY_M_S2);
+        self.feed_accelerometer(up_b.map(|x| x * g), F::ONE);
+        if let Some(m) = mag {
+            // The raw field: its norm becomes the disturbance gate's first reference.
+            let rate = self.rest.gyro_lp_rad_s();
+            self.feed_magnetometer(m, &self.q_6d(), dot(rate, rate), F::ONE);
+        }
+        self.refresh_estimate(&self.q_6d());
+        self.phase.start();
+        Ok(())
+    }
+
+    #[inline(always)]
+    fn update(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: Option<[F; 3]>,
+        dt_s: F,
+    ) -> UpdateReport {
+        let [gx, gy, gz] = gyro_rad_s;
+        let [ax, ay, az] = accel_m_s2;
+        let [mx, my, mz] = mag.unwrap_or([F::ZERO; 3]);
+        self.update_scalars(gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, mag.is_some())
     }
 
     fn quaternion(&self) -> UnitQuaternion<F> {
