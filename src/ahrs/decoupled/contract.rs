@@ -23,7 +23,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// correction continues at its normal gain instead of starting as a running mean (which
     /// would replace it by the next sample's heading).
     fn trust_heading(&mut self) {
-        self.mag_start = StartPhase::Set;
+        self.mag_start = StartPhase::SET;
         // Nor is it replaced by doubtful fields as a heading nobody set would be.
         self.heading_steady = true;
     }
@@ -126,7 +126,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.acc_at_inc_m_s2 = up;
         self.acc_trust.seed(up);
         // Likewise for the inclination: the low-pass continues from gravity at normal gain.
-        self.acc_start = StartPhase::Set;
+        self.acc_start = StartPhase::SET;
         self.motion_bias.restart();
         self.trust_heading();
         self.estimate = q;

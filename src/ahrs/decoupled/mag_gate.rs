@@ -98,15 +98,57 @@ impl<F: Real> NormDip<F> {
     }
 }
 
+/// A [`NormDip`] or none, in the 12 bytes of one (an `Option` takes 16): none is a NaN norm,
+/// which no field the gate holds can have, since each is a sample (finite, from a finite
+/// nonzero horizontal part), the set reference (checked finite), a restored one (checked
+/// finite) or a low-pass of such values.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Slot<F: Real>(NormDip<F>);
+
+impl<F: Real> Slot<F> {
+    /// No field.
+    pub(super) fn none() -> Self {
+        // NaN (0/0): the scalar trait has no NaN constant.
+        let nan = F::ZERO / F::ZERO;
+        Self(NormDip {
+            norm: nan,
+            horizontal: F::ZERO,
+            vertical: F::ZERO,
+        })
+    }
+
+    /// The field `n` (finite).
+    pub(super) fn some(n: NormDip<F>) -> Self {
+        Self(n)
+    }
+
+    /// The field, if there is one.
+    #[inline]
+    pub(super) fn get(&self) -> Option<NormDip<F>> {
+        (!self.0.norm.is_nan()).then_some(self.0)
+    }
+
+    /// The field, if there is one, to change in place.
+    #[inline]
+    fn get_mut(&mut self) -> Option<&mut NormDip<F>> {
+        (!self.0.norm.is_nan()).then_some(&mut self.0)
+    }
+
+    #[inline]
+    fn is_none(&self) -> bool {
+        self.0.norm.is_nan()
+    }
+}
+
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagGate<F: Real> {
-    pub(super) current: Option<NormDip<F>>,
-    pub(super) reference: Option<NormDip<F>>,
-    /// How long the field has matched the reference without a break.
+    pub(super) current: Slot<F>,
+    pub(super) reference: Slot<F>,
+    /// How long the field has matched the reference without a break. The gate is
+    /// *disturbed* (see [`MagGate::disturbed`]) until it reaches `mag_min_undisturbed_s`,
+    /// where it saturates.
     pub(super) undisturbed_s: Elapsed<F>,
-    /// `false` once the match has lasted `mag_min_undisturbed_s`.
-    pub(super) disturbed: bool,
-    pub(super) candidate: Option<NormDip<F>>,
+    pub(super) candidate: Slot<F>,
     /// Rotation time during which the candidate has stayed consistent.
     pub(super) candidate_s: Elapsed<F>,
     /// Time (rotating or not, saturated at `settled_s`) it has stayed consistent.
@@ -114,7 +156,7 @@ pub(super) struct MagGate<F: Real> {
     /// Rejection time spent from the budget `mag_max_rejection_s`.
     pub(super) rejected_s: Elapsed<F>,
     /// Before a reference is confirmed: the last steady field the heading used.
-    pub(super) provisional: Option<NormDip<F>>,
+    pub(super) provisional: Slot<F>,
     /// The rotation time during which the provisional field stayed consistent: a new steady
     /// field replaces it once it has stayed consistent during more rotation.
     pub(super) provisional_s: Elapsed<F>,
@@ -132,19 +174,27 @@ impl<F: Real> MagGate<F> {
             -F::ONE
         };
         Self {
-            current: None,
-            reference: None,
+            current: Slot::none(),
+            reference: Slot::none(),
             undisturbed_s: Elapsed::zero(),
-            disturbed: true,
-            candidate: None,
+            candidate: Slot::none(),
             candidate_s: Elapsed::zero(),
             candidate_age_s: Elapsed::zero(),
             rejected_s: Elapsed::zero(),
-            provisional: None,
+            provisional: Slot::none(),
             provisional_s: Elapsed::zero(),
             cos_dip_max,
             settled_s: Self::settled_s(p),
         }
+    }
+
+    /// `false` once the match with the reference has lasted `mag_min_undisturbed_s`: the
+    /// timer saturates there exactly, and every writer that clears the state sets it to 0
+    /// (a refused field) or to the threshold (a reference set or adopted), so the flag it
+    /// replaced is this comparison.
+    #[inline]
+    pub(super) fn disturbed(&self, p: &DecoupledParams<F>) -> bool {
+        self.undisturbed_s.s() < p.heading.mag_min_undisturbed_s
     }
 
     /// Before any confirmation, the first steady field stays the provisional reference: a
@@ -159,14 +209,14 @@ impl<F: Real> MagGate<F> {
         p: &DecoupledParams<F>,
     ) -> bool {
         let cos = self.cos_dip_max;
-        self.provisional.map_or(true, |r| {
+        self.provisional.get().map_or(true, |r| {
             current.close_to(&r, p, cos) && sample.close_to(&r, p, cos)
         })
     }
 
     /// The confirmed reference, else the provisional one.
     fn best_reference(&self) -> Option<NormDip<F>> {
-        self.reference.or(self.provisional)
+        self.reference.get().or(self.provisional.get())
     }
 
     /// The best reference as a field vector in ENU (pointing north and down).
@@ -184,9 +234,8 @@ impl<F: Real> MagGate<F> {
         p: &DecoupledParams<F>,
     ) {
         let r = NormDip::of::<M>(field_nav, horizontal2);
-        self.reference = Some(r);
-        self.candidate = None;
-        self.disturbed = false;
+        self.reference = Slot::some(r);
+        self.candidate = Slot::none();
         self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
     }
 
@@ -213,14 +262,17 @@ impl<F: Real> MagGate<F> {
             return MagUse::NoHorizontal;
         }
         let sample = NormDip::of::<M>(mag_nav, horizontal2);
-        let current = match self.current.as_mut() {
+        let current = match self.current.get_mut() {
             Some(c) => {
                 // dt/(τ + dt) with τ = 1/20 s, as 20·dt/(1 + 20·dt): no f64 constant.
                 let x = dt_s * F::from_u32(MAG_LOWPASS_PER_S);
                 c.follow(sample, x / (F::ONE + x));
                 *c
             }
-            None => *self.current.insert(sample),
+            None => {
+                self.current = Slot::some(sample);
+                sample
+            }
         };
         let k_ref = lowpass_gain(p.heading.tau_mag_ref_s, dt_s);
 
@@ -229,36 +281,34 @@ impl<F: Real> MagGate<F> {
         let cos = self.cos_dip_max;
         let matches = self
             .reference
-            .as_ref()
-            .is_some_and(|r| current.close_to(r, p, cos) && sample.close_to(r, p, cos));
+            .get()
+            .is_some_and(|r| current.close_to(&r, p, cos) && sample.close_to(&r, p, cos));
         if matches {
             self.undisturbed_s
                 .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
-            if self.undisturbed_s.s() >= p.heading.mag_min_undisturbed_s {
-                self.disturbed = false;
-                if let Some(r) = self.reference.as_mut() {
+            if !self.disturbed(p) {
+                if let Some(r) = self.reference.get_mut() {
                     // Follow a slow change of the place (walking to another room).
                     r.follow(current, k_ref);
                 }
             }
         } else {
             self.undisturbed_s = Elapsed::zero();
-            self.disturbed = true;
         }
 
         // While the reference matches, a candidate would only follow the same field. It is
         // needed again once the field differs, and then starts from the field seen.
-        if self.disturbed {
+        if self.disturbed(p) {
             self.watch_candidate(current, rate2_rad2_s2, dt_s, k_ref, p);
         } else {
-            self.candidate = None;
+            self.candidate = Slot::none();
         }
 
         // A field that has not even stayed the same for `mag_min_undisturbed_s` is certainly
         // not Earth's (that one changes only with the place): never used. A steady one is, at
         // the reduced gain, when nothing better exists.
         let steady = self.candidate_age_s.s() >= p.heading.mag_min_undisturbed_s;
-        if !self.disturbed {
+        if !self.disturbed(p) {
             // The budget refills at twice the rate it is spent: it runs out only when the
             // field is refused more than two thirds of the time. The fallback is for a field
             // that is wrong most of the time (else the heading would rest on the gyro for
@@ -287,7 +337,7 @@ impl<F: Real> MagGate<F> {
                 by_rotation
                     || (resting
                         && self.candidate_age_s.s() >= self.settled_s
-                        && match (self.provisional, self.candidate) {
+                        && match (self.provisional.get(), self.candidate.get()) {
                             (Some(old), Some(c)) => !c.close_to(&old, p, cos),
                             _ => false,
                         })
@@ -330,10 +380,10 @@ impl<F: Real> MagGate<F> {
         let cos = self.cos_dip_max;
         let Some(c) = self
             .candidate
-            .as_mut()
+            .get_mut()
             .filter(|c| current.close_to(c, p, cos))
         else {
-            self.candidate = Some(current);
+            self.candidate = Slot::some(current);
             self.candidate_s = Elapsed::zero();
             self.candidate_age_s = Elapsed::zero();
             return;
@@ -353,9 +403,9 @@ impl<F: Real> MagGate<F> {
         } else {
             p.heading.mag_new_s
         };
-        if self.disturbed && self.candidate_s.s() >= needed_s {
-            self.reference = Some(*c);
-            self.disturbed = false;
+        // Only called while disturbed (`judge`).
+        if self.candidate_s.s() >= needed_s {
+            self.reference = Slot::some(*c);
             self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
         }
     }

@@ -23,8 +23,9 @@ pub(super) struct MagOffset<F: Real> {
     pub(super) learned_s: Elapsed<F>,
     /// How long the corrected field has matched the reference without a break.
     pub(super) matched_s: Elapsed<F>,
-    /// The previous reading `observe` saw (`None` before the first).
-    pub(super) last: Option<V3<F>>,
+    /// The previous reading `observe` saw, or NaN before the first (an `Option` would take
+    /// 4 bytes more; a reading that reaches here passed the sample gate, so it is finite).
+    last: V3<F>,
 }
 
 impl<F: Real> MagOffset<F> {
@@ -33,8 +34,18 @@ impl<F: Real> MagOffset<F> {
             offset: [F::ZERO; 3],
             learned_s: Elapsed::zero(),
             matched_s: Elapsed::zero(),
-            last: None,
+            last: [F::ZERO / F::ZERO; 3],
         }
+    }
+
+    /// The previous reading `observe` saw (`None` before the first).
+    pub(super) fn last(&self) -> Option<V3<F>> {
+        (!self.last[0].is_nan()).then_some(self.last)
+    }
+
+    /// Sets what [`last`](Self::last) returns (a reading: finite).
+    pub(super) fn set_last(&mut self, last: Option<V3<F>>) {
+        self.last = last.unwrap_or([F::ZERO / F::ZERO; 3]);
     }
 
     /// One step of the estimate while the raw field is refused and the sensor turns;
@@ -70,9 +81,10 @@ impl<F: Real> MagOffset<F> {
         dt_s: F,
         p: &DecoupledParams<F>,
     ) -> bool {
-        let Some(last) = self.last.replace(mag) else {
+        let last = core::mem::replace(&mut self.last, mag);
+        if last[0].is_nan() {
             return false;
-        };
+        }
         let jump = sub(mag, last);
         // (a + b)² ≤ 2a² + 2b²: a bound without a square root.
         let allowed2 = F::TWO

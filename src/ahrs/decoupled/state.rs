@@ -2,7 +2,7 @@
 //! filter learned (gyro bias, magnetic reference, sensor-fixed offset, attitude) in flash
 //! across a reboot, and a restored filter continues bit for bit as if it had never stopped.
 
-use super::mag_gate::NormDip;
+use super::mag_gate::{NormDip, Slot};
 use super::motion_bias::MotionBias;
 use super::start::StartPhase;
 use super::trust::AccTrust;
@@ -108,19 +108,23 @@ fn flag<F: Real>(b: bool) -> F {
     }
 }
 
-fn field<F: Real>(f: Option<NormDip<F>>) -> [F; 4] {
-    match f {
+fn field<F: Real>(f: Slot<F>) -> [F; 4] {
+    match f.get() {
         Some(n) => [n.norm, n.horizontal, n.vertical, F::ONE],
         None => [F::ZERO; 4],
     }
 }
 
-fn unfield<F: Real>(f: [F; 4]) -> Option<NormDip<F>> {
-    (f[3] == F::ONE).then_some(NormDip {
-        norm: f[0],
-        horizontal: f[1],
-        vertical: f[2],
-    })
+fn unfield<F: Real>(f: [F; 4]) -> Slot<F> {
+    if f[3] == F::ONE {
+        Slot::some(NormDip {
+            norm: f[0],
+            horizontal: f[1],
+            vertical: f[2],
+        })
+    } else {
+        Slot::none()
+    }
 }
 
 fn quaternion<F: Real>(q: Quaternion<F>) -> [F; 4] {
@@ -136,9 +140,9 @@ fn unit<F: Real>(x: &[F]) -> bool {
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// The whole state as plain data (see [`DecoupledState`]), e.g. to keep in flash.
     pub fn state(&self) -> DecoupledState<F> {
-        let count = |s: StartPhase| match s {
-            StartPhase::Counting(n) => F::from_u32(n.min(COUNT_MAX)),
-            StartPhase::Set => -F::ONE,
+        let count = |s: StartPhase| match s.count() {
+            Some(n) => F::from_u32(n.min(COUNT_MAX)),
+            None => -F::ONE,
         };
         let (started, recovery) = self.phase.parts();
         let g = &self.mag_gate;
@@ -154,7 +158,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             gyro_bias_rad_s: self.rest.bias_rad_s,
             rest_lp: [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2],
             mag_offset: o.offset,
-            mag_offset_last: match o.last {
+            mag_offset_last: match o.last() {
                 Some([x, y, z]) => [x, y, z, F::ONE],
                 None => [F::ZERO; 4],
             },
@@ -181,7 +185,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 flag(self.acc_starting),
                 flag(self.heading_steady),
                 flag(self.rest.seeded),
-                flag(g.disturbed),
+                flag(g.disturbed(&self.params)),
                 flag(started),
             ],
             motion_bias: self.motion_bias.parts(),
@@ -203,9 +207,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let t = |i: usize| Elapsed::from_parts(s.timers_s[i]);
         let n = |x: F| {
             if x < F::ZERO {
-                StartPhase::Set
+                StartPhase::SET
             } else {
-                StartPhase::Counting(x.to_f64() as u32)
+                StartPhase::counting(x.to_f64() as u32)
             }
         };
         let [g0, g1, g2, g3] = s.gyro_frame;
@@ -223,7 +227,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let o = &mut self.mag_offset;
         o.offset = s.mag_offset;
         let [x, y, z, present] = s.mag_offset_last;
-        o.last = b(present).then_some([x, y, z]);
+        o.set_last(b(present).then_some([x, y, z]));
         o.learned_s = t(6);
         o.matched_s = t(7);
         let g = &mut self.mag_gate;
@@ -236,7 +240,6 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         g.candidate_age_s = t(3);
         g.rejected_s = t(4);
         g.provisional_s = t(5);
-        g.disturbed = b(s.flags[3]);
         self.phase = Phase::from_parts(b(s.flags[4]), t(8));
         self.mag_disturbed_s = t(9);
         self.acc_start = n(s.samples[0]);
@@ -297,6 +300,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 .all(|&f| f == F::ZERO || f == F::ONE)
             && s.samples.iter().all(|&c| whole(c))
             && s.timers_s.iter().all(|t| t[0] >= F::ZERO)
+            // The gate's flag is its timer against the threshold (`MagGate::disturbed`).
+            && (s.flags[3] == F::ONE) == (s.timers_s[1][0] < p.heading.mag_min_undisturbed_s)
             && s.motion_bias[0] >= F::ZERO
             && s.acc_trust[9] >= F::ZERO
             && s.acc_trust[10] >= p.inclination.tau_acc_s
