@@ -108,6 +108,61 @@ impl<F: Real> Elapsed<F> {
     }
 }
 
+/// A timer that only runs up to a short cap (a few seconds), without the carry of [`Elapsed`]:
+/// half the state. A plain f32 sum loses a step only when dt is below half an ulp of the
+/// total, at most cap·2⁻²⁴: for a cap of 3 s that is 1.8·10⁻⁷ s (a 5.6 MHz sample rate), for
+/// 0.5 s 3·10⁻⁸ s, far beyond any IMU (≤ 32 kHz). Below that the rounding of each step is at
+/// most cap·2⁻²⁴/dt of it (0.56 % for 3 s at 32 kHz, 0.02 % at 1 kHz), so the cap is reached
+/// within that fraction of the exact time. A timer that grows with the run, or whose cap is
+/// minutes, keeps [`Elapsed`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ShortTimer<F: Real> {
+    s: F,
+}
+
+impl<F: Real> ShortTimer<F> {
+    /// Zero.
+    pub(crate) const fn zero() -> Self {
+        Self { s: F::ZERO }
+    }
+
+    /// The elapsed time, seconds.
+    #[inline]
+    pub(crate) fn s(&self) -> F {
+        self.s
+    }
+
+    /// Adds `dt_s` (finite, ≥ 0), but never beyond `cap_s`; at the cap it costs a
+    /// comparison. Every caller passes the same cap at every call.
+    #[inline]
+    pub(crate) fn add_up_to(&mut self, dt_s: F, cap_s: F) {
+        if self.s >= cap_s {
+            return;
+        }
+        let t = self.s + dt_s;
+        self.s = if t >= cap_s { cap_s } else { t };
+    }
+
+    /// Set to `s` exactly.
+    #[inline]
+    pub(crate) fn set(&mut self, s: F) {
+        self.s = s;
+    }
+
+    /// The total and a zero carry, the layout of [`Elapsed::parts`] for a saved state.
+    #[inline]
+    pub(crate) fn parts(&self) -> [F; 2] {
+        [self.s, F::ZERO]
+    }
+
+    /// From `parts` of either timer (checked by the caller: finite, s ≥ 0): a carry is
+    /// added to the total.
+    #[inline]
+    pub(crate) fn from_parts([s, carry]: [F; 2]) -> Self {
+        Self { s: s + carry }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -178,5 +233,25 @@ mod tests {
             t.sub_down_to_zero(0.1);
         }
         assert_eq!(t.s(), 0.0);
+    }
+
+    #[test]
+    fn a_short_timer_reaches_its_cap_on_time_at_fast_sample_rates() {
+        // 3 s at 32 kHz: 96000 steps of 1/32000 s, the cap reached within the bound of the
+        // type's documentation (cap·2⁻²⁴/dt of the time: 0.56 %), and held there exactly.
+        let dt = 1.0 / 32000.0f32;
+        let mut t = ShortTimer::<f32>::zero();
+        let mut steps = 0u32;
+        while t.s() < 3.0 {
+            t.add_up_to(dt, 3.0);
+            steps += 1;
+        }
+        assert!((steps as f32 / 96000.0 - 1.0).abs() < 0.0056, "{steps}");
+        t.add_up_to(dt, 3.0);
+        assert_eq!(t.s(), 3.0);
+        assert_eq!(
+            ShortTimer::<f32>::from_parts([0.25, 0.125]).parts(),
+            [0.375, 0.0]
+        );
     }
 }

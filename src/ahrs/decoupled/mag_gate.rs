@@ -30,7 +30,7 @@
 
 use super::kernels::{at_least, lowpass_gain};
 use super::params::DecoupledParams;
-use crate::ahrs::elapsed::Elapsed;
+use crate::ahrs::elapsed::{Elapsed, ShortTimer};
 use crate::math::Math;
 use crate::real::{positive_finite, Real};
 
@@ -147,7 +147,7 @@ pub(super) struct MagGate<F: Real> {
     /// How long the field has matched the reference without a break. The gate is
     /// *disturbed* (see [`MagGate::disturbed`]) until it reaches `mag_min_undisturbed_s`,
     /// where it saturates.
-    pub(super) undisturbed_s: Elapsed<F>,
+    pub(super) undisturbed_s: ShortTimer<F>,
     pub(super) candidate: Slot<F>,
     /// Rotation time during which the candidate has stayed consistent.
     pub(super) candidate_s: Elapsed<F>,
@@ -176,7 +176,7 @@ impl<F: Real> MagGate<F> {
         Self {
             current: Slot::none(),
             reference: Slot::none(),
-            undisturbed_s: Elapsed::zero(),
+            undisturbed_s: ShortTimer::zero(),
             candidate: Slot::none(),
             candidate_s: Elapsed::zero(),
             candidate_age_s: Elapsed::zero(),
@@ -293,7 +293,7 @@ impl<F: Real> MagGate<F> {
                 }
             }
         } else {
-            self.undisturbed_s = Elapsed::zero();
+            self.undisturbed_s = ShortTimer::zero();
         }
 
         // While the reference matches, a candidate would only follow the same field. It is

@@ -11,7 +11,7 @@
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
-use crate::ahrs::elapsed::Elapsed;
+use crate::ahrs::elapsed::{Elapsed, ShortTimer};
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
 
@@ -22,7 +22,7 @@ pub(super) struct MagOffset<F: Real> {
     /// Rotation time spent learning it (saturated at `tau_mag_s`).
     pub(super) learned_s: Elapsed<F>,
     /// How long the corrected field has matched the reference without a break.
-    pub(super) matched_s: Elapsed<F>,
+    pub(super) matched_s: ShortTimer<F>,
     /// The previous reading `observe` saw, or NaN before the first (an `Option` would take
     /// 4 bytes more; a reading that reaches here passed the sample gate, so it is finite).
     last: V3<F>,
@@ -33,7 +33,7 @@ impl<F: Real> MagOffset<F> {
         Self {
             offset: [F::ZERO; 3],
             learned_s: Elapsed::zero(),
-            matched_s: Elapsed::zero(),
+            matched_s: ShortTimer::zero(),
             last: [F::ZERO / F::ZERO; 3],
         }
     }
@@ -112,7 +112,7 @@ impl<F: Real> MagOffset<F> {
             self.matched_s
                 .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
         } else {
-            self.matched_s = Elapsed::zero();
+            self.matched_s = ShortTimer::zero();
         }
         self.matched_s.s() >= p.heading.mag_min_undisturbed_s
     }

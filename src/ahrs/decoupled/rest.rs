@@ -8,7 +8,7 @@
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
-use crate::ahrs::elapsed::Elapsed;
+use crate::ahrs::elapsed::ShortTimer;
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
 
@@ -26,7 +26,7 @@ pub(super) struct RestBias<F: Real> {
     pub(super) gyro_lp_rad_s: V3<F>,
     pub(super) acc_lp_m_s2: V3<F>,
     /// Time the rest conditions have held without a break.
-    pub(super) still_s: Elapsed<F>,
+    pub(super) still_s: ShortTimer<F>,
     /// Whether the low-pass values have been seeded by a first sample.
     pub(super) seeded: bool,
     /// The gyro bias estimate, sensor frame.
@@ -38,7 +38,7 @@ impl<F: Real> RestBias<F> {
         Self {
             gyro_lp_rad_s: [F::ZERO; 3],
             acc_lp_m_s2: [F::ZERO; 3],
-            still_s: Elapsed::zero(),
+            still_s: ShortTimer::zero(),
             seeded: false,
             bias_rad_s: [F::ZERO; 3],
         }
@@ -65,7 +65,7 @@ impl<F: Real> RestBias<F> {
         p: &DecoupledParams<F>,
     ) -> F {
         let Some(acc) = acc_m_s2 else {
-            self.still_s = Elapsed::zero();
+            self.still_s = ShortTimer::zero();
             return dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s);
         };
         if !self.seeded {
@@ -90,7 +90,7 @@ impl<F: Real> RestBias<F> {
         if !still {
             // The timer restarts, and with it rest ends (`rest_min_s` > 0, checked by `new`):
             // nothing to learn.
-            self.still_s = Elapsed::zero();
+            self.still_s = ShortTimer::zero();
             return rate2;
         }
         // Saturated: only reaching `rest_min_s` matters.

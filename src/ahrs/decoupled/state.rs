@@ -7,7 +7,7 @@ use super::motion_bias::MotionBias;
 use super::start::StartPhase;
 use super::trust::AccTrust;
 use super::DecoupledFilter;
-use crate::ahrs::elapsed::Elapsed;
+use crate::ahrs::elapsed::{Elapsed, ShortTimer};
 use crate::ahrs::phase::Phase;
 use crate::error::AttitudeError;
 use crate::math::Math;
@@ -205,6 +205,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.check_state(s)?;
         let b = |x: F| x == F::ONE;
         let t = |i: usize| Elapsed::from_parts(s.timers_s[i]);
+        let short = |i: usize| ShortTimer::from_parts(s.timers_s[i]);
         let n = |x: F| {
             if x < F::ZERO {
                 StartPhase::SET
@@ -222,20 +223,20 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.mag_mean_nav = s.mag_mean_nav;
         self.rest.bias_rad_s = s.gyro_bias_rad_s;
         [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2] = s.rest_lp;
-        self.rest.still_s = t(0);
+        self.rest.still_s = short(0);
         self.rest.seeded = b(s.flags[2]);
         let o = &mut self.mag_offset;
         o.offset = s.mag_offset;
         let [x, y, z, present] = s.mag_offset_last;
         o.set_last(b(present).then_some([x, y, z]));
         o.learned_s = t(6);
-        o.matched_s = t(7);
+        o.matched_s = short(7);
         let g = &mut self.mag_gate;
         g.current = unfield(s.mag_fields[0]);
         g.reference = unfield(s.mag_fields[1]);
         g.candidate = unfield(s.mag_fields[2]);
         g.provisional = unfield(s.mag_fields[3]);
-        g.undisturbed_s = t(1);
+        g.undisturbed_s = short(1);
         g.candidate_s = t(2);
         g.candidate_age_s = t(3);
         g.rejected_s = t(4);
