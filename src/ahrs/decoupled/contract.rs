@@ -75,6 +75,13 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         }
         let acc = (report.accel == AccelStatus::Used).then_some(accel_m_s2);
 
+        if !self.rest_seeded {
+            if let Some(a) = acc {
+                // The rest detector's low-passes start from the first usable sample.
+                self.rest.seed(gyro_rad_s, a);
+                self.rest_seeded = true;
+            }
+        }
         let rate2 = self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
         let omega = sub(gyro_rad_s, self.rest.bias_rad_s);
         let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
@@ -127,7 +134,8 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.acc_trust.seed(up);
         // Likewise for the inclination: the low-pass continues from gravity at normal gain.
         self.acc_start = StartPhase::SET;
-        self.motion_bias.restart();
+        // The rotation's past is no longer comparable with its present: H restarts.
+        self.motion_seeded = false;
         self.trust_heading();
         self.estimate = q;
         self.phase.start();

@@ -283,10 +283,14 @@ impl<F: Real> MagGate<F> {
             .reference
             .get()
             .is_some_and(|r| current.close_to(&r, p, cos) && sample.close_to(&r, p, cos));
+        // `disturbed(p)`, kept in a local: only this function and `watch_candidate` change
+        // the timer it reads.
+        let mut disturbed = true;
         if matches {
             self.undisturbed_s
                 .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
-            if !self.disturbed(p) {
+            disturbed = self.disturbed(p);
+            if !disturbed {
                 if let Some(r) = self.reference.get_mut() {
                     // Follow a slow change of the place (walking to another room).
                     r.follow(current, k_ref);
@@ -298,8 +302,8 @@ impl<F: Real> MagGate<F> {
 
         // While the reference matches, a candidate would only follow the same field. It is
         // needed again once the field differs, and then starts from the field seen.
-        if self.disturbed(p) {
-            self.watch_candidate(current, rate2_rad2_s2, dt_s, k_ref, p);
+        if disturbed {
+            disturbed = !self.watch_candidate(current, rate2_rad2_s2, dt_s, k_ref, p);
         } else {
             self.candidate = Slot::none();
         }
@@ -308,7 +312,7 @@ impl<F: Real> MagGate<F> {
         // not Earth's (that one changes only with the place): never used. A steady one is, at
         // the reduced gain, when nothing better exists.
         let steady = self.candidate_age_s.s() >= p.heading.mag_min_undisturbed_s;
-        if !self.disturbed(p) {
+        if !disturbed {
             // The budget refills at twice the rate it is spent: it runs out only when the
             // field is refused more than two thirds of the time. The fallback is for a field
             // that is wrong most of the time (else the heading would rest on the gyro for
@@ -368,7 +372,8 @@ impl<F: Real> MagGate<F> {
     }
 
     /// Follows a field that differs from the reference and adopts it once it has stayed
-    /// consistent during enough rotation.
+    /// consistent during enough rotation: `true` when it did (the gate is no longer
+    /// disturbed).
     fn watch_candidate(
         &mut self,
         current: NormDip<F>,
@@ -376,7 +381,7 @@ impl<F: Real> MagGate<F> {
         dt_s: F,
         k_ref: F,
         p: &DecoupledParams<F>,
-    ) {
+    ) -> bool {
         let cos = self.cos_dip_max;
         let Some(c) = self
             .candidate
@@ -386,7 +391,7 @@ impl<F: Real> MagGate<F> {
             self.candidate = Slot::some(current);
             self.candidate_s = Elapsed::zero();
             self.candidate_age_s = Elapsed::zero();
-            return;
+            return false;
         };
         let settled_s = self.settled_s;
         self.candidate_age_s.add_up_to(dt_s, settled_s);
@@ -407,6 +412,8 @@ impl<F: Real> MagGate<F> {
         if self.candidate_s.s() >= needed_s {
             self.reference = Slot::some(*c);
             self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
+            return true;
         }
+        false
     }
 }

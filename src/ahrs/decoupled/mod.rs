@@ -172,6 +172,11 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     mag_mean_nav: V3<F>,
     /// Whether a steady field (not only doubtful ones) has set the heading since the start.
     heading_steady: bool,
+    /// Whether the rest detector's low-passes have been seeded by a first sample (`rest`'s,
+    /// kept here where it packs with the other flags instead of padding `RestBias` by 3 bytes).
+    rest_seeded: bool,
+    /// Whether the bias learner's regressor rows hold a low-pass (`motion_bias`'s, likewise).
+    motion_seeded: bool,
     rest: RestBias<F>,
     motion_bias: MotionBias<F>,
     acc_trust: AccTrust<F>,
@@ -203,6 +208,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_at_inc_m_s2: [F::ZERO; 3],
             mag_mean_nav: [F::ZERO; 3],
             heading_steady: false,
+            rest_seeded: false,
+            motion_seeded: false,
             q_inc: [F::ONE, F::ZERO, F::ZERO],
             heading_half: [F::ONE, F::ZERO],
             mag_start: StartPhase::FRESH,

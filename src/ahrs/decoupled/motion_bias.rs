@@ -60,8 +60,6 @@ pub(super) struct MotionBias<F: Real> {
     /// (turning) converges as fast as one seen all the time (still), as a least-squares or
     /// Kalman gain would.
     info: [F; 6],
-    /// Whether the rows hold a low-pass (else the next block seeds them).
-    seeded: bool,
 }
 
 impl<F: Real> MotionBias<F> {
@@ -71,13 +69,12 @@ impl<F: Real> MotionBias<F> {
             rows_lp1: [[F::ZERO; 3]; 2],
             rows_lp2: [[F::ZERO; 3]; 2],
             info: [F::ZERO; 6],
-            seeded: false,
         }
     }
 
     /// The state as plain numbers (for `DecoupledState`): the block time, the two stages of
-    /// both regressor rows, HᵀH, and 1 when the rows are seeded.
-    pub(super) fn parts(&self) -> [F; 20] {
+    /// both regressor rows, HᵀH, and 1 when the rows are `seeded`.
+    pub(super) fn parts(&self, seeded: bool) -> [F; 20] {
         let mut p = [F::ZERO; 20];
         p[0] = self.block_s;
         let rows = self.rows_lp1.iter().chain(&self.rows_lp2).flatten();
@@ -85,28 +82,23 @@ impl<F: Real> MotionBias<F> {
             *d = x;
         }
         p[13..19].copy_from_slice(&self.info);
-        p[19] = if self.seeded { F::ONE } else { F::ZERO };
+        p[19] = if seeded { F::ONE } else { F::ZERO };
         p
     }
 
-    /// The inverse of [`parts`](Self::parts) (the caller has checked the values).
-    pub(super) fn from_parts(p: &[F; 20]) -> Self {
+    /// The inverse of [`parts`](Self::parts) (the caller has checked the values): the state
+    /// and whether the rows are seeded.
+    pub(super) fn from_parts(p: &[F; 20]) -> (Self, bool) {
         let row = |i: usize| [p[i], p[i + 1], p[i + 2]];
         let mut info = [F::ZERO; 6];
         info.copy_from_slice(&p[13..19]);
-        Self {
+        let state = Self {
             block_s: p[0],
             rows_lp1: [row(1), row(4)],
             rows_lp2: [row(7), row(10)],
             info,
-            seeded: p[19] == F::ONE,
-        }
-    }
-
-    /// Forgets H: the inclination-corrected frame jumped (`set_quaternion`), so the rotation's
-    /// past is no longer comparable with its present.
-    pub(super) fn restart(&mut self) {
-        self.seeded = false;
+        };
+        (state, p[19] == F::ONE)
     }
 }
 
@@ -176,7 +168,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         };
         // The switch is read once a block, not once a sample.
         if self.params.bias.in_motion {
-            self.motion_bias.learn(&mut self.rest, &self.params, input);
+            self.motion_bias
+                .learn(&mut self.rest, &self.params, input, &mut self.motion_seeded);
         }
         self.acc_trust
             .update(self.acc_starting, dt_block_s, &self.params);
@@ -201,7 +194,15 @@ impl<F: Real> MotionBias<F> {
     /// The step of one block. Out of line: one copy per scalar type (the soft-float
     /// Cortex-M0 has little flash), called once in 40 ms.
     #[inline(never)]
-    fn learn(&mut self, rest: &mut RestBias<F>, params: &DecoupledParams<F>, input: Block<F>) {
+    /// `seeded`: whether the rows hold a low-pass (else this block seeds them); the filter's,
+    /// where it packs with its other flags.
+    fn learn(
+        &mut self,
+        rest: &mut RestBias<F>,
+        params: &DecoupledParams<F>,
+        input: Block<F>,
+        seeded: &mut bool,
+    ) {
         let Block {
             dt_block_s,
             acc_m_s2,
@@ -213,13 +214,13 @@ impl<F: Real> MotionBias<F> {
         } = input;
         let mb = self;
         let rows = horizontal_rows(&q_6d);
-        if acc_starting || !mb.seeded {
+        if acc_starting || !*seeded {
             // While the accelerometer is a running mean its two stages are equal and the
             // inclination may be far off: nothing to learn yet, and H starts from here.
             mb.rows_lp1 = rows;
             mb.rows_lp2 = rows;
             mb.info = normal_matrix(&rows);
-            mb.seeded = !acc_starting;
+            *seeded = !acc_starting;
             return;
         }
         let k_lp = lowpass_gain(tau_acc_s * F::HALF, dt_block_s);

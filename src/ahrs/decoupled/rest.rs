@@ -27,8 +27,6 @@ pub(super) struct RestBias<F: Real> {
     pub(super) acc_lp_m_s2: V3<F>,
     /// Time the rest conditions have held without a break.
     pub(super) still_s: ShortTimer<F>,
-    /// Whether the low-pass values have been seeded by a first sample.
-    pub(super) seeded: bool,
     /// The gyro bias estimate, sensor frame.
     pub(super) bias_rad_s: V3<F>,
 }
@@ -39,7 +37,6 @@ impl<F: Real> RestBias<F> {
             gyro_lp_rad_s: [F::ZERO; 3],
             acc_lp_m_s2: [F::ZERO; 3],
             still_s: ShortTimer::zero(),
-            seeded: false,
             bias_rad_s: [F::ZERO; 3],
         }
     }
@@ -52,6 +49,13 @@ impl<F: Real> RestBias<F> {
     /// `true` while the sensor is considered at rest.
     pub(super) fn at_rest(&self, p: &DecoupledParams<F>) -> bool {
         self.still_s.s() >= p.bias.rest_min_s
+    }
+
+    /// Starts the low-passes from a first sample (the filter calls it once, before the first
+    /// `update` with an accelerometer sample).
+    pub(super) fn seed(&mut self, gyro_rad_s: V3<F>, acc_m_s2: V3<F>) {
+        self.gyro_lp_rad_s = gyro_rad_s;
+        self.acc_lp_m_s2 = acc_m_s2;
     }
 
     /// One sample; `acc` is `None` when the accelerometer sample is unusable (then rest cannot
@@ -68,11 +72,6 @@ impl<F: Real> RestBias<F> {
             self.still_s = ShortTimer::zero();
             return dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s);
         };
-        if !self.seeded {
-            self.gyro_lp_rad_s = gyro_rad_s;
-            self.acc_lp_m_s2 = acc;
-            self.seeded = true;
-        }
         // dt/(τ + dt) with τ = 1/2 s, as 2·dt/(1 + 2·dt): no f64 constant per sample.
         let x = dt_s * F::from_u32(REST_LOWPASS_PER_S);
         let k = x / (F::ONE + x);

@@ -184,11 +184,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             flags: [
                 flag(self.acc_starting),
                 flag(self.heading_steady),
-                flag(self.rest.seeded),
+                flag(self.rest_seeded),
                 flag(g.disturbed(&self.params)),
                 flag(started),
             ],
-            motion_bias: self.motion_bias.parts(),
+            motion_bias: self.motion_bias.parts(self.motion_seeded),
             acc_trust: self.acc_trust.parts(),
         }
     }
@@ -224,7 +224,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.rest.bias_rad_s = s.gyro_bias_rad_s;
         [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2] = s.rest_lp;
         self.rest.still_s = short(0);
-        self.rest.seeded = b(s.flags[2]);
+        self.rest_seeded = b(s.flags[2]);
         let o = &mut self.mag_offset;
         o.offset = s.mag_offset;
         let [x, y, z, present] = s.mag_offset_last;
@@ -247,7 +247,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.mag_start = n(s.samples[1]);
         self.acc_starting = b(s.flags[0]);
         self.heading_steady = b(s.flags[1]);
-        self.motion_bias = MotionBias::from_parts(&s.motion_bias);
+        (self.motion_bias, self.motion_seeded) = MotionBias::from_parts(&s.motion_bias);
         self.acc_trust = AccTrust::from_parts(&s.acc_trust);
         Ok(())
     }
