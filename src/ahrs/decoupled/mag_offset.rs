@@ -11,7 +11,7 @@
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
-use crate::ahrs::elapsed::{Elapsed, ShortTimer};
+use crate::ahrs::elapsed::ShortTimer;
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
 
@@ -19,8 +19,9 @@ use crate::vec3::{dot, is_finite, sub};
 pub(super) struct MagOffset<F: Real> {
     /// The estimate of b, sensor frame, in the magnetometer's unit.
     pub(super) offset: V3<F>,
-    /// Rotation time spent learning it (saturated at `tau_mag_s`).
-    pub(super) learned_s: Elapsed<F>,
+    /// Rotation time spent learning it (saturated at `tau_mag_s`, the heading's time
+    /// constant, seconds: short enough for a timer without carry, see `ShortTimer`).
+    pub(super) learned_s: ShortTimer<F>,
     /// How long the corrected field has matched the reference without a break.
     pub(super) matched_s: ShortTimer<F>,
     /// The previous reading `observe` saw, or NaN before the first (an `Option` would take
@@ -32,7 +33,7 @@ impl<F: Real> MagOffset<F> {
     pub(super) fn new() -> Self {
         Self {
             offset: [F::ZERO; 3],
-            learned_s: Elapsed::zero(),
+            learned_s: ShortTimer::zero(),
             matched_s: ShortTimer::zero(),
             last: [F::ZERO / F::ZERO; 3],
         }

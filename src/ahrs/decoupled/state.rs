@@ -229,7 +229,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         o.offset = s.mag_offset;
         let [x, y, z, present] = s.mag_offset_last;
         o.set_last(b(present).then_some([x, y, z]));
-        o.learned_s = t(6);
+        o.learned_s = short(6);
         o.matched_s = short(7);
         let g = &mut self.mag_gate;
         g.current = unfield(s.mag_fields[0]);
