@@ -115,6 +115,12 @@ pub(super) fn small_sin_cos<F: Real, M: Math<F>>(x: F) -> (F, F) {
     }
 }
 
+/// NaN: the mark of an absent value in state that would otherwise need an `Option` (4 bytes
+/// more); the scalar trait has no NaN constant.
+pub(super) fn nan<F: Real>() -> F {
+    F::from_f64(f64::NAN)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

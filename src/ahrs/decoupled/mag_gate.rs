@@ -28,7 +28,7 @@
 //! then the gyro alone would let the heading drift without bound, and a field that is wrong
 //! only part of the time still averages towards north.
 
-use super::kernels::{at_least, lowpass_gain};
+use super::kernels::{at_least, lowpass_gain, nan};
 use super::params::DecoupledParams;
 use crate::ahrs::elapsed::{Elapsed, ShortTimer};
 use crate::math::Math;
@@ -108,10 +108,8 @@ pub(super) struct Slot<F: Real>(NormDip<F>);
 impl<F: Real> Slot<F> {
     /// No field.
     pub(super) fn none() -> Self {
-        // NaN (0/0): the scalar trait has no NaN constant.
-        let nan = F::ZERO / F::ZERO;
         Self(NormDip {
-            norm: nan,
+            norm: nan(),
             horizontal: F::ZERO,
             vertical: F::ZERO,
         })

@@ -9,7 +9,7 @@
 //! the reference for `mag_min_undisturbed_s`. A disturbance fixed in the room does not turn
 //! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
 
-use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
+use super::kernels::{at_least, at_most, lowpass, lowpass_gain, nan, V3};
 use super::params::DecoupledParams;
 use crate::ahrs::elapsed::ShortTimer;
 use crate::real::Real;
@@ -35,7 +35,7 @@ impl<F: Real> MagOffset<F> {
             offset: [F::ZERO; 3],
             learned_s: ShortTimer::zero(),
             matched_s: ShortTimer::zero(),
-            last: [F::ZERO / F::ZERO; 3],
+            last: [nan(); 3],
         }
     }
 
@@ -46,7 +46,7 @@ impl<F: Real> MagOffset<F> {
 
     /// Sets what [`last`](Self::last) returns (a reading: finite).
     pub(super) fn set_last(&mut self, last: Option<V3<F>>) {
-        self.last = last.unwrap_or([F::ZERO / F::ZERO; 3]);
+        self.last = last.unwrap_or([nan(); 3]);
     }
 
     /// One step of the estimate while the raw field is refused and the sensor turns;

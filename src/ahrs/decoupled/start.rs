@@ -54,3 +54,25 @@ impl StartPhase {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_set_phase_stays_set_and_a_count_never_becomes_it() {
+        let mut set = StartPhase::SET;
+        set.advance();
+        assert_eq!(set.count(), None);
+        assert_eq!(set.mean_count(0.0f32), None);
+        let mut full = StartPhase::counting(u32::MAX);
+        assert_eq!(full.count(), Some(COUNT_MAX));
+        full.advance();
+        assert_eq!(full.count(), Some(COUNT_MAX));
+        let mut fresh = StartPhase::FRESH;
+        assert_eq!(fresh.mean_count(0.5f32), Some(1.0));
+        fresh.advance();
+        // k·(n+1) = 0.5·2 is not below 1: the low-pass takes over.
+        assert_eq!(fresh.mean_count(0.5f32), None);
+    }
+}
