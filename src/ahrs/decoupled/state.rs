@@ -23,7 +23,8 @@ use crate::real::Real;
 /// The fields are public so that the value is plain data; their meaning is the filter's
 /// internals and may change between versions, which [`format`](Self::format) says. Flags are
 /// 0 or 1, counters whole numbers, and each timer is `[total_s, carry_s]` (a compensated sum,
-/// see the filter's timers).
+/// see the filter's timers; the carry is 0 for the timers capped at seconds, which keep none,
+/// and added to their total when read back).
 ///
 /// ```
 /// use attitude::ahrs::{AttitudeFilter, DecoupledFilter, DecoupledParams};
