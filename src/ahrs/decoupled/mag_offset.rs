@@ -9,9 +9,9 @@
 //! the reference for `mag_min_undisturbed_s`. A disturbance fixed in the room does not turn
 //! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
 
-use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
+use super::kernels::{at_least, at_most, lowpass, lowpass_gain, nan, V3};
 use super::params::DecoupledParams;
-use crate::ahrs::elapsed::Elapsed;
+use crate::ahrs::elapsed::ShortTimer;
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
 
@@ -19,22 +19,34 @@ use crate::vec3::{dot, is_finite, sub};
 pub(super) struct MagOffset<F: Real> {
     /// The estimate of b, sensor frame, in the magnetometer's unit.
     pub(super) offset: V3<F>,
-    /// Rotation time spent learning it (saturated at `tau_mag_s`).
-    pub(super) learned_s: Elapsed<F>,
+    /// Rotation time spent learning it (saturated at `tau_mag_s`, the heading's time
+    /// constant, seconds: short enough for a timer without carry, see `ShortTimer`).
+    pub(super) learned_s: ShortTimer<F>,
     /// How long the corrected field has matched the reference without a break.
-    pub(super) matched_s: Elapsed<F>,
-    /// The previous reading `observe` saw (`None` before the first).
-    pub(super) last: Option<V3<F>>,
+    pub(super) matched_s: ShortTimer<F>,
+    /// The previous reading `observe` saw, or NaN before the first (an `Option` would take
+    /// 4 bytes more; a reading that reaches here passed the sample gate, so it is finite).
+    last: V3<F>,
 }
 
 impl<F: Real> MagOffset<F> {
     pub(super) fn new() -> Self {
         Self {
             offset: [F::ZERO; 3],
-            learned_s: Elapsed::zero(),
-            matched_s: Elapsed::zero(),
-            last: None,
+            learned_s: ShortTimer::zero(),
+            matched_s: ShortTimer::zero(),
+            last: [nan(); 3],
         }
+    }
+
+    /// The previous reading `observe` saw (`None` before the first).
+    pub(super) fn last(&self) -> Option<V3<F>> {
+        (!self.last[0].is_nan()).then_some(self.last)
+    }
+
+    /// Sets what [`last`](Self::last) returns (a reading: finite).
+    pub(super) fn set_last(&mut self, last: Option<V3<F>>) {
+        self.last = last.unwrap_or([nan(); 3]);
     }
 
     /// One step of the estimate while the raw field is refused and the sensor turns;
@@ -70,9 +82,10 @@ impl<F: Real> MagOffset<F> {
         dt_s: F,
         p: &DecoupledParams<F>,
     ) -> bool {
-        let Some(last) = self.last.replace(mag) else {
+        let last = core::mem::replace(&mut self.last, mag);
+        if last[0].is_nan() {
             return false;
-        };
+        }
         let jump = sub(mag, last);
         // (a + b)² ≤ 2a² + 2b²: a bound without a square root.
         let allowed2 = F::TWO
@@ -100,7 +113,7 @@ impl<F: Real> MagOffset<F> {
             self.matched_s
                 .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
         } else {
-            self.matched_s = Elapsed::zero();
+            self.matched_s = ShortTimer::zero();
         }
         self.matched_s.s() >= p.heading.mag_min_undisturbed_s
     }

@@ -8,7 +8,7 @@
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
 use super::params::DecoupledParams;
-use crate::ahrs::elapsed::Elapsed;
+use crate::ahrs::elapsed::ShortTimer;
 use crate::real::Real;
 use crate::vec3::{dot, is_finite, sub};
 
@@ -26,9 +26,7 @@ pub(super) struct RestBias<F: Real> {
     pub(super) gyro_lp_rad_s: V3<F>,
     pub(super) acc_lp_m_s2: V3<F>,
     /// Time the rest conditions have held without a break.
-    pub(super) still_s: Elapsed<F>,
-    /// Whether the low-pass values have been seeded by a first sample.
-    pub(super) seeded: bool,
+    pub(super) still_s: ShortTimer<F>,
     /// The gyro bias estimate, sensor frame.
     pub(super) bias_rad_s: V3<F>,
 }
@@ -38,8 +36,7 @@ impl<F: Real> RestBias<F> {
         Self {
             gyro_lp_rad_s: [F::ZERO; 3],
             acc_lp_m_s2: [F::ZERO; 3],
-            still_s: Elapsed::zero(),
-            seeded: false,
+            still_s: ShortTimer::zero(),
             bias_rad_s: [F::ZERO; 3],
         }
     }
@@ -54,6 +51,13 @@ impl<F: Real> RestBias<F> {
         self.still_s.s() >= p.bias.rest_min_s
     }
 
+    /// Starts the low-passes from a first sample (the filter calls it once, before the first
+    /// `update` with an accelerometer sample).
+    pub(super) fn seed(&mut self, gyro_rad_s: V3<F>, acc_m_s2: V3<F>) {
+        self.gyro_lp_rad_s = gyro_rad_s;
+        self.acc_lp_m_s2 = acc_m_s2;
+    }
+
     /// One sample; `acc` is `None` when the accelerometer sample is unusable (then rest cannot
     /// be confirmed and the timer restarts). Returns |`gyro_lp_rad_s`|² after it (rad²/s²), which
     /// the rest test computes anyway and the magnetic gate needs too.
@@ -65,14 +69,9 @@ impl<F: Real> RestBias<F> {
         p: &DecoupledParams<F>,
     ) -> F {
         let Some(acc) = acc_m_s2 else {
-            self.still_s = Elapsed::zero();
+            self.still_s = ShortTimer::zero();
             return dot(self.gyro_lp_rad_s, self.gyro_lp_rad_s);
         };
-        if !self.seeded {
-            self.gyro_lp_rad_s = gyro_rad_s;
-            self.acc_lp_m_s2 = acc;
-            self.seeded = true;
-        }
         // dt/(τ + dt) with τ = 1/2 s, as 2·dt/(1 + 2·dt): no f64 constant per sample.
         let x = dt_s * F::from_u32(REST_LOWPASS_PER_S);
         let k = x / (F::ONE + x);
@@ -90,7 +89,7 @@ impl<F: Real> RestBias<F> {
         if !still {
             // The timer restarts, and with it rest ends (`rest_min_s` > 0, checked by `new`):
             // nothing to learn.
-            self.still_s = Elapsed::zero();
+            self.still_s = ShortTimer::zero();
             return rate2;
         }
         // Saturated: only reaching `rest_min_s` matters.
