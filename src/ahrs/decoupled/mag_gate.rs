@@ -160,6 +160,8 @@ pub(super) struct MagGate<F: Real> {
     pub(super) provisional_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     pub(super) cos_dip_max: F,
+    /// `settled_s` of the parameters, computed once.
+    pub(super) settled_s: F,
 }
 
 impl<F: Real> MagGate<F> {
@@ -180,6 +182,7 @@ impl<F: Real> MagGate<F> {
             provisional: Slot::none(),
             provisional_s: Elapsed::zero(),
             cos_dip_max,
+            settled_s: Self::settled_s(p),
         }
     }
 
@@ -335,7 +338,7 @@ impl<F: Real> MagGate<F> {
                     rate2_rad2_s2 < p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s;
                 by_rotation
                     || (resting
-                        && self.candidate_age_s.s() >= Self::settled_s(p)
+                        && self.candidate_age_s.s() >= self.settled_s
                         && match (self.provisional.get(), self.candidate.get()) {
                             (Some(old), Some(c)) => !c.close_to(&old, p, cos),
                             _ => false,
@@ -388,14 +391,14 @@ impl<F: Real> MagGate<F> {
             self.candidate_age_s = Elapsed::zero();
             return false;
         };
-        // `settled_s(p)`, from the rotation timer's cap: two comparisons a sample while
-        // disturbed rather than 4 bytes of state.
-        let rotation_cap_s = at_least(p.heading.mag_new_s, p.heading.mag_new_first_s);
-        let settled_s = at_least(rotation_cap_s, p.heading.mag_min_undisturbed_s);
+        let settled_s = self.settled_s;
         self.candidate_age_s.add_up_to(dt_s, settled_s);
         if rate2_rad2_s2 >= p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
-            self.candidate_s.add_up_to(dt_s, rotation_cap_s);
+            self.candidate_s.add_up_to(
+                dt_s,
+                at_least(p.heading.mag_new_s, p.heading.mag_new_first_s),
+            );
         }
         c.follow(current, k_ref);
         let needed_s = if self.reference.is_none() {
