@@ -75,7 +75,11 @@
 //!   cos²(dip) of the projected field: a direction error φ turns the bearing by up to
 //!   φ/cos(dip), so a field that the start's wrong inclination shows almost vertical has no
 //!   bearing worth taking. Until a steady field is seen, even doubtful samples feed that
-//!   mean (an arbitrary heading is worse). Calling [`update`](crate::ahrs::AttitudeFilter::update) without
+//!   mean (an arbitrary heading is worse). The mean lasts as long as the full gain's
+//!   `tau_mag_s` even while the field is used at `mag_fallback_gain`: in a mean every sample
+//!   weighs the same, so the reduced gain would only stretch it, over a gyro frame that
+//!   drifts until the bias is learned; it slows the low-pass after it instead. Calling
+//!   [`update`](crate::ahrs::AttitudeFilter::update) without
 //!   [`initialize`](crate::ahrs::AttitudeFilter::initialize) starts from the first sample.
 //!
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
@@ -402,8 +406,16 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         if gain > F::ZERO {
             self.heading_steady = true;
         }
-        let k_lp = gain * lowpass_gain(self.params.heading.tau_mag_s, dt_s);
-        let mean_count = self.mag_start.mean_count(k_lp);
+        let k_full = lowpass_gain(self.params.heading.tau_mag_s, dt_s);
+        let k_lp = gain * k_full;
+        // The start's mean weighs every sample alike, so a reduced gain cannot express doubt
+        // in it: it would only stretch the mean to `tau_mag_s`/gain, over a gyro frame that
+        // drifts until the bias is learned (simulated hand-held motion, never confirmed in
+        // its first minute: 2° of heading error at 18 s, 0.3° with the mean ended at 9 s).
+        // The mean ends where the full gain takes over; the reduced gain slows the low-pass.
+        let mean_count = self
+            .mag_start
+            .mean_count(if gain > F::ZERO { k_full } else { F::ZERO });
         self.mag_start.advance();
         // Start: the heading is set from the running mean of the field in the gyro frame
         // (almost inertial, like the accelerometer's), projected with today's inclination. A
