@@ -48,8 +48,9 @@ proptest! {
             || q.to_ano_euler().roll_rad.cos().abs() < 1e-3 || q.to_ano_euler().pitch_rad.cos() < 1e-3);
         // f32 with the default backend, Fast: its atan2 is off by up to 5.5e-7 rad (absolute),
         // pitch is twice an arctangent, and the rotation error is at most the sum of the three
-        // angles' errors plus the sin/cos of the way back (≈2e-7): 2.4e-6 at worst. 1.09e-6 is
-        // the worst of 10⁷ random quaternions; 1e-6 here failed one case in about 10⁶.
+        // angles' errors plus the sin/cos of the way back (≈2e-7): 2.4e-6 at worst. 1.17e-6 is
+        // the worst of 10⁷ random quaternions (`worst_f32_round_trip` below); 1e-6 here failed
+        // one case in about 10⁶.
         let q32 = to_f32(&q);
         prop_assert!(rotation_error(&q32.to_textbook_euler().to_quaternion(), &q32) < 2.5e-6);
         prop_assert!(rotation_error(&q32.to_zyx_euler().to_quaternion(), &q32) < 2.5e-6);
@@ -137,4 +138,42 @@ fn q_and_minus_q_give_the_same_angles() {
     assert!(angle_diff(a.roll_rad, b.roll_rad) < 1e-15);
     let (a, b) = (q.to_ano_euler(), (-q).to_ano_euler());
     assert_eq!(a, b);
+}
+
+/// The figure behind the f32 bound above: the worst round trip, textbook and Z-Y-X orders, of
+/// 10⁷ random unit quaternions (uniform in the 4-ball, normalized) with the default backend.
+/// `cargo test --release --test round_trips -- --ignored --nocapture`
+#[test]
+#[ignore = "10⁷ quaternions; run in release"]
+fn worst_f32_round_trip() {
+    let mut s: u64 = 0x9E37_79B9_7F4A_7C15;
+    let mut next = || {
+        s ^= s << 13;
+        s ^= s >> 7;
+        s ^= s << 17;
+        (s >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    let (mut textbook, mut zyx) = (0.0f64, 0.0f64);
+    let mut n = 0;
+    while n < 10_000_000 {
+        let q = Quaternion::<f64>::new(next(), next(), next(), next());
+        let norm = q.norm();
+        if !(0.1..=1.0).contains(&norm) {
+            continue;
+        }
+        n += 1;
+        let q32 = to_f32(&Quaternion::new(
+            q.q0 / norm,
+            q.q1 / norm,
+            q.q2 / norm,
+            q.q3 / norm,
+        ));
+        textbook = textbook.max(rotation_error(
+            &q32.to_textbook_euler().to_quaternion(),
+            &q32,
+        ));
+        zyx = zyx.max(rotation_error(&q32.to_zyx_euler().to_quaternion(), &q32));
+    }
+    println!("worst f32 round trip over {n} quaternions: textbook {textbook:.3e} rad, Z-Y-X {zyx:.3e} rad");
+    assert!(textbook < 2.5e-6 && zyx < 2.5e-6);
 }

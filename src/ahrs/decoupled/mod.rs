@@ -384,8 +384,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let q_6d = *q_6d;
         let mut mag = mag;
         let mut mag_nav = q_6d.rotate_body_to_nav(mag);
-        let h = &self.params.heading;
-        let mut verdict = if h.reject_disturbances {
+        let mut verdict = if self.params.heading.reject_disturbances {
             self.mag_gate.judge::<M>(mag_nav, rate2, dt_s, &self.params)
         } else {
             MagUse::Used
