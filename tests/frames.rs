@@ -266,6 +266,82 @@ fn every_filter_gives_the_same_attitude_in_every_convention_and_mounting() {
     }
 }
 
+/// Every Euler triple in multiples of 90° (64 of them, spelling the 24 axis-aligned rotations).
+fn quarter_turn_angles() -> Vec<[f64; 3]> {
+    let quarter = [0.0, 90.0, 180.0, 270.0];
+    let mut out = vec![];
+    for roll in quarter {
+        for pitch in quarter {
+            for yaw in quarter {
+                out.push([roll, pitch, yaw]);
+            }
+        }
+    }
+    out
+}
+
+fn mounting_of<F: attitude::Real>(angles: [f64; 3]) -> Mounting<F> {
+    let [r, p, y] = angles.map(F::from_f64);
+    Mounting::from_angles(RollDeg(r), PitchDeg(p), YawDeg(y)).unwrap()
+}
+
+/// Runs `filter` framed in `C` with the mounting of `angles` on the samples of `m` as that
+/// mounted sensor gives them (Rᵀ·v by the f64 quaternion, then rounded to f32); returns the
+/// attitudes' raw components and the reports.
+fn run_f32<Fi: AttitudeFilter<f32>, C: Convention>(
+    filter: Fi,
+    angles: [f64; 3],
+    m: &Motion,
+    with_mag: bool,
+) -> Vec<([f32; 4], attitude::ahrs::UpdateReport)> {
+    let mounting = mounting_of::<f32>(angles);
+    assert!(mounting.is_axis_aligned(), "{angles:?}");
+    let r = mounting_of::<f64>(angles).quaternion();
+    let sensor = |v: [f64; 3]| {
+        r.rotate_nav_to_body(C::vec_from_enu_rfu(v))
+            .map(|x| x as f32)
+    };
+    let mut f = filter.framed::<C>(mounting);
+    (0..m.truth.len())
+        .map(|k| {
+            let mag = with_mag.then(|| sensor(m.mag[k]));
+            let r = f.update(sensor(m.gyro[k]), sensor(m.acc[k]), mag, DT as f32);
+            (f.attitude().quaternion().to_array(), r)
+        })
+        .collect()
+}
+
+#[test]
+fn every_axis_aligned_mounting_gives_the_unmounted_run_bit_for_bit() {
+    // Each of the 24 takes its own compiled path into the filter; every one must hand over
+    // exactly the unmounted samples, the magnetometer's absence included.
+    let m = motion(400);
+    let angles = quarter_turn_angles();
+    let mut images: Vec<[[f64; 3]; 2]> = vec![];
+    for a in &angles {
+        let q = mounting_of::<f64>(*a).quaternion();
+        let image =
+            [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0]].map(|e| q.rotate_body_to_nav(e).map(f64::round));
+        if !images.contains(&image) {
+            images.push(image);
+        }
+    }
+    assert_eq!(images.len(), 24);
+    for with_mag in [true, false] {
+        let decoupled = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+        let mahony = Mahony::<f32>::new(MahonyConfig::default()).unwrap();
+        let none = [0.0; 3];
+        let reference_ned = run_f32::<_, NedFrd>(decoupled, none, &m, with_mag);
+        let reference_enu = run_f32::<_, EnuRfu>(mahony, none, &m, with_mag);
+        for a in &angles {
+            let ned = run_f32::<_, NedFrd>(decoupled, *a, &m, with_mag);
+            assert!(ned == reference_ned, "{a:?} {with_mag}");
+            let enu = run_f32::<_, EnuRfu>(mahony, *a, &m, with_mag);
+            assert!(enu == reference_enu, "{a:?} {with_mag}");
+        }
+    }
+}
+
 #[test]
 fn the_estimate_tracks_the_truth_in_ned() {
     let m = motion(3000);
@@ -390,4 +466,23 @@ fn raw_quaternion_components_keep_their_labels() {
     let u = UnitQuaternion::new_unchecked(q);
     let ned = Attitude::<f32, NedFrd>::from_quaternion(u);
     assert_eq!(ned.relabel::<EnuRfu>().relabel::<NedFrd>(), ned);
+}
+
+#[test]
+fn update_mag_flagged_is_update_with_the_option() {
+    // The flag decides: an absent sample's components are never read, NaN or not.
+    fn check<Fi: AttitudeFilter<f32> + Copy + core::fmt::Debug>(filter: Fi) {
+        let (g, a, m) = ([0.01f32, -0.02, 0.03], [0.3f32, -0.2, 9.7], [20.0f32, 5.0, -40.0]);
+        let (mut x, mut y) = (filter, filter);
+        for k in 0..50 {
+            let given = k % 3 != 0;
+            let shown = if given { m } else { [f32::NAN; 3] };
+            let rx = x.update_mag_flagged(g, a, shown, given, 0.005);
+            let ry = y.update(g, a, given.then_some(m), 0.005);
+            assert_eq!(rx, ry, "{k}");
+            assert_eq!(x.quaternion().to_array(), y.quaternion().to_array(), "{k}");
+        }
+    }
+    check(DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap());
+    check(Mahony::<f32>::new(MahonyConfig::default()).unwrap());
 }

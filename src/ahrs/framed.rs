@@ -15,12 +15,12 @@ use crate::real::Real;
 /// navigation frame of `C`: [`Framed::attitude`], [`Framed::euler`] (the convention's own Euler
 /// order), the bias and the linear acceleration. Built with [`AttitudeFilter::framed`].
 ///
-/// Cost: the relabelling is a permutation with signs fixed by the type; an axis-aligned
-/// mounting is a 3×3 product with exact 0/±1 entries (exact), any other one rotation per
-/// vector, both one branch-free product per vector. `DecoupledFilter` takes the samples in
-/// the FPU's registers, so a relabelling costs its sign changes and little else, and a
-/// mounting its three products, the same for an axis-aligned and any other one (figures and
-/// command in `docs/firmware.md`). Every sample is turned into the body frame before the filter, so the
+/// Cost: the relabelling is a permutation with signs fixed by the type, done in line. A
+/// mounting is dispatched once per update on one byte: an axis-aligned one to a function
+/// compiled for its renaming of axes (register moves and sign changes, exact), any other one
+/// to one 3×3 product per vector. `DecoupledFilter` takes the samples in the FPU's registers,
+/// so a relabelling costs its sign changes and little else (figures and command in
+/// `docs/firmware.md`). Every sample is turned into the body frame before the filter, so the
 /// filter runs as it would on an unmounted sensor, and its start, its heading without a
 /// magnetometer included, is the body's; the gyro's clipping
 /// ([`SampleGate::gyro_range_rad_s`](crate::ahrs::SampleGate::gyro_range_rad_s)) is then judged
@@ -85,10 +85,8 @@ impl<F: Real, Fi: AttitudeFilter<F>, C: Convention> Framed<F, Fi, C> {
         mag: Option<[F; 3]>,
         dt_s: F,
     ) -> UpdateReport {
-        let gyro = self.map.sample_in(gyro_rad_s);
-        let accel = self.map.sample_in(accel_m_s2);
-        let mag = mag.map(|m| self.map.sample_in(m));
-        self.filter.update(gyro, accel, mag, dt_s)
+        self.map
+            .update(&mut self.filter, gyro_rad_s, accel_m_s2, mag, dt_s)
     }
 
     /// The body of `C` relative to the navigation frame of `C`.

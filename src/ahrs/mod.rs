@@ -90,6 +90,21 @@ pub trait AttitudeFilter<F: Real> {
         mag: Option<[F; 3]>,
         dt_s: F,
     ) -> UpdateReport;
+    /// [`Self::update`] with the magnetometer sample as its components and a flag: `mag` is
+    /// used when `mag_given` and ignored otherwise. [`Framed`] calls it after relabelling the
+    /// samples, so that a filter taking its samples as scalars need not rebuild an `Option`
+    /// to take it apart again. The default calls `update`.
+    #[inline]
+    fn update_mag_flagged(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: [F; 3],
+        mag_given: bool,
+        dt_s: F,
+    ) -> UpdateReport {
+        self.update(gyro_rad_s, accel_m_s2, mag_given.then_some(mag), dt_s)
+    }
     /// The current estimate (unit quaternion, sensor relative to ENU).
     fn quaternion(&self) -> UnitQuaternion<F>;
     /// Back to the state of `new`: identity attitude, nothing learned, not started

@@ -27,6 +27,7 @@
 //! ```
 
 mod attitude;
+mod axis_map;
 mod board_rotation;
 mod convention;
 mod mounting;

@@ -1,5 +1,6 @@
 //! How the sensor sits on the board: the rotation from sensor axes to body axes.
 
+use super::axis_map::AxisMap;
 use super::board_rotation::BoardRotation;
 use crate::error::AttitudeError;
 use crate::euler::{PitchDeg, RollDeg, YawDeg};
@@ -31,19 +32,11 @@ use crate::ZyxEuler;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Mounting<F: Real> {
     body_from_sensor: UnitQuaternion<F>,
-    apply: Apply<F>,
-}
-
-/// How R is applied to a vector.
-#[derive(Clone, Copy, Debug, PartialEq)]
-enum Apply<F: Real> {
-    Identity,
-    /// The rows of R; for an axis-aligned R exactly 0 and ±1, so the product only permutes
-    /// and negates (x·0 = ±0 and ±0 added change nothing). One branch-free product either way.
-    Matrix {
-        rows: [[F; 3]; 3],
-        axis_aligned: bool,
-    },
+    /// The rows of R: exactly 0 and ±1 when R is axis-aligned.
+    rows: [[F; 3]; 3],
+    /// An axis-aligned R (the identity included) as a renaming with signs, applied as such;
+    /// [`AxisMap::NOT_A_RENAMING`] for any other R, applied as `rows`.
+    axes: AxisMap,
 }
 
 impl<F: Real> Default for Mounting<F> {
@@ -57,7 +50,12 @@ impl<F: Real> Mounting<F> {
     /// The sensor axes are the body axes.
     pub const NONE: Self = Self {
         body_from_sensor: UnitQuaternion::IDENTITY,
-        apply: Apply::Identity,
+        rows: [
+            [F::ONE, F::ZERO, F::ZERO],
+            [F::ZERO, F::ONE, F::ZERO],
+            [F::ZERO, F::ZERO, F::ONE],
+        ],
+        axes: AxisMap::IDENTITY,
     };
 
     /// One of PX4's named rotations. Multiples of 45° use exact half-angle constants (no
@@ -96,20 +94,13 @@ impl<F: Real> Mounting<F> {
             q.rotate_body_to_nav([F::ZERO, F::ZERO, F::ONE]),
         ];
         let rows = [0, 1, 2].map(|i| [columns[0][i], columns[1][i], columns[2][i]]);
-        let apply = match snap_to_axes(rows) {
-            Some(exact) if exact == IDENTITY_ROWS.map(|r| r.map(F::from_f64)) => Apply::Identity,
-            Some(exact) => Apply::Matrix {
-                rows: exact,
-                axis_aligned: true,
-            },
-            None => Apply::Matrix {
-                rows,
-                axis_aligned: false,
-            },
-        };
+        let snapped =
+            snap_to_axes(rows).and_then(|exact| Some((exact, AxisMap::from_rows(exact)?)));
+        let (rows, axes) = snapped.unwrap_or((rows, AxisMap::NOT_A_RENAMING));
         Self {
             body_from_sensor: q,
-            apply,
+            rows,
+            axes,
         }
     }
 
@@ -122,37 +113,47 @@ impl<F: Real> Mounting<F> {
     /// `true` for no rotation (then nothing is computed for it).
     #[must_use]
     pub const fn is_identity(&self) -> bool {
-        matches!(self.apply, Apply::Identity)
+        self.axes.code() == AxisMap::IDENTITY.code()
     }
 
     /// `true` when R only permutes and negates axes (applied exactly).
     #[must_use]
     pub const fn is_axis_aligned(&self) -> bool {
-        match self.apply {
-            Apply::Identity => true,
-            Apply::Matrix { axis_aligned, .. } => axis_aligned,
-        }
+        self.axes.code() != AxisMap::NOT_A_RENAMING.code()
     }
 
     /// R·v_sensor.
     #[must_use]
     #[inline]
     pub fn sensor_to_body(&self, v_sensor: [F; 3]) -> [F; 3] {
-        match self.apply {
-            Apply::Identity => v_sensor,
-            Apply::Matrix { rows, .. } => rows.map(|r| vec3::dot(r, v_sensor)),
+        if self.is_axis_aligned() {
+            self.axes.apply(v_sensor)
+        } else {
+            self.rows.map(|r| vec3::dot(r, v_sensor))
         }
+    }
+
+    /// R as a renaming of axes, or [`AxisMap::NOT_A_RENAMING`].
+    #[inline(always)]
+    pub(crate) fn axis_map(&self) -> AxisMap {
+        self.axes
+    }
+
+    /// The rows of R.
+    #[inline(always)]
+    pub(crate) fn rows(&self) -> &[[F; 3]; 3] {
+        &self.rows
     }
 
     /// Rᵀ·v_body (exact too for an axis-aligned R).
     #[must_use]
     pub fn body_to_sensor(&self, v_body: [F; 3]) -> [F; 3] {
-        match self.apply {
-            Apply::Identity => v_body,
-            Apply::Matrix { rows: r, .. } => {
-                let column = |j: usize| [r[0][j], r[1][j], r[2][j]];
-                [0, 1, 2].map(|j| vec3::dot(column(j), v_body))
-            }
+        if self.is_axis_aligned() {
+            self.axes.apply_inverse(v_body)
+        } else {
+            let r = self.rows;
+            let column = |j: usize| [r[0][j], r[1][j], r[2][j]];
+            [0, 1, 2].map(|j| vec3::dot(column(j), v_body))
         }
     }
 }
@@ -162,8 +163,6 @@ impl<F: Real> From<BoardRotation> for Mounting<F> {
         Self::named(rotation)
     }
 }
-
-const IDENTITY_ROWS: [[f64; 3]; 3] = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
 
 /// The rows with every entry within 1e-6 of 0 or ±1 set to it exactly, or `None` if some
 /// entry is near neither (a rotation matrix so snapped is a signed permutation).

@@ -144,6 +144,21 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         self.update_scalars(gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, mag.is_some())
     }
 
+    #[inline(always)]
+    fn update_mag_flagged(
+        &mut self,
+        gyro_rad_s: [F; 3],
+        accel_m_s2: [F; 3],
+        mag: [F; 3],
+        mag_given: bool,
+        dt_s: F,
+    ) -> UpdateReport {
+        let [gx, gy, gz] = gyro_rad_s;
+        let [ax, ay, az] = accel_m_s2;
+        let [mx, my, mz] = mag;
+        self.update_scalars(gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, mag_given)
+    }
+
     fn quaternion(&self) -> UnitQuaternion<F> {
         // `refresh_estimate` is the only writer, and it normalizes.
         UnitQuaternion::new_unchecked(self.estimate)
