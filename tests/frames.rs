@@ -333,7 +333,10 @@ fn every_axis_aligned_mounting_gives_the_unmounted_run_bit_for_bit() {
         let none = [0.0; 3];
         let reference_ned = run_f32::<_, NedFrd>(decoupled, none, &m, with_mag);
         let reference_enu = run_f32::<_, EnuRfu>(mahony, none, &m, with_mag);
+        let reference_nwu = run_f32::<_, NwuFlu>(mahony, none, &m, with_mag);
         for a in &angles {
+            let nwu = run_f32::<_, NwuFlu>(mahony, *a, &m, with_mag);
+            assert!(nwu == reference_nwu, "{a:?} {with_mag}");
             let ned = run_f32::<_, NedFrd>(decoupled, *a, &m, with_mag);
             assert!(ned == reference_ned, "{a:?} {with_mag}");
             let enu = run_f32::<_, EnuRfu>(mahony, *a, &m, with_mag);
@@ -472,7 +475,11 @@ fn raw_quaternion_components_keep_their_labels() {
 fn update_mag_flagged_is_update_with_the_option() {
     // The flag decides: an absent sample's components are never read, NaN or not.
     fn check<Fi: AttitudeFilter<f32> + Copy + core::fmt::Debug>(filter: Fi) {
-        let (g, a, m) = ([0.01f32, -0.02, 0.03], [0.3f32, -0.2, 9.7], [20.0f32, 5.0, -40.0]);
+        let (g, a, m) = (
+            [0.01f32, -0.02, 0.03],
+            [0.3f32, -0.2, 9.7],
+            [20.0f32, 5.0, -40.0],
+        );
         let (mut x, mut y) = (filter, filter);
         for k in 0..50 {
             let given = k % 3 != 0;

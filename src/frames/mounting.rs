@@ -133,12 +133,6 @@ impl<F: Real> Mounting<F> {
         }
     }
 
-    /// R as a renaming of axes, or [`AxisMap::NOT_A_RENAMING`].
-    #[inline(always)]
-    pub(crate) fn axis_map(&self) -> AxisMap {
-        self.axes
-    }
-
     /// The rows of R.
     #[inline(always)]
     pub(crate) fn rows(&self) -> &[[F; 3]; 3] {

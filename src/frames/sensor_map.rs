@@ -16,13 +16,33 @@ use crate::vec3;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct SensorMap<F: Real, C: Convention> {
     mounting: Mounting<F>,
+    /// The mounting as a renaming of the relabelled (ENU/RFU) axes, S·R·S⁻¹ (S the
+    /// relabelling), or [`AxisMap::NOT_A_RENAMING`]: the update relabels first, in line,
+    /// and then renames, so that an unmounted update and a mounted one set the samples up
+    /// alike.
+    filter_axes: AxisMap,
     _convention: PhantomData<C>,
 }
 
 impl<F: Real, C: Convention> SensorMap<F, C> {
     pub(crate) fn new(mounting: Mounting<F>) -> Self {
+        let filter_axes = if mounting.is_axis_aligned() {
+            // Column j of S·R·S⁻¹ is S·R·S⁻¹·e_j; exact, entries 0 and ±1.
+            let e = [
+                [F::ONE, F::ZERO, F::ZERO],
+                [F::ZERO, F::ONE, F::ZERO],
+                [F::ZERO, F::ZERO, F::ONE],
+            ];
+            let columns =
+                e.map(|ej| C::vec_to_enu_rfu(mounting.sensor_to_body(C::vec_from_enu_rfu(ej))));
+            let rows = [0, 1, 2].map(|i| [columns[0][i], columns[1][i], columns[2][i]]);
+            AxisMap::from_rows(rows).unwrap_or(AxisMap::NOT_A_RENAMING)
+        } else {
+            AxisMap::NOT_A_RENAMING
+        };
         Self {
             mounting,
+            filter_axes,
             _convention: PhantomData,
         }
     }
@@ -38,10 +58,10 @@ impl<F: Real, C: Convention> SensorMap<F, C> {
     }
 
     /// `filter.update` on the three samples as the filters take them ([`Self::sample_in`] of
-    /// each). Without a mounting the relabelling is done in line, the samples loaded straight
-    /// into the registers the filter takes them in; with one, [`mounted_update`] dispatches on
-    /// one byte to a function compiled for its renaming of axes (or to the matrix), so an
-    /// axis-aligned mounting costs that dispatch and some register moves, no arithmetic.
+    /// each). The relabelling is done in line, the samples loaded straight into the registers
+    /// the filter takes them in; a mounting is then dispatched on one byte to a function compiled
+    /// for its renaming of axes (or to the matrix), which sets the filter's arguments up and
+    /// calls it: an axis-aligned mounting costs that dispatch and some register moves.
     #[inline(always)]
     pub(crate) fn update<Fi: AttitudeFilter<F>>(
         &self,
@@ -51,30 +71,30 @@ impl<F: Real, C: Convention> SensorMap<F, C> {
         mag: Option<[F; 3]>,
         dt_s: F,
     ) -> UpdateReport {
-        let code = self.mounting.axis_map().code();
-        if code == AxisMap::IDENTITY.code() {
-            let into = C::vec_to_enu_rfu;
-            return filter.update(into(gyro), into(accel), mag.map(into), dt_s);
-        }
-        let [gx, gy, gz] = gyro;
-        let [ax, ay, az] = accel;
-        let [mx, my, mz] = mag.unwrap_or([F::ZERO; 3]);
+        let [gx, gy, gz] = C::vec_to_enu_rfu(gyro);
+        let [ax, ay, az] = C::vec_to_enu_rfu(accel);
+        let [mx, my, mz] = mag.map_or([F::ZERO; 3], C::vec_to_enu_rfu);
         let given = mag.is_some();
-        mounted_update::<F, Fi, C>(
-            filter,
-            &self.mounting,
-            gx,
-            gy,
-            gz,
-            ax,
-            ay,
-            az,
-            mx,
-            my,
-            mz,
-            dt_s,
-            given,
-        )
+        if self.filter_axes.code() == AxisMap::IDENTITY.code() {
+            let (g, a, m) = ([gx, gy, gz], [ax, ay, az], [mx, my, mz]);
+            return filter.update_mag_flagged(g, a, m, given, dt_s);
+        }
+        // Every arm is a function of its own, so that each arm's argument set-up is a few
+        // register moves: in line, LLVM merges the 24 set-ups through the stack.
+        macro_rules! arms {
+            ($($code:literal)*) => {
+                match self.filter_axes.code() {
+                    $($code => through_axes::<F, Fi, $code>(
+                        filter, gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, given,
+                    ),)*
+                    _ => through_rows::<F, Fi, C>(
+                        filter, self.mounting.rows(), gx, gy, gz, ax, ay, az, mx, my, mz, dt_s,
+                        given,
+                    ),
+                }
+            };
+        }
+        with_rotation_codes!(arms)
     }
 
     /// The filter's estimate (body relabelled to RFU, relative to ENU) in `C`.
@@ -95,45 +115,11 @@ impl<F: Real, C: Convention> SensorMap<F, C> {
     }
 }
 
-/// The dispatch of [`SensorMap::update`] for a mounting. The samples stay in the FPU's
-/// registers, and every arm is a function of its own, so that each arm's argument set-up is a
-/// few register moves: written as one function, LLVM merges the 24 set-ups through the stack.
+/// The arm of [`SensorMap::update`] for the axis map `CODE` (of the relabelled axes): renames
+/// and negates the relabelled samples.
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
-fn mounted_update<F: Real, Fi: AttitudeFilter<F>, C: Convention>(
-    filter: &mut Fi,
-    mounting: &Mounting<F>,
-    gx: F,
-    gy: F,
-    gz: F,
-    ax: F,
-    ay: F,
-    az: F,
-    mx: F,
-    my: F,
-    mz: F,
-    dt_s: F,
-    mag_given: bool,
-) -> UpdateReport {
-    macro_rules! arms {
-        ($($code:literal)*) => {
-            match mounting.axis_map().code() {
-                $($code => through_axes::<F, Fi, C, $code>(
-                    filter, gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, mag_given,
-                ),)*
-                _ => through_rows::<F, Fi, C>(
-                    filter, mounting.rows(), gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, mag_given,
-                ),
-            }
-        };
-    }
-    with_rotation_codes!(arms)
-}
-
-/// The arm of [`mounted_update`] for the axis map `CODE`: renames and negates.
-#[allow(clippy::too_many_arguments)]
-#[inline(never)]
-fn through_axes<F: Real, Fi: AttitudeFilter<F>, C: Convention, const CODE: u8>(
+fn through_axes<F: Real, Fi: AttitudeFilter<F>, const CODE: u8>(
     filter: &mut Fi,
     gx: F,
     gy: F,
@@ -147,12 +133,13 @@ fn through_axes<F: Real, Fi: AttitudeFilter<F>, C: Convention, const CODE: u8>(
     dt_s: F,
     mag_given: bool,
 ) -> UpdateReport {
-    let into = |v: [F; 3]| C::vec_to_enu_rfu(AxisMap::fixed::<F, CODE>(v));
+    let into = AxisMap::fixed::<F, CODE>;
     let [g, a, m] = [[gx, gy, gz], [ax, ay, az], [mx, my, mz]].map(into);
     filter.update_mag_flagged(g, a, m, mag_given, dt_s)
 }
 
-/// The arm of [`mounted_update`] for a mounting that is no renaming of axes: R·v, one
+/// The arm of [`SensorMap::update`] for a mounting that is no renaming of axes: R·v in `C`'s axes
+/// (the relabelling undone and redone around it: exact, so the sums are those of R·v), one
 /// product per vector.
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
@@ -171,7 +158,7 @@ fn through_rows<F: Real, Fi: AttitudeFilter<F>, C: Convention>(
     dt_s: F,
     mag_given: bool,
 ) -> UpdateReport {
-    let into = |v: [F; 3]| C::vec_to_enu_rfu(rows.map(|r| vec3::dot(r, v)));
+    let into = |v: [F; 3]| C::vec_to_enu_rfu(rows.map(|r| vec3::dot(r, C::vec_from_enu_rfu(v))));
     let [g, a, m] = [[gx, gy, gz], [ax, ay, az], [mx, my, mz]].map(into);
     filter.update_mag_flagged(g, a, m, mag_given, dt_s)
 }
