@@ -133,12 +133,6 @@ impl<F: Real> Mounting<F> {
         }
     }
 
-    /// The rows of R.
-    #[inline(always)]
-    pub(crate) fn rows(&self) -> &[[F; 3]; 3] {
-        &self.rows
-    }
-
     /// Rᵀ·v_body (exact too for an axis-aligned R).
     #[must_use]
     pub fn body_to_sensor(&self, v_body: [F; 3]) -> [F; 3] {

@@ -16,32 +16,35 @@ use crate::vec3;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct SensorMap<F: Real, C: Convention> {
     mounting: Mounting<F>,
-    /// The mounting as a renaming of the relabelled (ENU/RFU) axes, S·R·S⁻¹ (S the
-    /// relabelling), or [`AxisMap::NOT_A_RENAMING`]: the update relabels first, in line,
-    /// and then renames, so that an unmounted update and a mounted one set the samples up
-    /// alike.
+    /// The mounting in the relabelled (ENU/RFU) axes, S·R·S⁻¹ (S the relabelling): the update
+    /// relabels first, in line, then applies this, so that an unmounted update and a mounted
+    /// one set the samples up alike. Its rows, and the same as a renaming of axes when R is
+    /// axis-aligned ([`AxisMap::NOT_A_RENAMING`] otherwise).
+    filter_rows: [[F; 3]; 3],
     filter_axes: AxisMap,
     _convention: PhantomData<C>,
 }
 
 impl<F: Real, C: Convention> SensorMap<F, C> {
     pub(crate) fn new(mounting: Mounting<F>) -> Self {
+        // Column j of S·R·S⁻¹ is S·R·S⁻¹·e_j: S only permutes and negates, so the entries are
+        // R's, exactly (0 and ±1 for an axis-aligned R).
+        let e = [
+            [F::ONE, F::ZERO, F::ZERO],
+            [F::ZERO, F::ONE, F::ZERO],
+            [F::ZERO, F::ZERO, F::ONE],
+        ];
+        let columns =
+            e.map(|ej| C::vec_to_enu_rfu(mounting.sensor_to_body(C::vec_from_enu_rfu(ej))));
+        let filter_rows = [0, 1, 2].map(|i| [columns[0][i], columns[1][i], columns[2][i]]);
         let filter_axes = if mounting.is_axis_aligned() {
-            // Column j of S·R·S⁻¹ is S·R·S⁻¹·e_j; exact, entries 0 and ±1.
-            let e = [
-                [F::ONE, F::ZERO, F::ZERO],
-                [F::ZERO, F::ONE, F::ZERO],
-                [F::ZERO, F::ZERO, F::ONE],
-            ];
-            let columns =
-                e.map(|ej| C::vec_to_enu_rfu(mounting.sensor_to_body(C::vec_from_enu_rfu(ej))));
-            let rows = [0, 1, 2].map(|i| [columns[0][i], columns[1][i], columns[2][i]]);
-            AxisMap::from_rows(rows).unwrap_or(AxisMap::NOT_A_RENAMING)
+            AxisMap::from_rows(filter_rows).unwrap_or(AxisMap::NOT_A_RENAMING)
         } else {
             AxisMap::NOT_A_RENAMING
         };
         Self {
             mounting,
+            filter_rows,
             filter_axes,
             _convention: PhantomData,
         }
@@ -87,8 +90,8 @@ impl<F: Real, C: Convention> SensorMap<F, C> {
                     $($code => through_axes::<F, Fi, $code>(
                         filter, gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, given,
                     ),)*
-                    _ => through_rows::<F, Fi, C>(
-                        filter, self.mounting.rows(), gx, gy, gz, ax, ay, az, mx, my, mz, dt_s,
+                    _ => through_rows::<F, Fi>(
+                        filter, &self.filter_rows, gx, gy, gz, ax, ay, az, mx, my, mz, dt_s,
                         given,
                     ),
                 }
@@ -138,12 +141,11 @@ fn through_axes<F: Real, Fi: AttitudeFilter<F>, const CODE: u8>(
     filter.update_mag_flagged(g, a, m, mag_given, dt_s)
 }
 
-/// The arm of [`SensorMap::update`] for a mounting that is no renaming of axes: R·v in `C`'s axes
-/// (the relabelling undone and redone around it: exact, so the sums are those of R·v), one
-/// product per vector.
+/// The arm of [`SensorMap::update`] for a mounting that is no renaming of axes: S·R·S⁻¹ times
+/// each relabelled sample, one product per vector.
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
-fn through_rows<F: Real, Fi: AttitudeFilter<F>, C: Convention>(
+fn through_rows<F: Real, Fi: AttitudeFilter<F>>(
     filter: &mut Fi,
     rows: &[[F; 3]; 3],
     gx: F,
@@ -158,7 +160,7 @@ fn through_rows<F: Real, Fi: AttitudeFilter<F>, C: Convention>(
     dt_s: F,
     mag_given: bool,
 ) -> UpdateReport {
-    let into = |v: [F; 3]| C::vec_to_enu_rfu(rows.map(|r| vec3::dot(r, C::vec_from_enu_rfu(v))));
+    let into = |v: [F; 3]| rows.map(|r| vec3::dot(r, v));
     let [g, a, m] = [[gx, gy, gz], [ax, ay, az], [mx, my, mz]].map(into);
     filter.update_mag_flagged(g, a, m, mag_given, dt_s)
 }
