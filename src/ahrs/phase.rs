@@ -7,18 +7,31 @@ use crate::ahrs::sample_gate::SampleGate;
 use crate::real::Real;
 
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Phase<F: Real> {
+pub(crate) struct Phase<F: Real, X = ()> {
     started: bool,
+    /// The holding filter's own flags (a few `bool`s, `()` for none): beside `started` they
+    /// fill bytes that would otherwise pad it to the timer's alignment, where at the
+    /// filter's top level they would take a word of their own.
+    pub(crate) flags: X,
     /// Counted down exactly (see `elapsed`): a plain f32 subtraction of dt < 1.2e-7 s from
     /// the default 3 s never counted down at all.
     recovery_left_s: Elapsed<F>,
 }
 
 impl<F: Real> Phase<F> {
-    /// Not started, not recovering (the state of `new` and `reset`).
+    /// Not started, not recovering, no flags of the filter's own.
     pub(crate) fn new() -> Self {
+        Self::with_flags(())
+    }
+}
+
+impl<F: Real, X> Phase<F, X> {
+    /// Not started, not recovering (the state of `new` and `reset`), with the filter's
+    /// flags `flags`.
+    pub(crate) fn with_flags(flags: X) -> Self {
         Self {
             started: false,
+            flags,
             recovery_left_s: Elapsed::zero(),
         }
     }
@@ -28,10 +41,11 @@ impl<F: Real> Phase<F> {
         (self.started, self.recovery_left_s)
     }
 
-    /// From `parts`.
-    pub(crate) fn from_parts(started: bool, recovery_left_s: Elapsed<F>) -> Self {
+    /// From `parts`, with the filter's flags `flags`.
+    pub(crate) fn from_parts(started: bool, recovery_left_s: Elapsed<F>, flags: X) -> Self {
         Self {
             started,
+            flags,
             recovery_left_s,
         }
     }

@@ -25,7 +25,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     fn trust_heading(&mut self) {
         self.mag_start = StartPhase::SET;
         // Nor is it replaced by doubtful fields as a heading nobody set would be.
-        self.heading_steady = true;
+        self.phase.flags.heading_steady = true;
     }
 }
 
@@ -71,11 +71,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         let acc = (report.accel == AccelStatus::Used).then_some(accel_m_s2);
 
-        if !self.rest_seeded {
+        if !self.phase.flags.rest_seeded {
             if let Some(a) = acc {
                 // The rest detector's low-passes start from the first usable sample.
                 self.rest.seed(gyro_rad_s, a);
-                self.rest_seeded = true;
+                self.phase.flags.rest_seeded = true;
             }
         }
         let rate2 = self.rest.update(gyro_rad_s, acc, dt_s, &self.params);
@@ -168,7 +168,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         // Likewise for the inclination: the low-pass continues from gravity at normal gain.
         self.acc_start = StartPhase::SET;
         // The rotation's past is no longer comparable with its present: H restarts.
-        self.motion_seeded = false;
+        self.motion_bias.unseed();
         self.trust_heading();
         self.estimate = q;
         self.phase.start();

@@ -85,7 +85,7 @@
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: 540 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: 536 bytes in `f32`, parameters
 //! included.
 //!
 //! Bad samples are judged by the [`SampleGate`](crate::ahrs::SampleGate) in
@@ -159,9 +159,6 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     acc_lp2_m_s2: V3<F>,
     /// The inclination's start (running mean or low-pass).
     acc_start: StartPhase,
-    /// Whether the accelerometer low-pass is still a running mean (the inclination may be
-    /// far off).
-    acc_starting: bool,
     /// The low-pass value `q_inc` was built from.
     acc_at_inc_m_s2: V3<F>,
     /// q0, q1, q2 of `q_inc`: a tilt has no vertical part (q3 = 0, see `arc_to_up`).
@@ -174,23 +171,41 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     /// The running mean of the magnetometer in the gyro frame during the heading start,
     /// expressed in the inclination-corrected frame of the current `q_inc`.
     mag_mean_nav: V3<F>,
-    /// Whether a steady field (not only doubtful ones) has set the heading since the start.
-    heading_steady: bool,
-    /// Whether the rest detector's low-passes have been seeded by a first sample (`rest`'s,
-    /// kept here where it packs with the other flags instead of padding `RestBias` by 3 bytes).
-    rest_seeded: bool,
-    /// Whether the bias learner's regressor rows hold a low-pass (`motion_bias`'s, likewise).
-    motion_seeded: bool,
     rest: RestBias<F>,
     motion_bias: MotionBias<F>,
     acc_trust: AccTrust<F>,
     mag_gate: MagGate<F>,
     mag_offset: MagOffset<F>,
     estimate: Quaternion<F>,
-    phase: Phase<F>,
+    /// The start and recovery phase, with the filter's flags in what would be its padding.
+    phase: Phase<F, Flags>,
     /// Time since the magnetometer last passed the disturbance gate, while it is refused.
     mag_disturbed_s: Elapsed<F>,
     _math: core::marker::PhantomData<M>,
+}
+
+/// The filter's flags, kept in [`Phase`] beside its own (three bytes of its padding; at the
+/// filter's top level they took a word).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Flags {
+    /// Whether the accelerometer low-pass is still a running mean (the inclination may be
+    /// far off).
+    acc_starting: bool,
+    /// Whether a steady field (not only doubtful ones) has set the heading since the start.
+    heading_steady: bool,
+    /// Whether the rest detector's low-passes have been seeded by a first sample (`rest`'s,
+    /// kept here where it packs with the other flags instead of padding `RestBias` by 3
+    /// bytes).
+    rest_seeded: bool,
+}
+
+impl Flags {
+    /// The flags of `new`: the accelerometer starts as a running mean, nothing seen yet.
+    const FRESH: Self = Self {
+        acc_starting: true,
+        heading_steady: false,
+        rest_seeded: false,
+    };
 }
 
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
@@ -208,12 +223,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_lp1_m_s2: [F::ZERO; 3],
             acc_lp2_m_s2: [F::ZERO; 3],
             acc_start: StartPhase::FRESH,
-            acc_starting: true,
             acc_at_inc_m_s2: [F::ZERO; 3],
             mag_mean_nav: [F::ZERO; 3],
-            heading_steady: false,
-            rest_seeded: false,
-            motion_seeded: false,
             q_inc: [F::ONE, F::ZERO, F::ZERO],
             heading_half: [F::ONE, F::ZERO],
             mag_start: StartPhase::FRESH,
@@ -223,7 +234,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             mag_gate: MagGate::new::<M>(&params),
             mag_offset: MagOffset::new(),
             estimate: Quaternion::IDENTITY,
-            phase: Phase::new(),
+            phase: Phase::with_flags(Flags::FRESH),
             mag_disturbed_s: Elapsed::zero(),
             _math: core::marker::PhantomData,
         }
@@ -304,7 +315,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             .set_reference::<M>(field_enu, horizontal2, &self.params);
         // With a known reference, a field it refuses is refused from the first sample on: it
         // no longer feeds the start's heading as a better-than-nothing guess.
-        self.heading_steady = true;
+        self.phase.flags.heading_steady = true;
         Ok(())
     }
 
@@ -314,8 +325,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
         let k_lp = lowpass_gain(self.acc_trust.tau_acc_s() * F::HALF, dt_s);
         let mean_count = self.acc_start.mean_count(k_lp);
-        let was_starting = self.acc_starting;
-        self.acc_starting = mean_count.is_some();
+        let was_starting = self.phase.flags.acc_starting;
+        self.phase.flags.acc_starting = mean_count.is_some();
         // `v`: the second stage's new value.
         let v = if let Some(count) = mean_count {
             let k_mean = F::ONE / count;
@@ -406,11 +417,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             ),
             // Until a steady field is seen, even doubtful ones are a better guess than an
             // arbitrary heading: they feed the start's running mean (never the low-pass).
-            MagUse::Disturbed if !self.heading_steady => (MagUse::Unconfirmed, F::ZERO),
+            MagUse::Disturbed if !self.phase.flags.heading_steady => (MagUse::Unconfirmed, F::ZERO),
             MagUse::Disturbed | MagUse::NoHorizontal => return verdict,
         };
         if gain > F::ZERO {
-            self.heading_steady = true;
+            self.phase.flags.heading_steady = true;
         }
         let k_full = lowpass_gain(self.params.heading.tau_mag_s, dt_s);
         let k_lp = gain * k_full;
@@ -440,7 +451,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             let n2 = h2 + mean_nav[2] * mean_nav[2];
             let w = if n2 > F::ZERO { h2 / n2 } else { F::ZERO };
             // count = 1: the first sample, taken whole.
-            let k = if count == F::ONE || !self.acc_starting {
+            let k = if count == F::ONE || !self.phase.flags.acc_starting {
                 F::ONE
             } else {
                 at_least(w, k_lp)

@@ -18,7 +18,7 @@
 //! heading loop (`learn_vertical_bias`); a sensor that turns shows every axis horizontal in
 //! turn, and H, low-passed over the turn, tells how much of each axis was seen.
 
-use super::kernels::{at_least, at_most, lowpass, lowpass_gain, V3};
+use super::kernels::{at_least, at_most, lowpass, lowpass_gain, nan, V3};
 use super::params::DecoupledParams;
 use super::rest::RestBias;
 use super::DecoupledFilter;
@@ -58,7 +58,10 @@ pub(super) struct MotionBias<F: Real> {
     /// [[a, b, c], [b, d, e], [c, e, f]]): how much of each sensor axis the accelerometer has
     /// shown lately. Its inverse scales the step, so that an axis seen a third of the time
     /// (turning) converges as fast as one seen all the time (still), as a least-squares or
-    /// Kalman gain would.
+    /// Kalman gain would. A NaN `a` marks rows and matrix not seeded yet (see
+    /// [`seeded`](Self::seeded)): a sum of squares low-passed from finite rows is never NaN,
+    /// and the mark is read once a block, where a flag of the filter would cost a byte and
+    /// its padding.
     info: [F; 6],
 }
 
@@ -68,13 +71,26 @@ impl<F: Real> MotionBias<F> {
             block_s: F::ZERO,
             rows_lp1: [[F::ZERO; 3]; 2],
             rows_lp2: [[F::ZERO; 3]; 2],
-            info: [F::ZERO; 6],
+            info: [nan(), F::ZERO, F::ZERO, F::ZERO, F::ZERO, F::ZERO],
         }
     }
 
+    /// Whether the rows hold a low-pass (else the next block seeds them).
+    pub(super) fn seeded(&self) -> bool {
+        !self.info[0].is_nan()
+    }
+
+    /// The rows restart from the next block (the rotation's past is no longer comparable
+    /// with its present).
+    pub(super) fn unseed(&mut self) {
+        self.info[0] = nan();
+    }
+
     /// The state as plain numbers (for `DecoupledState`): the block time, the two stages of
-    /// both regressor rows, HᵀH, and 1 when the rows are `seeded`.
-    pub(super) fn parts(&self, seeded: bool) -> [F; 20] {
+    /// both regressor rows, HᵀH (its mark of not seeded as 0), and 1 when the rows are
+    /// seeded.
+    pub(super) fn parts(&self) -> [F; 20] {
+        let seeded = self.seeded();
         let mut p = [F::ZERO; 20];
         p[0] = self.block_s;
         let rows = self.rows_lp1.iter().chain(&self.rows_lp2).flatten();
@@ -82,23 +98,28 @@ impl<F: Real> MotionBias<F> {
             *d = x;
         }
         p[13..19].copy_from_slice(&self.info);
+        if !seeded {
+            p[13] = F::ZERO;
+        }
         p[19] = if seeded { F::ONE } else { F::ZERO };
         p
     }
 
-    /// The inverse of [`parts`](Self::parts) (the caller has checked the values): the state
-    /// and whether the rows are seeded.
-    pub(super) fn from_parts(p: &[F; 20]) -> (Self, bool) {
+    /// The inverse of [`parts`](Self::parts) (the caller has checked the values).
+    pub(super) fn from_parts(p: &[F; 20]) -> Self {
         let row = |i: usize| [p[i], p[i + 1], p[i + 2]];
         let mut info = [F::ZERO; 6];
         info.copy_from_slice(&p[13..19]);
-        let state = Self {
+        let mut state = Self {
             block_s: p[0],
             rows_lp1: [row(1), row(4)],
             rows_lp2: [row(7), row(10)],
             info,
         };
-        (state, p[19] == F::ONE)
+        if p[19] != F::ONE {
+            state.unseed();
+        }
+        state
     }
 }
 
@@ -161,18 +182,17 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             dt_block_s,
             acc_m_s2,
             q_6d: *q_6d,
-            acc_starting: self.acc_starting,
+            acc_starting: self.phase.flags.acc_starting,
             lag_gyr_m_s2: sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2),
             q_inc: self.q_inc_quaternion(),
             tau_acc_s: self.acc_trust.tau_acc_s(),
         };
         // The switch is read once a block, not once a sample.
         if self.params.bias.in_motion {
-            self.motion_bias
-                .learn(&mut self.rest, &self.params, input, &mut self.motion_seeded);
+            self.motion_bias.learn(&mut self.rest, &self.params, input);
         }
         self.acc_trust
-            .update(self.acc_starting, dt_block_s, &self.params);
+            .update(self.phase.flags.acc_starting, dt_block_s, &self.params);
     }
 }
 
@@ -194,15 +214,7 @@ impl<F: Real> MotionBias<F> {
     /// The step of one block. Out of line: one copy per scalar type (the soft-float
     /// Cortex-M0 has little flash), called once in 40 ms.
     #[inline(never)]
-    /// `seeded`: whether the rows hold a low-pass (else this block seeds them); the filter's,
-    /// where it packs with its other flags.
-    fn learn(
-        &mut self,
-        rest: &mut RestBias<F>,
-        params: &DecoupledParams<F>,
-        input: Block<F>,
-        seeded: &mut bool,
-    ) {
+    fn learn(&mut self, rest: &mut RestBias<F>, params: &DecoupledParams<F>, input: Block<F>) {
         let Block {
             dt_block_s,
             acc_m_s2,
@@ -214,13 +226,15 @@ impl<F: Real> MotionBias<F> {
         } = input;
         let mb = self;
         let rows = horizontal_rows(&q_6d);
-        if acc_starting || !*seeded {
+        if acc_starting || !mb.seeded() {
             // While the accelerometer is a running mean its two stages are equal and the
             // inclination may be far off: nothing to learn yet, and H starts from here.
             mb.rows_lp1 = rows;
             mb.rows_lp2 = rows;
             mb.info = normal_matrix(&rows);
-            *seeded = !acc_starting;
+            if acc_starting {
+                mb.unseed();
+            }
             return;
         }
         let k_lp = lowpass_gain(tau_acc_s * F::HALF, dt_block_s);

@@ -6,7 +6,7 @@ use super::mag_gate::{NormDip, Slot};
 use super::motion_bias::MotionBias;
 use super::start::StartPhase;
 use super::trust::AccTrust;
-use super::DecoupledFilter;
+use super::{DecoupledFilter, Flags};
 use crate::ahrs::elapsed::{Elapsed, ShortTimer};
 use crate::ahrs::phase::Phase;
 use crate::error::AttitudeError;
@@ -183,13 +183,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             ],
             samples: [count(self.acc_start), count(self.mag_start)],
             flags: [
-                flag(self.acc_starting),
-                flag(self.heading_steady),
-                flag(self.rest_seeded),
+                flag(self.phase.flags.acc_starting),
+                flag(self.phase.flags.heading_steady),
+                flag(self.phase.flags.rest_seeded),
                 flag(g.disturbed(&self.params)),
                 flag(started),
             ],
-            motion_bias: self.motion_bias.parts(self.motion_seeded),
+            motion_bias: self.motion_bias.parts(),
             acc_trust: self.acc_trust.parts(),
         }
     }
@@ -225,7 +225,6 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.rest.bias_rad_s = s.gyro_bias_rad_s;
         [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2] = s.rest_lp;
         self.rest.still_s = short(0);
-        self.rest_seeded = b(s.flags[2]);
         let o = &mut self.mag_offset;
         o.offset = s.mag_offset;
         let [x, y, z, present] = s.mag_offset_last;
@@ -242,13 +241,16 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         g.candidate_age_s = t(3);
         g.rejected_s = t(4);
         g.provisional_s = t(5);
-        self.phase = Phase::from_parts(b(s.flags[4]), t(8));
+        let flags = Flags {
+            acc_starting: b(s.flags[0]),
+            heading_steady: b(s.flags[1]),
+            rest_seeded: b(s.flags[2]),
+        };
+        self.phase = Phase::from_parts(b(s.flags[4]), t(8), flags);
         self.mag_disturbed_s = t(9);
         self.acc_start = n(s.samples[0]);
         self.mag_start = n(s.samples[1]);
-        self.acc_starting = b(s.flags[0]);
-        self.heading_steady = b(s.flags[1]);
-        (self.motion_bias, self.motion_seeded) = MotionBias::from_parts(&s.motion_bias);
+        self.motion_bias = MotionBias::from_parts(&s.motion_bias);
         self.acc_trust = AccTrust::from_parts(&s.acc_trust);
         Ok(())
     }
