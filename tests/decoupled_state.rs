@@ -160,7 +160,7 @@ fn bad_states_are_refused_and_change_nothing() {
         f.update(cast(g), cast(a), Some(cast(m)), DT as f32);
     }
     let good = f.state();
-    let cases: [(Spoil, AttitudeError); 18] = [
+    let cases: [(Spoil, AttitudeError); 20] = [
         (|s| s.gyro_frame[1] = f32::NAN, AttitudeError::NonFinite),
         (
             |s| s.timers_s[3][1] = f32::INFINITY,
@@ -181,6 +181,15 @@ fn bad_states_are_refused_and_change_nothing() {
         (|s| s.samples[1] = -2.0, AttitudeError::OutOfRange),
         (|s| s.gyro_bias_rad_s[2] = 1.0, AttitudeError::OutOfRange),
         (|s| s.mag_offset[0] = 1e17, AttitudeError::OutOfRange),
+        // A field's norm is positive (a provisional reference is held as its norm negated).
+        (
+            |s| s.mag_fields[3] = [0.0, 1.0, 1.0, 1.0],
+            AttitudeError::OutOfRange,
+        ),
+        (
+            |s| s.mag_fields[1] = [-50.0, 20.0, -40.0, 1.0],
+            AttitudeError::OutOfRange,
+        ),
         // The gate's disturbed flag contradicting its undisturbed timer.
         (|s| s.flags[3] = 1.0 - s.flags[3], AttitudeError::OutOfRange),
     ];

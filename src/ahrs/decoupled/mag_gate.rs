@@ -131,17 +131,81 @@ impl<F: Real> Slot<F> {
     fn get_mut(&mut self) -> Option<&mut NormDip<F>> {
         (!self.0.norm.is_nan()).then_some(&mut self.0)
     }
+}
 
+/// The reference: a confirmed field, else the provisional one (the last steady field the
+/// heading used before any confirmation), else none, in the 12 bytes of one [`NormDip`]. The
+/// provisional field matters only while nothing is confirmed, and a confirmed reference is
+/// never taken back (only a restart clears it), so one slot holds both: a provisional field
+/// as its norm negated (every norm the gate holds is positive, see [`Slot`]), none as a NaN
+/// norm. Telling a confirmed reference apart is one comparison (`norm ≥ 0`, false for NaN), as
+/// telling a field from none is.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Reference<F: Real>(NormDip<F>);
+
+impl<F: Real> Reference<F> {
+    /// No field.
+    pub(super) fn none() -> Self {
+        Self(Slot::none().0)
+    }
+
+    /// The confirmed reference `n` (finite, positive norm).
+    pub(super) fn confirmed(n: NormDip<F>) -> Self {
+        Self(n)
+    }
+
+    /// The field of `slot` as the provisional reference, or none (a NaN norm stays NaN when
+    /// negated: no branch).
+    #[inline]
+    pub(super) fn provisional(slot: Slot<F>) -> Self {
+        Self(NormDip {
+            norm: -slot.0.norm,
+            ..slot.0
+        })
+    }
+
+    /// The confirmed reference, if there is one.
+    #[inline]
+    pub(super) fn get(&self) -> Option<NormDip<F>> {
+        (self.0.norm >= F::ZERO).then_some(self.0)
+    }
+
+    /// The confirmed reference, if there is one, to change in place.
+    #[inline]
+    fn get_mut(&mut self) -> Option<&mut NormDip<F>> {
+        (self.0.norm >= F::ZERO).then_some(&mut self.0)
+    }
+
+    /// Whether no reference is confirmed (a provisional one may be held).
     #[inline]
     fn is_none(&self) -> bool {
-        self.0.norm.is_nan()
+        self.get().is_none()
+    }
+
+    /// The provisional reference, if one is held (none once a reference is confirmed).
+    #[inline]
+    pub(super) fn get_provisional(&self) -> Option<NormDip<F>> {
+        (self.0.norm < F::ZERO).then_some(NormDip {
+            norm: -self.0.norm,
+            ..self.0
+        })
+    }
+
+    /// The confirmed reference, else the provisional one.
+    #[inline]
+    fn best(&self) -> Option<NormDip<F>> {
+        (!self.0.norm.is_nan()).then_some(NormDip {
+            norm: self.0.norm.abs(),
+            ..self.0
+        })
     }
 }
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagGate<F: Real> {
     pub(super) current: Slot<F>,
-    pub(super) reference: Slot<F>,
+    /// The confirmed reference, or before it the provisional one.
+    pub(super) reference: Reference<F>,
     /// How long the field has matched the reference without a break. The gate is
     /// *disturbed* (see [`MagGate::disturbed`]) until it reaches `mag_min_undisturbed_s`,
     /// where it saturates.
@@ -153,8 +217,6 @@ pub(super) struct MagGate<F: Real> {
     pub(super) candidate_age_s: Elapsed<F>,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
     pub(super) rejected_s: Elapsed<F>,
-    /// Before a reference is confirmed: the last steady field the heading used.
-    pub(super) provisional: Slot<F>,
     /// The rotation time during which the provisional field stayed consistent: a new steady
     /// field replaces it once it has stayed consistent during more rotation.
     pub(super) provisional_s: Elapsed<F>,
@@ -173,13 +235,12 @@ impl<F: Real> MagGate<F> {
         };
         Self {
             current: Slot::none(),
-            reference: Slot::none(),
+            reference: Reference::none(),
             undisturbed_s: ShortTimer::zero(),
             candidate: Slot::none(),
             candidate_s: Elapsed::zero(),
             candidate_age_s: Elapsed::zero(),
             rejected_s: Elapsed::zero(),
-            provisional: Slot::none(),
             provisional_s: Elapsed::zero(),
             cos_dip_max,
             settled_s: Self::settled_s(p),
@@ -207,14 +268,14 @@ impl<F: Real> MagGate<F> {
         p: &DecoupledParams<F>,
     ) -> bool {
         let cos = self.cos_dip_max;
-        self.provisional.get().map_or(true, |r| {
+        self.reference.get_provisional().map_or(true, |r| {
             current.close_to(&r, p, cos) && sample.close_to(&r, p, cos)
         })
     }
 
     /// The confirmed reference, else the provisional one.
     fn best_reference(&self) -> Option<NormDip<F>> {
-        self.reference.get().or(self.provisional.get())
+        self.reference.best()
     }
 
     /// The best reference as a field vector in ENU (pointing north and down).
@@ -232,7 +293,7 @@ impl<F: Real> MagGate<F> {
         p: &DecoupledParams<F>,
     ) {
         let r = NormDip::of::<M>(field_nav, horizontal2);
-        self.reference = Slot::some(r);
+        self.reference = Reference::confirmed(r);
         self.candidate = Slot::none();
         self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
     }
@@ -339,13 +400,13 @@ impl<F: Real> MagGate<F> {
                 by_rotation
                     || (resting
                         && self.candidate_age_s.s() >= self.settled_s
-                        && match (self.provisional.get(), self.candidate.get()) {
+                        && match (self.reference.get_provisional(), self.candidate.get()) {
                             (Some(old), Some(c)) => !c.close_to(&old, p, cos),
                             _ => false,
                         })
             };
             if self.like_provisional(current, sample, p) || replaces() {
-                self.provisional = self.candidate;
+                self.reference = Reference::provisional(self.candidate);
                 self.provisional_s = self.candidate_s;
                 return MagUse::Unconfirmed;
             }
@@ -408,7 +469,7 @@ impl<F: Real> MagGate<F> {
         };
         // Only called while disturbed (`judge`).
         if self.candidate_s.s() >= needed_s {
-            self.reference = Slot::some(*c);
+            self.reference = Reference::confirmed(*c);
             self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
             return true;
         }

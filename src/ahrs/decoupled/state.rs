@@ -2,7 +2,7 @@
 //! filter learned (gyro bias, magnetic reference, sensor-fixed offset, attitude) in flash
 //! across a reboot, and a restored filter continues bit for bit as if it had never stopped.
 
-use super::mag_gate::{NormDip, Slot};
+use super::mag_gate::{NormDip, Reference, Slot};
 use super::motion_bias::MotionBias;
 use super::start::StartPhase;
 use super::trust::AccTrust;
@@ -69,8 +69,9 @@ pub struct DecoupledState<F: Real> {
     pub mag_offset: [F; 3],
     /// The previous magnetometer reading of the offset learner, and 1 if there is one.
     pub mag_offset_last: [F; 4],
-    /// The magnetic gate's smoothed field, reference, candidate and provisional reference,
-    /// each (norm, horizontal, vertical, present).
+    /// The magnetic gate's smoothed field, reference, candidate and provisional reference
+    /// (present only while no reference is confirmed), each (norm, horizontal, vertical,
+    /// present).
     pub mag_fields: [[F; 4]; 4],
     /// Timers: rest, gate undisturbed, candidate rotation, candidate age, rejection budget,
     /// provisional rotation, offset learned, offset matched, saturation recovery left, time
@@ -109,23 +110,23 @@ fn flag<F: Real>(b: bool) -> F {
     }
 }
 
-fn field<F: Real>(f: Slot<F>) -> [F; 4] {
-    match f.get() {
+fn field<F: Real>(f: Option<NormDip<F>>) -> [F; 4] {
+    match f {
         Some(n) => [n.norm, n.horizontal, n.vertical, F::ONE],
         None => [F::ZERO; 4],
     }
 }
 
-fn unfield<F: Real>(f: [F; 4]) -> Slot<F> {
-    if f[3] == F::ONE {
-        Slot::some(NormDip {
-            norm: f[0],
-            horizontal: f[1],
-            vertical: f[2],
-        })
-    } else {
-        Slot::none()
-    }
+fn unfield<F: Real>(f: [F; 4]) -> Option<NormDip<F>> {
+    (f[3] == F::ONE).then_some(NormDip {
+        norm: f[0],
+        horizontal: f[1],
+        vertical: f[2],
+    })
+}
+
+fn slot<F: Real>(f: [F; 4]) -> Slot<F> {
+    unfield(f).map_or(Slot::none(), Slot::some)
 }
 
 fn quaternion<F: Real>(q: Quaternion<F>) -> [F; 4] {
@@ -164,10 +165,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 None => [F::ZERO; 4],
             },
             mag_fields: [
-                field(g.current),
-                field(g.reference),
-                field(g.candidate),
-                field(g.provisional),
+                field(g.current.get()),
+                field(g.reference.get()),
+                field(g.candidate.get()),
+                field(g.reference.get_provisional()),
             ],
             timers_s: [
                 self.rest.still_s.parts(),
@@ -201,7 +202,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// `AttitudeError::OutOfRange` for anything else outside what the filter can hold: another
     /// [`format`](DecoupledState::format), a flag not 0 or 1, a fractional counter or one below −1,
     /// a negative timer, a bias beyond `bias_max_rad_s`, a magnetic value beyond the gate's
-    /// `max_mag_ut`.
+    /// `max_mag_ut`, a magnetic field whose norm is not positive.
     pub fn set_state(&mut self, s: &DecoupledState<F>) -> Result<(), AttitudeError> {
         self.check_state(s)?;
         let b = |x: F| x == F::ONE;
@@ -232,10 +233,14 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         o.learned_s = short(6);
         o.matched_s = short(7);
         let g = &mut self.mag_gate;
-        g.current = unfield(s.mag_fields[0]);
-        g.reference = unfield(s.mag_fields[1]);
-        g.candidate = unfield(s.mag_fields[2]);
-        g.provisional = unfield(s.mag_fields[3]);
+        g.current = slot(s.mag_fields[0]);
+        // A provisional field matters only while no reference is confirmed (and is not kept
+        // beside one).
+        g.reference = match unfield(s.mag_fields[1]) {
+            Some(r) => Reference::confirmed(r),
+            None => Reference::provisional(slot(s.mag_fields[3])),
+        };
+        g.candidate = slot(s.mag_fields[2]);
         g.undisturbed_s = short(1);
         g.candidate_s = t(2);
         g.candidate_age_s = t(3);
@@ -314,7 +319,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 .iter()
                 .all(|b| b.abs() <= p.bias.bias_max_rad_s)
             && s.mag_offset.iter().all(|b| b.abs() <= max_mag)
-            && s.mag_fields.iter().all(|f| f[0].abs() <= max_mag * F::TWO);
+            && s.mag_fields.iter().all(|f| f[0].abs() <= max_mag * F::TWO)
+            // Every field the gate holds has a positive norm (its provisional reference is
+            // kept as the norm negated).
+            && s.mag_fields.iter().all(|f| f[3] == F::ZERO || f[0] > F::ZERO);
         if in_range {
             Ok(())
         } else {
