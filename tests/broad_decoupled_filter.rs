@@ -345,8 +345,8 @@ fn every_invalid_parameter_is_refused_by_name() {
 
 #[test]
 fn state_is_small_enough_for_a_flight_controller() {
-    // The whole filter, parameters included, is a plain Copy struct: 524 bytes in f32 (124 of
-    // them parameters, 80 the magnetic gate, 76 the bias learner in motion, 44 the
+    // The whole filter, parameters included, is a plain Copy struct: 516 bytes in f32 (124 of
+    // them parameters, 72 the magnetic gate, 76 the bias learner in motion, 44 the
     // accelerometer trust). The budget set for it was 512; the learner in motion, the
     // accelerometer trust and the stage switches took it to 596, and the state was then
     // packed back (absent fields as NaN rather than Option, derived flags and caps recomputed,
@@ -355,7 +355,7 @@ fn state_is_small_enough_for_a_flight_controller() {
     // guards against growth beyond today's size rather than holding the budget.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
-    assert!(bytes <= 524, "{bytes} bytes");
+    assert!(bytes <= 516, "{bytes} bytes");
 }
 
 /// A magnet's field beside the sensor: 1.5× Earth's and turned 120° about the vertical.

@@ -206,9 +206,13 @@ pub(super) struct MagGate<F: Real> {
     pub(super) current: Slot<F>,
     /// The confirmed reference, or before it the provisional one.
     pub(super) reference: Reference<F>,
-    /// How long the field has matched the reference without a break. The gate is
-    /// *disturbed* (see [`MagGate::disturbed`]) until it reaches `mag_min_undisturbed_s`,
-    /// where it saturates.
+    /// While a reference is confirmed: how long the field has matched it without a break.
+    /// The gate is *disturbed* (see [`MagGate::disturbed`]) until it reaches
+    /// `mag_min_undisturbed_s`, where it saturates. Before that no field can match, the time
+    /// would stay 0, and the provisional field's rotation time takes its place: the rotation
+    /// time during which the provisional field stayed consistent (a new steady field replaces
+    /// it once it has stayed consistent during more rotation), dead once a reference is
+    /// confirmed, which is never taken back. Two timers in one word.
     pub(super) undisturbed_s: ShortTimer<F>,
     pub(super) candidate: Slot<F>,
     /// Rotation time during which the candidate has stayed consistent.
@@ -217,9 +221,6 @@ pub(super) struct MagGate<F: Real> {
     pub(super) candidate_age_s: Elapsed<F>,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
     pub(super) rejected_s: Elapsed<F>,
-    /// The rotation time during which the provisional field stayed consistent: a new steady
-    /// field replaces it once it has stayed consistent during more rotation.
-    pub(super) provisional_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     pub(super) cos_dip_max: F,
     /// `settled_s` of the parameters, computed once.
@@ -241,19 +242,26 @@ impl<F: Real> MagGate<F> {
             candidate_s: Elapsed::zero(),
             candidate_age_s: Elapsed::zero(),
             rejected_s: Elapsed::zero(),
-            provisional_s: Elapsed::zero(),
             cos_dip_max,
             settled_s: Self::settled_s(p),
         }
     }
 
-    /// `false` once the match with the reference has lasted `mag_min_undisturbed_s`: the
-    /// timer saturates there exactly, and every writer that clears the state sets it to 0
-    /// (a refused field) or to the threshold (a reference set or adopted), so the flag it
-    /// replaced is this comparison.
+    /// `false` once the match with the confirmed reference has lasted
+    /// `mag_min_undisturbed_s`: the timer saturates there exactly, and every writer that
+    /// clears the state sets it to 0 (a refused field) or to the threshold (a reference set or
+    /// adopted), so the flag it replaced is this comparison. (Before a confirmation the timer
+    /// holds the provisional field's time.)
     #[inline]
     pub(super) fn disturbed(&self, p: &DecoupledParams<F>) -> bool {
-        self.undisturbed_s.s() < p.heading.mag_min_undisturbed_s
+        self.reference.is_none() || self.undisturbed_s.s() < p.heading.mag_min_undisturbed_s
+    }
+
+    /// The rotation time during which the provisional field stayed consistent (while no
+    /// reference is confirmed; see `undisturbed_s`).
+    #[inline]
+    pub(super) fn provisional_s(&self) -> F {
+        self.undisturbed_s.s()
     }
 
     /// Before any confirmation, the first steady field stays the provisional reference: a
@@ -338,25 +346,30 @@ impl<F: Real> MagGate<F> {
         // Both the smoothed value and the sample itself must agree with the reference: the
         // low-pass alone would let the first samples of a sudden disturbance through.
         let cos = self.cos_dip_max;
-        let matches = self
-            .reference
-            .get()
-            .is_some_and(|r| current.close_to(&r, p, cos) && sample.close_to(&r, p, cos));
+        let matches = match self.reference.get() {
+            Some(r) => {
+                let matches = current.close_to(&r, p, cos) && sample.close_to(&r, p, cos);
+                if !matches {
+                    self.undisturbed_s = ShortTimer::zero();
+                }
+                matches
+            }
+            // Nothing to match: the timer holds the provisional field's time.
+            None => false,
+        };
         // `disturbed(p)`, kept in a local: only this function and `watch_candidate` change
         // the timer it reads.
         let mut disturbed = true;
         if matches {
             self.undisturbed_s
                 .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
-            disturbed = self.disturbed(p);
+            disturbed = self.undisturbed_s.s() < p.heading.mag_min_undisturbed_s;
             if !disturbed {
                 if let Some(r) = self.reference.get_mut() {
                     // Follow a slow change of the place (walking to another room).
                     r.follow(current, k_ref);
                 }
             }
-        } else {
-            self.undisturbed_s = ShortTimer::zero();
         }
 
         // While the reference matches, a candidate would only follow the same field. It is
@@ -394,7 +407,7 @@ impl<F: Real> MagGate<F> {
             // Evaluated lazily: the start runs through here every sample.
             let replaces = || {
                 let by_rotation = self.candidate_s.s()
-                    > at_least(self.provisional_s.s(), p.heading.mag_min_undisturbed_s);
+                    > at_least(self.provisional_s(), p.heading.mag_min_undisturbed_s);
                 let resting =
                     rate2_rad2_s2 < p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s;
                 by_rotation
@@ -407,7 +420,7 @@ impl<F: Real> MagGate<F> {
             };
             if self.like_provisional(current, sample, p) || replaces() {
                 self.reference = Reference::provisional(self.candidate);
-                self.provisional_s = self.candidate_s;
+                self.undisturbed_s.set(self.candidate_s.s());
                 return MagUse::Unconfirmed;
             }
         }

@@ -149,6 +149,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let (started, recovery) = self.phase.parts();
         let g = &self.mag_gate;
         let o = &self.mag_offset;
+        // The gate's undisturbed timer holds the provisional field's time until a reference
+        // is confirmed.
+        let confirmed = g.reference.get().is_some();
         DecoupledState {
             format: F::from_u32(DecoupledState::<F>::FORMAT),
             gyro_frame: quaternion(self.q_gyr),
@@ -172,11 +175,19 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             ],
             timers_s: [
                 self.rest.still_s.parts(),
-                g.undisturbed_s.parts(),
+                if confirmed {
+                    g.undisturbed_s.parts()
+                } else {
+                    [F::ZERO; 2]
+                },
                 g.candidate_s.parts(),
                 g.candidate_age_s.parts(),
                 g.rejected_s.parts(),
-                g.provisional_s.parts(),
+                if confirmed {
+                    [F::ZERO; 2]
+                } else {
+                    [g.provisional_s(), F::ZERO]
+                },
                 o.learned_s.parts(),
                 o.matched_s.parts(),
                 recovery.parts(),
@@ -241,11 +252,16 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             None => Reference::provisional(slot(s.mag_fields[3])),
         };
         g.candidate = slot(s.mag_fields[2]);
-        g.undisturbed_s = short(1);
+        // Until a reference is confirmed the undisturbed timer (then always 0) holds the
+        // provisional field's rotation time (its total: its carry was never read).
+        g.undisturbed_s = if s.mag_fields[1][3] == F::ONE {
+            short(1)
+        } else {
+            ShortTimer::from_parts([s.timers_s[5][0], F::ZERO])
+        };
         g.candidate_s = t(2);
         g.candidate_age_s = t(3);
         g.rejected_s = t(4);
-        g.provisional_s = t(5);
         let flags = Flags {
             acc_starting: b(s.flags[0]),
             heading_steady: b(s.flags[1]),
