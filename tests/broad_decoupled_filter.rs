@@ -345,17 +345,18 @@ fn every_invalid_parameter_is_refused_by_name() {
 
 #[test]
 fn state_is_small_enough_for_a_flight_controller() {
-    // The whole filter, parameters included, is a plain Copy struct: 516 bytes in f32 (124 of
-    // them parameters, 72 the magnetic gate, 76 the bias learner in motion, 44 the
-    // accelerometer trust). The budget set for it was 512; the learner in motion, the
-    // accelerometer trust and the stage switches took it to 596, and the state was then
-    // packed back (absent fields as NaN rather than Option, derived flags and caps recomputed,
-    // the flags side by side, the carry dropped from timers capped at seconds; the gate's
-    // settled time stays stored, 4 bytes that save 12 instructions an update), so this
-    // guards against growth beyond today's size rather than holding the budget.
+    // The whole filter, parameters included, is a plain Copy struct: 512 bytes in f32 (124 of
+    // them parameters, 68 the magnetic gate, 76 the bias learner in motion, 44 the
+    // accelerometer trust), the budget set for it. The learner in motion, the accelerometer
+    // trust and the stage switches took it to 596, and the state was then packed back (absent
+    // fields as NaN rather than Option, derived flags and caps recomputed, the flags in the
+    // padding of the start phase, the carry dropped from timers capped at seconds, the gate's
+    // provisional reference and its rotation time in the words of the confirmed reference and
+    // of its undisturbed timer, each dead while the other is used, the candidate's age
+    // uncapped instead of a stored cap), with every result unchanged.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
-    assert!(bytes <= 516, "{bytes} bytes");
+    assert!(bytes <= 512, "{bytes} bytes");
 }
 
 /// A magnet's field beside the sensor: 1.5× Earth's and turned 120° about the vertical.

@@ -217,14 +217,15 @@ pub(super) struct MagGate<F: Real> {
     pub(super) candidate: Slot<F>,
     /// Rotation time during which the candidate has stayed consistent.
     pub(super) candidate_s: Elapsed<F>,
-    /// Time (rotating or not, saturated at `settled_s`) it has stayed consistent.
+    /// Time (rotating or not) it has stayed consistent. Not saturated: it is only compared
+    /// with `mag_min_undisturbed_s` and `settled_s`, which any value beyond them passes
+    /// alike, and it keeps its carry, so it counts exactly for as long as a field stays; a cap
+    /// would cost a stored `settled_s` (or 12 instructions an update to compute it).
     pub(super) candidate_age_s: Elapsed<F>,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
     pub(super) rejected_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     pub(super) cos_dip_max: F,
-    /// `settled_s` of the parameters, computed once.
-    pub(super) settled_s: F,
 }
 
 impl<F: Real> MagGate<F> {
@@ -243,7 +244,6 @@ impl<F: Real> MagGate<F> {
             candidate_age_s: Elapsed::zero(),
             rejected_s: Elapsed::zero(),
             cos_dip_max,
-            settled_s: Self::settled_s(p),
         }
     }
 
@@ -412,7 +412,7 @@ impl<F: Real> MagGate<F> {
                     rate2_rad2_s2 < p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s;
                 by_rotation
                     || (resting
-                        && self.candidate_age_s.s() >= self.settled_s
+                        && self.candidate_age_s.s() >= Self::settled_s(p)
                         && match (self.reference.get_provisional(), self.candidate.get()) {
                             (Some(old), Some(c)) => !c.close_to(&old, p, cos),
                             _ => false,
@@ -433,9 +433,10 @@ impl<F: Real> MagGate<F> {
         }
     }
 
-    /// Where the age of the candidate saturates, and how long it must stay consistent at rest
-    /// to replace the provisional field: the longest confirmation time (`mag_new_s`,
-    /// `mag_new_first_s` or `mag_min_undisturbed_s`).
+    /// How long the candidate must stay consistent at rest to replace the provisional field:
+    /// the longest confirmation time (`mag_new_s`, `mag_new_first_s` or
+    /// `mag_min_undisturbed_s`). Computed where it is needed, at rest with a steady field
+    /// before any confirmation, never per sample.
     fn settled_s(p: &DecoupledParams<F>) -> F {
         at_least(
             at_least(p.heading.mag_new_s, p.heading.mag_new_first_s),
@@ -465,8 +466,7 @@ impl<F: Real> MagGate<F> {
             self.candidate_age_s = Elapsed::zero();
             return false;
         };
-        let settled_s = self.settled_s;
-        self.candidate_age_s.add_up_to(dt_s, settled_s);
+        self.candidate_age_s.add(dt_s);
         if rate2_rad2_s2 >= p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
             self.candidate_s.add_up_to(

@@ -85,7 +85,7 @@
 //! Firmware use: build once with [`DecoupledFilter::new`] (parameters are checked there), call
 //! `update(gyro_rad_s, accel_m_s2, Some(mag) or None, dt_s)` every sample and read
 //! `quaternion()` (sensor relative to ENU; see the [`ahrs`](super) module for NED/NWU). The
-//! struct is `Copy`, holds no pointers and allocates nothing: 516 bytes in `f32`, parameters
+//! struct is `Copy`, holds no pointers and allocates nothing: 512 bytes in `f32`, parameters
 //! included.
 //!
 //! Bad samples are judged by the [`SampleGate`](crate::ahrs::SampleGate) in
