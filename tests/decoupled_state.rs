@@ -54,6 +54,13 @@ fn continues_bit_for_bit<F: Real>() {
         for i in 0..7000 {
             if i == save_at {
                 let saved: DecoupledState<F> = a.state();
+                if save_at == 150 {
+                    // Before any confirmation: a provisional reference and its rotation time
+                    // (held in the words of the confirmed reference and its undisturbed timer).
+                    assert!(saved.mag_fields[1][3] == F::ZERO, "a confirmed reference");
+                    assert!(saved.mag_fields[3][3] == F::ONE, "no provisional reference");
+                    assert!(saved.timers_s[5][0] > F::ZERO, "no provisional time");
+                }
                 b.set_state(&saved).unwrap();
                 assert_eq!(b.state(), saved, "save at {save_at}");
             }

@@ -489,3 +489,31 @@ impl<F: Real> MagGate<F> {
         false
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_reference_slot_tells_confirmed_provisional_and_none_apart() {
+        let n = NormDip {
+            norm: 44.7f32,
+            horizontal: 20.0,
+            vertical: -40.0,
+        };
+        let none = Reference::<f32>::none();
+        assert!(none.get().is_none() && none.get_provisional().is_none());
+        assert!(none.best().is_none() && none.is_none());
+        let provisional = Reference::provisional(Slot::some(n));
+        assert!(provisional.get().is_none() && provisional.is_none());
+        let p = provisional.get_provisional().expect("provisional");
+        assert_eq!((p.norm, p.horizontal, p.vertical), (44.7, 20.0, -40.0));
+        assert_eq!(provisional.best().map(|b| b.norm), Some(44.7));
+        // An absent candidate makes no provisional reference.
+        assert!(Reference::<f32>::provisional(Slot::none()).best().is_none());
+        let confirmed = Reference::confirmed(n);
+        assert!(confirmed.get_provisional().is_none() && !confirmed.is_none());
+        assert_eq!(confirmed.get().map(|c| c.norm), Some(44.7));
+        assert_eq!(confirmed.best().map(|c| c.norm), Some(44.7));
+    }
+}
