@@ -131,37 +131,101 @@ impl<F: Real> Slot<F> {
     fn get_mut(&mut self) -> Option<&mut NormDip<F>> {
         (!self.0.norm.is_nan()).then_some(&mut self.0)
     }
+}
 
+/// The reference: a confirmed field, else the provisional one (the last steady field the
+/// heading used before any confirmation), else none, in the 12 bytes of one [`NormDip`]. The
+/// provisional field matters only while nothing is confirmed, and a confirmed reference is
+/// never taken back (only a restart clears it), so one slot holds both: a provisional field
+/// as its norm negated (every norm the gate holds is positive, see [`Slot`]), none as a NaN
+/// norm. Telling a confirmed reference apart is one comparison (`norm ≥ 0`, false for NaN), as
+/// telling a field from none is.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Reference<F: Real>(NormDip<F>);
+
+impl<F: Real> Reference<F> {
+    /// No field.
+    pub(super) fn none() -> Self {
+        Self(Slot::none().0)
+    }
+
+    /// The confirmed reference `n` (finite, positive norm).
+    pub(super) fn confirmed(n: NormDip<F>) -> Self {
+        Self(n)
+    }
+
+    /// The field of `slot` as the provisional reference, or none (a NaN norm stays NaN when
+    /// negated: no branch).
+    #[inline]
+    pub(super) fn provisional(slot: Slot<F>) -> Self {
+        Self(NormDip {
+            norm: -slot.0.norm,
+            ..slot.0
+        })
+    }
+
+    /// The confirmed reference, if there is one.
+    #[inline]
+    pub(super) fn get(&self) -> Option<NormDip<F>> {
+        (self.0.norm >= F::ZERO).then_some(self.0)
+    }
+
+    /// The confirmed reference, if there is one, to change in place.
+    #[inline]
+    fn get_mut(&mut self) -> Option<&mut NormDip<F>> {
+        (self.0.norm >= F::ZERO).then_some(&mut self.0)
+    }
+
+    /// Whether no reference is confirmed (a provisional one may be held).
     #[inline]
     fn is_none(&self) -> bool {
-        self.0.norm.is_nan()
+        self.get().is_none()
+    }
+
+    /// The provisional reference, if one is held (none once a reference is confirmed).
+    #[inline]
+    pub(super) fn get_provisional(&self) -> Option<NormDip<F>> {
+        (self.0.norm < F::ZERO).then_some(NormDip {
+            norm: -self.0.norm,
+            ..self.0
+        })
+    }
+
+    /// The confirmed reference, else the provisional one.
+    #[inline]
+    fn best(&self) -> Option<NormDip<F>> {
+        (!self.0.norm.is_nan()).then_some(NormDip {
+            norm: self.0.norm.abs(),
+            ..self.0
+        })
     }
 }
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagGate<F: Real> {
     pub(super) current: Slot<F>,
-    pub(super) reference: Slot<F>,
-    /// How long the field has matched the reference without a break. The gate is
-    /// *disturbed* (see [`MagGate::disturbed`]) until it reaches `mag_min_undisturbed_s`,
-    /// where it saturates.
+    /// The confirmed reference, or before it the provisional one.
+    pub(super) reference: Reference<F>,
+    /// While a reference is confirmed: how long the field has matched it without a break.
+    /// The gate is *disturbed* (see [`MagGate::disturbed`]) until it reaches
+    /// `mag_min_undisturbed_s`, where it saturates. Before that no field can match, the time
+    /// would stay 0, and the provisional field's rotation time takes its place: the rotation
+    /// time during which the provisional field stayed consistent (a new steady field replaces
+    /// it once it has stayed consistent during more rotation), dead once a reference is
+    /// confirmed, which is never taken back. Two timers in one word.
     pub(super) undisturbed_s: ShortTimer<F>,
     pub(super) candidate: Slot<F>,
     /// Rotation time during which the candidate has stayed consistent.
     pub(super) candidate_s: Elapsed<F>,
-    /// Time (rotating or not, saturated at `settled_s`) it has stayed consistent.
+    /// Time (rotating or not) it has stayed consistent. Not saturated: it is only compared
+    /// with `mag_min_undisturbed_s` and `settled_s`, which any value beyond them passes
+    /// alike, and it keeps its carry, so it counts exactly for as long as a field stays; a cap
+    /// would cost a stored `settled_s` (or 12 instructions an update to compute it).
     pub(super) candidate_age_s: Elapsed<F>,
     /// Rejection time spent from the budget `mag_max_rejection_s`.
     pub(super) rejected_s: Elapsed<F>,
-    /// Before a reference is confirmed: the last steady field the heading used.
-    pub(super) provisional: Slot<F>,
-    /// The rotation time during which the provisional field stayed consistent: a new steady
-    /// field replaces it once it has stayed consistent during more rotation.
-    pub(super) provisional_s: Elapsed<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     pub(super) cos_dip_max: F,
-    /// `settled_s` of the parameters, computed once.
-    pub(super) settled_s: F,
 }
 
 impl<F: Real> MagGate<F> {
@@ -173,26 +237,31 @@ impl<F: Real> MagGate<F> {
         };
         Self {
             current: Slot::none(),
-            reference: Slot::none(),
+            reference: Reference::none(),
             undisturbed_s: ShortTimer::zero(),
             candidate: Slot::none(),
             candidate_s: Elapsed::zero(),
             candidate_age_s: Elapsed::zero(),
             rejected_s: Elapsed::zero(),
-            provisional: Slot::none(),
-            provisional_s: Elapsed::zero(),
             cos_dip_max,
-            settled_s: Self::settled_s(p),
         }
     }
 
-    /// `false` once the match with the reference has lasted `mag_min_undisturbed_s`: the
-    /// timer saturates there exactly, and every writer that clears the state sets it to 0
-    /// (a refused field) or to the threshold (a reference set or adopted), so the flag it
-    /// replaced is this comparison.
+    /// `false` once the match with the confirmed reference has lasted
+    /// `mag_min_undisturbed_s`: the timer saturates there exactly, and every writer that
+    /// clears the state sets it to 0 (a refused field) or to the threshold (a reference set or
+    /// adopted), so the flag it replaced is this comparison. (Before a confirmation the timer
+    /// holds the provisional field's time.)
     #[inline]
     pub(super) fn disturbed(&self, p: &DecoupledParams<F>) -> bool {
-        self.undisturbed_s.s() < p.heading.mag_min_undisturbed_s
+        self.reference.is_none() || self.undisturbed_s.s() < p.heading.mag_min_undisturbed_s
+    }
+
+    /// The rotation time during which the provisional field stayed consistent (while no
+    /// reference is confirmed; see `undisturbed_s`).
+    #[inline]
+    pub(super) fn provisional_s(&self) -> F {
+        self.undisturbed_s.s()
     }
 
     /// Before any confirmation, the first steady field stays the provisional reference: a
@@ -207,14 +276,14 @@ impl<F: Real> MagGate<F> {
         p: &DecoupledParams<F>,
     ) -> bool {
         let cos = self.cos_dip_max;
-        self.provisional.get().map_or(true, |r| {
+        self.reference.get_provisional().map_or(true, |r| {
             current.close_to(&r, p, cos) && sample.close_to(&r, p, cos)
         })
     }
 
     /// The confirmed reference, else the provisional one.
     fn best_reference(&self) -> Option<NormDip<F>> {
-        self.reference.get().or(self.provisional.get())
+        self.reference.best()
     }
 
     /// The best reference as a field vector in ENU (pointing north and down).
@@ -232,7 +301,7 @@ impl<F: Real> MagGate<F> {
         p: &DecoupledParams<F>,
     ) {
         let r = NormDip::of::<M>(field_nav, horizontal2);
-        self.reference = Slot::some(r);
+        self.reference = Reference::confirmed(r);
         self.candidate = Slot::none();
         self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
     }
@@ -277,25 +346,30 @@ impl<F: Real> MagGate<F> {
         // Both the smoothed value and the sample itself must agree with the reference: the
         // low-pass alone would let the first samples of a sudden disturbance through.
         let cos = self.cos_dip_max;
-        let matches = self
-            .reference
-            .get()
-            .is_some_and(|r| current.close_to(&r, p, cos) && sample.close_to(&r, p, cos));
+        let matches = match self.reference.get() {
+            Some(r) => {
+                let matches = current.close_to(&r, p, cos) && sample.close_to(&r, p, cos);
+                if !matches {
+                    self.undisturbed_s = ShortTimer::zero();
+                }
+                matches
+            }
+            // Nothing to match: the timer holds the provisional field's time.
+            None => false,
+        };
         // `disturbed(p)`, kept in a local: only this function and `watch_candidate` change
         // the timer it reads.
         let mut disturbed = true;
         if matches {
             self.undisturbed_s
                 .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
-            disturbed = self.disturbed(p);
+            disturbed = self.undisturbed_s.s() < p.heading.mag_min_undisturbed_s;
             if !disturbed {
                 if let Some(r) = self.reference.get_mut() {
                     // Follow a slow change of the place (walking to another room).
                     r.follow(current, k_ref);
                 }
             }
-        } else {
-            self.undisturbed_s = ShortTimer::zero();
         }
 
         // While the reference matches, a candidate would only follow the same field. It is
@@ -333,20 +407,20 @@ impl<F: Real> MagGate<F> {
             // Evaluated lazily: the start runs through here every sample.
             let replaces = || {
                 let by_rotation = self.candidate_s.s()
-                    > at_least(self.provisional_s.s(), p.heading.mag_min_undisturbed_s);
+                    > at_least(self.provisional_s(), p.heading.mag_min_undisturbed_s);
                 let resting =
                     rate2_rad2_s2 < p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s;
                 by_rotation
                     || (resting
-                        && self.candidate_age_s.s() >= self.settled_s
-                        && match (self.provisional.get(), self.candidate.get()) {
+                        && self.candidate_age_s.s() >= Self::settled_s(p)
+                        && match (self.reference.get_provisional(), self.candidate.get()) {
                             (Some(old), Some(c)) => !c.close_to(&old, p, cos),
                             _ => false,
                         })
             };
             if self.like_provisional(current, sample, p) || replaces() {
-                self.provisional = self.candidate;
-                self.provisional_s = self.candidate_s;
+                self.reference = Reference::provisional(self.candidate);
+                self.undisturbed_s.set(self.candidate_s.s());
                 return MagUse::Unconfirmed;
             }
         }
@@ -359,9 +433,10 @@ impl<F: Real> MagGate<F> {
         }
     }
 
-    /// Where the age of the candidate saturates, and how long it must stay consistent at rest
-    /// to replace the provisional field: the longest confirmation time (`mag_new_s`,
-    /// `mag_new_first_s` or `mag_min_undisturbed_s`).
+    /// How long the candidate must stay consistent at rest to replace the provisional field:
+    /// the longest confirmation time (`mag_new_s`, `mag_new_first_s` or
+    /// `mag_min_undisturbed_s`). Computed where it is needed, at rest with a steady field
+    /// before any confirmation, never per sample.
     fn settled_s(p: &DecoupledParams<F>) -> F {
         at_least(
             at_least(p.heading.mag_new_s, p.heading.mag_new_first_s),
@@ -391,8 +466,7 @@ impl<F: Real> MagGate<F> {
             self.candidate_age_s = Elapsed::zero();
             return false;
         };
-        let settled_s = self.settled_s;
-        self.candidate_age_s.add_up_to(dt_s, settled_s);
+        self.candidate_age_s.add(dt_s);
         if rate2_rad2_s2 >= p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s {
             // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
             self.candidate_s.add_up_to(
@@ -408,10 +482,38 @@ impl<F: Real> MagGate<F> {
         };
         // Only called while disturbed (`judge`).
         if self.candidate_s.s() >= needed_s {
-            self.reference = Slot::some(*c);
+            self.reference = Reference::confirmed(*c);
             self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
             return true;
         }
         false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn one_reference_slot_tells_confirmed_provisional_and_none_apart() {
+        let n = NormDip {
+            norm: 44.7f32,
+            horizontal: 20.0,
+            vertical: -40.0,
+        };
+        let none = Reference::<f32>::none();
+        assert!(none.get().is_none() && none.get_provisional().is_none());
+        assert!(none.best().is_none() && none.is_none());
+        let provisional = Reference::provisional(Slot::some(n));
+        assert!(provisional.get().is_none() && provisional.is_none());
+        let p = provisional.get_provisional().expect("provisional");
+        assert_eq!((p.norm, p.horizontal, p.vertical), (44.7, 20.0, -40.0));
+        assert_eq!(provisional.best().map(|b| b.norm), Some(44.7));
+        // An absent candidate makes no provisional reference.
+        assert!(Reference::<f32>::provisional(Slot::none()).best().is_none());
+        let confirmed = Reference::confirmed(n);
+        assert!(confirmed.get_provisional().is_none() && !confirmed.is_none());
+        assert_eq!(confirmed.get().map(|c| c.norm), Some(44.7));
+        assert_eq!(confirmed.best().map(|c| c.norm), Some(44.7));
     }
 }

@@ -2,11 +2,11 @@
 //! filter learned (gyro bias, magnetic reference, sensor-fixed offset, attitude) in flash
 //! across a reboot, and a restored filter continues bit for bit as if it had never stopped.
 
-use super::mag_gate::{NormDip, Slot};
+use super::mag_gate::{NormDip, Reference, Slot};
 use super::motion_bias::MotionBias;
 use super::start::StartPhase;
 use super::trust::AccTrust;
-use super::DecoupledFilter;
+use super::{DecoupledFilter, Flags};
 use crate::ahrs::elapsed::{Elapsed, ShortTimer};
 use crate::ahrs::phase::Phase;
 use crate::error::AttitudeError;
@@ -69,8 +69,9 @@ pub struct DecoupledState<F: Real> {
     pub mag_offset: [F; 3],
     /// The previous magnetometer reading of the offset learner, and 1 if there is one.
     pub mag_offset_last: [F; 4],
-    /// The magnetic gate's smoothed field, reference, candidate and provisional reference,
-    /// each (norm, horizontal, vertical, present).
+    /// The magnetic gate's smoothed field, reference, candidate and provisional reference
+    /// (present only while no reference is confirmed), each (norm, horizontal, vertical,
+    /// present).
     pub mag_fields: [[F; 4]; 4],
     /// Timers: rest, gate undisturbed, candidate rotation, candidate age, rejection budget,
     /// provisional rotation, offset learned, offset matched, saturation recovery left, time
@@ -109,23 +110,23 @@ fn flag<F: Real>(b: bool) -> F {
     }
 }
 
-fn field<F: Real>(f: Slot<F>) -> [F; 4] {
-    match f.get() {
+fn field<F: Real>(f: Option<NormDip<F>>) -> [F; 4] {
+    match f {
         Some(n) => [n.norm, n.horizontal, n.vertical, F::ONE],
         None => [F::ZERO; 4],
     }
 }
 
-fn unfield<F: Real>(f: [F; 4]) -> Slot<F> {
-    if f[3] == F::ONE {
-        Slot::some(NormDip {
-            norm: f[0],
-            horizontal: f[1],
-            vertical: f[2],
-        })
-    } else {
-        Slot::none()
-    }
+fn unfield<F: Real>(f: [F; 4]) -> Option<NormDip<F>> {
+    (f[3] == F::ONE).then_some(NormDip {
+        norm: f[0],
+        horizontal: f[1],
+        vertical: f[2],
+    })
+}
+
+fn slot<F: Real>(f: [F; 4]) -> Slot<F> {
+    unfield(f).map_or(Slot::none(), Slot::some)
 }
 
 fn quaternion<F: Real>(q: Quaternion<F>) -> [F; 4] {
@@ -148,6 +149,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let (started, recovery) = self.phase.parts();
         let g = &self.mag_gate;
         let o = &self.mag_offset;
+        // The gate's undisturbed timer holds the provisional field's time until a reference
+        // is confirmed.
+        let confirmed = g.reference.get().is_some();
         DecoupledState {
             format: F::from_u32(DecoupledState::<F>::FORMAT),
             gyro_frame: quaternion(self.q_gyr),
@@ -164,18 +168,26 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 None => [F::ZERO; 4],
             },
             mag_fields: [
-                field(g.current),
-                field(g.reference),
-                field(g.candidate),
-                field(g.provisional),
+                field(g.current.get()),
+                field(g.reference.get()),
+                field(g.candidate.get()),
+                field(g.reference.get_provisional()),
             ],
             timers_s: [
                 self.rest.still_s.parts(),
-                g.undisturbed_s.parts(),
+                if confirmed {
+                    g.undisturbed_s.parts()
+                } else {
+                    [F::ZERO; 2]
+                },
                 g.candidate_s.parts(),
                 g.candidate_age_s.parts(),
                 g.rejected_s.parts(),
-                g.provisional_s.parts(),
+                if confirmed {
+                    [F::ZERO; 2]
+                } else {
+                    [g.provisional_s(), F::ZERO]
+                },
                 o.learned_s.parts(),
                 o.matched_s.parts(),
                 recovery.parts(),
@@ -183,13 +195,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             ],
             samples: [count(self.acc_start), count(self.mag_start)],
             flags: [
-                flag(self.acc_starting),
-                flag(self.heading_steady),
-                flag(self.rest_seeded),
+                flag(self.phase.flags.acc_starting),
+                flag(self.phase.flags.heading_steady),
+                flag(self.phase.flags.rest_seeded),
                 flag(g.disturbed(&self.params)),
                 flag(started),
             ],
-            motion_bias: self.motion_bias.parts(self.motion_seeded),
+            motion_bias: self.motion_bias.parts(),
             acc_trust: self.acc_trust.parts(),
         }
     }
@@ -201,7 +213,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// `AttitudeError::OutOfRange` for anything else outside what the filter can hold: another
     /// [`format`](DecoupledState::format), a flag not 0 or 1, a fractional counter or one below −1,
     /// a negative timer, a bias beyond `bias_max_rad_s`, a magnetic value beyond the gate's
-    /// `max_mag_ut`.
+    /// `max_mag_ut`, a magnetic field whose norm is not positive.
     pub fn set_state(&mut self, s: &DecoupledState<F>) -> Result<(), AttitudeError> {
         self.check_state(s)?;
         let b = |x: F| x == F::ONE;
@@ -225,7 +237,6 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.rest.bias_rad_s = s.gyro_bias_rad_s;
         [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2] = s.rest_lp;
         self.rest.still_s = short(0);
-        self.rest_seeded = b(s.flags[2]);
         let o = &mut self.mag_offset;
         o.offset = s.mag_offset;
         let [x, y, z, present] = s.mag_offset_last;
@@ -233,22 +244,34 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         o.learned_s = short(6);
         o.matched_s = short(7);
         let g = &mut self.mag_gate;
-        g.current = unfield(s.mag_fields[0]);
-        g.reference = unfield(s.mag_fields[1]);
-        g.candidate = unfield(s.mag_fields[2]);
-        g.provisional = unfield(s.mag_fields[3]);
-        g.undisturbed_s = short(1);
+        g.current = slot(s.mag_fields[0]);
+        // A provisional field matters only while no reference is confirmed (and is not kept
+        // beside one).
+        g.reference = match unfield(s.mag_fields[1]) {
+            Some(r) => Reference::confirmed(r),
+            None => Reference::provisional(slot(s.mag_fields[3])),
+        };
+        g.candidate = slot(s.mag_fields[2]);
+        // Until a reference is confirmed the undisturbed timer (then always 0) holds the
+        // provisional field's rotation time (its total: its carry was never read).
+        g.undisturbed_s = if s.mag_fields[1][3] == F::ONE {
+            short(1)
+        } else {
+            ShortTimer::from_parts([s.timers_s[5][0], F::ZERO])
+        };
         g.candidate_s = t(2);
         g.candidate_age_s = t(3);
         g.rejected_s = t(4);
-        g.provisional_s = t(5);
-        self.phase = Phase::from_parts(b(s.flags[4]), t(8));
+        let flags = Flags {
+            acc_starting: b(s.flags[0]),
+            heading_steady: b(s.flags[1]),
+            rest_seeded: b(s.flags[2]),
+        };
+        self.phase = Phase::from_parts(b(s.flags[4]), t(8), flags);
         self.mag_disturbed_s = t(9);
         self.acc_start = n(s.samples[0]);
         self.mag_start = n(s.samples[1]);
-        self.acc_starting = b(s.flags[0]);
-        self.heading_steady = b(s.flags[1]);
-        (self.motion_bias, self.motion_seeded) = MotionBias::from_parts(&s.motion_bias);
+        self.motion_bias = MotionBias::from_parts(&s.motion_bias);
         self.acc_trust = AccTrust::from_parts(&s.acc_trust);
         Ok(())
     }
@@ -312,7 +335,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 .iter()
                 .all(|b| b.abs() <= p.bias.bias_max_rad_s)
             && s.mag_offset.iter().all(|b| b.abs() <= max_mag)
-            && s.mag_fields.iter().all(|f| f[0].abs() <= max_mag * F::TWO);
+            && s.mag_fields.iter().all(|f| f[0].abs() <= max_mag * F::TWO)
+            // Every field the gate holds has a positive norm (its provisional reference is
+            // kept as the norm negated).
+            && s.mag_fields.iter().all(|f| f[3] == F::ZERO || f[0] > F::ZERO);
         if in_range {
             Ok(())
         } else {
