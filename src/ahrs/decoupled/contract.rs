@@ -83,9 +83,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let theta = [omega[0] * dt_s, omega[1] * dt_s, omega[2] * dt_s];
         // Finite and bounded (each axis ≤ max_rate_rad_s, dt ≤ max_dt_s), so this cannot
         // fail; the state is kept if it ever did.
-        if let Ok(dq) = WithMath::<UnitQuaternion<F>, M>::rotation_vector_to_quaternion(theta) {
-            self.q_gyr = renormalize::<F, M>(self.q_gyr * dq.into_inner(), self.q_gyr);
-        }
+        // Written back on both paths: one value after the branch, kept in registers for the
+        // accelerometer's rotation below instead of loaded again from `self`.
+        let q_gyr = self.q_gyr;
+        self.q_gyr = match WithMath::<UnitQuaternion<F>, M>::rotation_vector_to_quaternion(theta) {
+            Ok(dq) => renormalize::<F, M>(q_gyr * dq.into_inner(), q_gyr),
+            Err(_) => q_gyr,
+        };
 
         if let Some(a) = acc {
             self.feed_accelerometer(a, dt_s);
