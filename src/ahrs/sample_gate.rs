@@ -170,10 +170,14 @@ impl<F: Real> SampleGate<F> {
         let [x, y, z] = gyro_rad_s.map(|w| w.abs());
         let max = self.max_rate_rad_s;
         // Nearly every sample is below both limits: one comparison per axis against the
-        // lower of the two decides it, the reason is looked for only otherwise.
+        // lower of the two decides it, the reason is looked for only otherwise. Selected as
+        // "the range unless above max" (two instructions fewer on a Cortex-M4F than "the
+        // range if below max"); a NaN range, which only an unvalidated gate can hold, fails
+        // the shortcut and is judged by the full tests below as before.
         let below = match self.gyro_range_rad_s {
-            Some(r) if r < max => r,
-            _ => max,
+            Some(r) if r > max => max,
+            Some(r) => r,
+            None => max,
         };
         if x < below && y < below && z < below {
             return GyroStatus::Integrated;
