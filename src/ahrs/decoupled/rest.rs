@@ -60,7 +60,9 @@ impl<F: Real> RestBias<F> {
 
     /// One sample; `acc` is `None` when the accelerometer sample is unusable (then rest cannot
     /// be confirmed and the timer restarts). Returns |`gyro_lp_rad_s`|² after it (rad²/s²), which
-    /// the rest test computes anyway and the magnetic gate needs too.
+    /// the rest test computes anyway and the magnetic gate needs too. Inlined: its one caller
+    /// keeps the samples and the state in registers (a call would save and move them).
+    #[inline(always)]
     pub(super) fn update(
         &mut self,
         gyro_rad_s: V3<F>,
