@@ -371,7 +371,9 @@ impl<F: Real> MagGate<F> {
 
     /// Follows a field that differs from the reference and adopts it once it has stayed
     /// consistent during enough rotation: `true` when it did (the gate is no longer
-    /// disturbed).
+    /// disturbed). Inlined: it runs on every disturbed sample (the whole start), and its one
+    /// caller holds the fields it compares in registers.
+    #[inline(always)]
     fn watch_candidate(
         &mut self,
         current: NormDip<F>,
