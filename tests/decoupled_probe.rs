@@ -390,3 +390,66 @@ fn the_offset_estimate_stays_bounded_through_garbage() {
     eprintln!("largest offset estimate: {largest:.3} µT");
     assert!(largest <= 10.0, "{largest} µT");
 }
+
+/// Turning at 30 °/s about a tilted axis for 40 s (the reference confirmed), then, as a
+/// drone whose motors add a field fixed to the sensor, turning at `slow_deg_s` about an axis
+/// 3° from the vertical for 360 s with 12 µT more on the sensor's axes: the heading RMS (°)
+/// over the last 120 s.
+fn heading_rms_with_a_magnet_turning_slowly(slow_deg_s: f64, learn: bool, seed: u64) -> f64 {
+    const DT: f64 = 0.01;
+    let mut sensor = Sensor::new(seed);
+    let mut p = DecoupledParams::<f32>::default();
+    p.heading.learn_sensor_offset = learn;
+    let mut f = DecoupledFilter::<f32>::new(p).unwrap();
+    let unit = |v: [f64; 3]| {
+        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        v.map(|x| x / n)
+    };
+    let mut truth = q([1.0, 0.0, 0.0], 3.0);
+    let (_, a, m) = sensor.sample(truth, [0.0; 3]);
+    f.initialize(cast(a), Some(cast(m))).unwrap();
+    let mut sq = vec![];
+    let segments = [
+        (40.0, TURN_AXIS, 30.0, [0.0; 3]),
+        (360.0, [0.04, -0.03, 1.0], slow_deg_s, [7.0, -6.0, 7.0]),
+    ];
+    for (seconds, axis, rate_deg_s, magnet_ut) in segments {
+        let axis = unit(axis);
+        let step = q(axis, rate_deg_s * DT);
+        let w = axis.map(|x| x * f64::to_radians(rate_deg_s));
+        for _ in 0..(seconds / DT) as usize {
+            truth = (truth * step).normalize_or_identity().into_inner();
+            let (g, a, mut m) = sensor.sample(truth, w);
+            for (mi, bi) in m.iter_mut().zip(magnet_ut) {
+                *mi += bi;
+            }
+            f.update(cast(g), cast(a), Some(cast(m)), DT as f32);
+            sq.push(
+                split_error(to_f64(f.quaternion().into_inner()), truth)
+                    .0
+                    .powi(2),
+            );
+        }
+    }
+    let last = &sq[sq.len() - (120.0 / DT) as usize..];
+    (last.iter().sum::<f64>() / last.len() as f64).sqrt()
+}
+
+#[test]
+fn an_attached_magnet_is_learned_while_turning_slowly() {
+    // The offset's average runs over the angle turned: at 5 °/s (a drone's yaw) it takes
+    // four times as long as at 20 °/s, and is learned all the same (a learner that waited for
+    // 20 °/s gives the heading without it). Turning about the vertical alone, the heading
+    // error feeds back into what is learned: the offset removes only part of the error.
+    for seed in [1, 2] {
+        let learned = heading_rms_with_a_magnet_turning_slowly(5.0, true, seed);
+        let unlearned = heading_rms_with_a_magnet_turning_slowly(5.0, false, seed);
+        eprintln!(
+            "seed {seed}: heading RMS {learned:.2}° learning the offset, {unlearned:.2}° without"
+        );
+        assert!(
+            learned < 0.7 * unlearned,
+            "seed {seed}: {learned} {unlearned}"
+        );
+    }
+}

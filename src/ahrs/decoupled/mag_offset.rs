@@ -5,7 +5,12 @@
 //! difference between the reading and the field the reference predicts at the estimated
 //! attitude. That difference is b plus a term from the attitude error, which turns with the
 //! sensor and averages out while it rotates; at rest nothing is learned (there it would
-//! absorb the heading error itself). The corrected field m − b is used once it has matched
+//! absorb the heading error itself). So the average runs over the angle turned, not over
+//! time: below `mag_new_gyro_rad_s` a step counts in proportion to the rate, and learning the
+//! offset takes the same half turn (`tau_mag_s` at 20 °/s by default) at any speed. A drone
+//! yawing at 3–8 °/s (whose motors add a field fixed to the sensor) learns it in one to two
+//! minutes; a learner that counted time would average over too small an angle to separate
+//! b from the heading error, and one that waited for 20 °/s would never learn. The corrected field m − b is used once it has matched
 //! the reference for `mag_min_undisturbed_s`. A disturbance fixed in the room does not turn
 //! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
 
@@ -19,8 +24,9 @@ use crate::vec3::{dot, is_finite, sub};
 pub(super) struct MagOffset<F: Real> {
     /// The estimate of b, sensor frame, in the magnetometer's unit.
     pub(super) offset: V3<F>,
-    /// Rotation time spent learning it (saturated at `tau_mag_s`, the heading's time
-    /// constant, seconds: short enough for a timer without carry, see `ShortTimer`).
+    /// Learning done, as the time it takes at `mag_new_gyro_rad_s` (the angle turned over
+    /// that rate; saturated at `tau_mag_s`, the heading's time constant, seconds: short enough
+    /// for a timer without carry, see `ShortTimer`).
     pub(super) learned_s: ShortTimer<F>,
     /// How long the corrected field has matched the reference without a break.
     pub(super) matched_s: ShortTimer<F>,
@@ -49,13 +55,29 @@ impl<F: Real> MagOffset<F> {
         self.last = last.unwrap_or([nan(); 3]);
     }
 
-    /// One step of the estimate while the raw field is refused and the sensor turns;
-    /// `predicted` is the reference field at the estimated attitude, sensor frame.
-    pub(super) fn learn(&mut self, mag: V3<F>, predicted: V3<F>, dt_s: F, p: &DecoupledParams<F>) {
+    /// One step of the estimate while the raw field is refused and the sensor turns at
+    /// `rate_rad_s`; `predicted` is the reference field at the estimated attitude, sensor
+    /// frame.
+    pub(super) fn learn(
+        &mut self,
+        mag: V3<F>,
+        predicted: V3<F>,
+        rate_rad_s: F,
+        dt_s: F,
+        p: &DecoupledParams<F>,
+    ) {
         let d = sub(mag, predicted);
         if !is_finite(d) {
             return;
         }
+        // The angle turned, as time at `mag_new_gyro_rad_s` (see the module's docs); a rate
+        // below it implies that rate is positive, so the quotient is finite.
+        let full = p.heading.mag_new_gyro_rad_s;
+        let dt_s = if rate_rad_s < full {
+            dt_s * (rate_rad_s / full)
+        } else {
+            dt_s
+        };
         // Running mean first, so that a fresh disturbance is estimated within a few turns.
         let n = self.learned_s.s() / dt_s + F::ONE;
         let k = at_least(lowpass_gain(p.heading.tau_mag_s, dt_s), F::ONE / n);
@@ -137,14 +159,14 @@ mod tests {
                 [-10.0, 2.0, 3.0]
             };
             if b.observe(m, 1.0, 0.01, &p) {
-                b.learn(m, predicted, 0.01, &p);
+                b.learn(m, predicted, 1.0, 0.01, &p);
             }
         }
         assert_eq!(b.offset(), [0.0; 3], "jumping readings taught the offset");
         for _ in 0..1000 {
             let m = [1e19, -1e19, 1e19];
             if b.observe(m, 1.0, 0.01, &p) {
-                b.learn(m, predicted, 0.01, &p);
+                b.learn(m, predicted, 1.0, 0.01, &p);
             }
         }
         let max = p.gate.max_mag_ut;

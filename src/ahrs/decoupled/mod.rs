@@ -482,13 +482,14 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     ) -> Option<V3<F>> {
         let p = &self.params;
         let reference_nav = self.mag_gate.reference_nav()?;
-        // `observe` only while turning (a reading kept from before a pause compares as a
-        // jump, and the first one after it teaches nothing: one sample lost).
-        if rate2 >= p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s
-            && self.mag_offset.observe(mag, rate2, dt_s, p)
-        {
+        // `observe` only while turning faster than the rest detector's still (a reading kept
+        // from before a pause compares as a jump, and the first one after it teaches nothing:
+        // one sample lost).
+        let still = p.bias.rest_gyro_rad_s;
+        if rate2 >= still * still && self.mag_offset.observe(mag, rate2, dt_s, p) {
             let predicted = self.estimate.rotate_nav_to_body(reference_nav);
-            self.mag_offset.learn(mag, predicted, dt_s, p);
+            self.mag_offset
+                .learn(mag, predicted, M::sqrt(rate2), dt_s, p);
         }
         let corrected = self.mag_offset.corrected(mag, p)?;
         let nav = q_6d.rotate_body_to_nav(corrected);
