@@ -18,7 +18,9 @@ use attitude::calibration::{
     AccelCalibrator, CalibrationError, GyroOffset, MagCalibration, MagSample, Pose,
 };
 use attitude::frames::{BoardRotation, Mounting, NedFrd};
-use attitude::{AnoEuler, AttitudeError, Dcm, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler};
+use attitude::{
+    AnoEuler, AttitudeError, Dcm, Math, Quaternion, TextbookEuler, UnitQuaternion, ZyxEuler,
+};
 use attitude_firmware::{for_each_backend, hot, naive, table, MACHINE};
 use core::hint::black_box;
 use cortex_m::peripheral::syst::SystClkSource;
@@ -243,193 +245,213 @@ fn main() -> ! {
         milli_instr_per_tick: milli,
     };
 
-    let quats = table::bench_quaternions().map(|[a, b, c, d]| Quaternion::<f32>::new(a, b, c, d));
-    // Drifted by 0.1 %, as an integrator leaves them between normalizations.
-    let drifted =
-        quats.map(|q| Quaternion::new(q.q0 * 1.001, q.q1 * 1.001, q.q2 * 1.001, q.q3 * 1.001));
-    let dcms = quats.map(|q| q.to_dcm());
-    let marg = samples(true);
-    // ENU/RFU samples relabelled to FRD and rotated into a roll_180_yaw_90 sensor, which
-    // gives the body back exactly: x_sensor = y_frd = x_rfu, y_sensor = x_frd = y_rfu,
-    // z_sensor = −z_frd = z_rfu. The same numbers.
-    let marg_frd = &marg;
-    // The same samples in FRD axes of an unmounted sensor (x ↔ y, z negated): the convention
-    // alone, without a mounting.
-    let frd = |v: [f32; 3]| [v[1], v[0], -v[2]];
-    let marg_ned = marg.map(|s| hot::ImuSample {
-        gyro_rad_s: frd(s.gyro_rad_s),
-        accel_m_s2: frd(s.accel_m_s2),
-        mag: s.mag.map(frd),
-        dt_s: s.dt_s,
-    });
-    let imu = samples(false);
+    let inputs = Inputs::new();
+    bench.report("-", "to_dcm", &inputs.quats, hot::to_dcm::<f32>);
+    bench.report("-", "naive_ano_asinf", &inputs.quats, naive::ano_with_asinf);
 
-    bench.report("-", "to_dcm", &quats, hot::to_dcm::<f32>);
-    bench.report("-", "naive_ano_asinf", &quats, naive::ano_with_asinf);
-
-    bench_calibration(&mut bench, &marg);
+    bench_calibration(&mut bench, &inputs.marg);
 
     macro_rules! bench_backend {
-        ($backend:ty, $name:expr) => {{
-            bench.report(
-                $name,
-                "normalize",
-                &drifted,
-                hot::normalize::<f32, $backend>,
-            );
-            bench.report(
-                $name,
-                "dcm_to_quaternion",
-                &dcms,
-                hot::dcm_to_quaternion::<f32, $backend>,
-            );
-            bench.report(
-                $name,
-                "to_textbook",
-                &quats,
-                hot::to_textbook::<f32, $backend>,
-            );
-            bench.report($name, "to_zyx", &quats, hot::to_zyx::<f32, $backend>);
-            bench.report($name, "to_ano", &quats, hot::to_ano::<f32, $backend>);
-            let tb = quats.map(|q| q.with_math::<$backend>().to_textbook_euler());
-            let zyx = quats.map(|q| q.with_math::<$backend>().to_zyx_euler());
-            let ano = quats.map(|q| q.with_math::<$backend>().to_ano_euler());
-            bench.report(
-                $name,
-                "from_textbook",
-                &tb,
-                hot::from_textbook::<f32, $backend>,
-            );
-            bench.report($name, "from_zyx", &zyx, hot::from_zyx::<f32, $backend>);
-            bench.report($name, "from_ano", &ano, hot::from_ano::<f32, $backend>);
-
-            let start = quats[0];
-            bench.report_mut(
-                $name,
-                "integrate_first_order",
-                &start,
-                &imu,
-                hot::integrate_first_order::<f32, $backend>,
-            );
-            bench.report_mut(
-                $name,
-                "integrate_rk4",
-                &start,
-                &imu,
-                hot::integrate_rk4::<f32, $backend>,
-            );
-            bench.report(
-                $name,
-                "initial_attitude",
-                &marg,
-                hot::initial_attitude::<f32, $backend>,
-            );
-            match Mahony::<f32, $backend>::new(MahonyConfig::default()) {
-                Ok(f) => {
-                    bench.report_mut(
-                        $name,
-                        "mahony_imu",
-                        &f,
-                        &imu,
-                        hot::mahony_update::<f32, $backend>,
-                    );
-                    bench.report_mut(
-                        $name,
-                        "mahony_marg",
-                        &f,
-                        &marg,
-                        hot::mahony_update::<f32, $backend>,
-                    );
-                }
-                Err(_) => hprintln!("bench {} mahony: default config rejected", $name),
-            }
-            match Madgwick::<f32, $backend>::new(MadgwickConfig::default()) {
-                Ok(f) => {
-                    bench.report_mut(
-                        $name,
-                        "madgwick_imu",
-                        &f,
-                        &imu,
-                        hot::madgwick_update::<f32, $backend>,
-                    );
-                    bench.report_mut(
-                        $name,
-                        "madgwick_marg",
-                        &f,
-                        &marg,
-                        hot::madgwick_update::<f32, $backend>,
-                    );
-                }
-                Err(_) => hprintln!("bench {} madgwick: default config rejected", $name),
-            }
-            match DecoupledFilter::<f32, $backend>::new(DecoupledParams::default()) {
-                Ok(f) => {
-                    bench.report_mut(
-                        $name,
-                        "decoupled_imu",
-                        &f,
-                        &imu,
-                        hot::decoupled_update::<f32, $backend>,
-                    );
-                    bench.report_mut(
-                        $name,
-                        "decoupled_marg",
-                        &f,
-                        &marg,
-                        hot::decoupled_update::<f32, $backend>,
-                    );
-                    // The rows above time the first second after a start (running means,
-                    // no confirmed magnetic reference); this one the steady state that a
-                    // flight spends nearly all its updates in.
-                    let warm = warmed_up_decoupled(
-                        f.clone(),
-                        &marg,
-                        hot::decoupled_update::<f32, $backend>,
-                    );
-                    bench.report_mut(
-                        $name,
-                        "decoupled_marg_steady",
-                        &warm,
-                        &marg,
-                        hot::decoupled_update::<f32, $backend>,
-                    );
-                    bench.report_mut(
-                        $name,
-                        "decoupled_marg_ned",
-                        &f.clone().framed::<NedFrd>(Mounting::NONE),
-                        &marg_ned,
-                        hot::framed_decoupled_update::<f32, $backend>,
-                    );
-                    // The same filter fed FRD samples of a board mounted roll_180_yaw_90
-                    // (x ↔ y, z negated: the ENU/RFU samples above, relabelled and mounted).
-                    let framed = f
-                        .clone()
-                        .framed::<NedFrd>(Mounting::named(BoardRotation::Roll180Yaw90));
-                    bench.report_mut(
-                        $name,
-                        "decoupled_marg_ned_mounted",
-                        &framed,
-                        marg_frd,
-                        hot::framed_decoupled_update::<f32, $backend>,
-                    );
-                    let framed45 = f
-                        .clone()
-                        .framed::<NedFrd>(Mounting::named(BoardRotation::Yaw45));
-                    bench.report_mut(
-                        $name,
-                        "decoupled_marg_ned_yaw45",
-                        &framed45,
-                        marg_frd,
-                        hot::framed_decoupled_update::<f32, $backend>,
-                    );
-                }
-                Err(_) => hprintln!("bench {} decoupled: default params rejected", $name),
-            }
-        }};
+        ($backend:ty, $name:expr) => {
+            bench_backend::<$backend>(&mut bench, $name, &inputs)
+        };
     }
     for_each_backend!(bench_backend);
     hprintln!("bench done");
     attitude_firmware::exit(true)
+}
+
+/// The inputs every backend's rows are timed on.
+struct Inputs {
+    quats: [Quaternion<f32>; INPUTS],
+    drifted: [Quaternion<f32>; INPUTS],
+    dcms: [Dcm<f32>; INPUTS],
+    imu: [hot::ImuSample<f32>; INPUTS],
+    marg: [hot::ImuSample<f32>; INPUTS],
+    /// `marg` relabelled to FRD, unmounted. (`marg` itself is also what a roll_180_yaw_90
+    /// sensor on an FRD board reads: x_sensor = y_frd = x_rfu, y_sensor = x_frd = y_rfu,
+    /// z_sensor = −z_frd = z_rfu.)
+    marg_ned: [hot::ImuSample<f32>; INPUTS],
+}
+
+impl Inputs {
+    /// Built where it is returned (one copy on the stack, not one per local).
+    #[inline(never)]
+    fn new() -> Self {
+        let quats =
+            table::bench_quaternions().map(|[a, b, c, d]| Quaternion::<f32>::new(a, b, c, d));
+        // Drifted by 0.1 %, as an integrator leaves them between normalizations.
+        let drifted =
+            quats.map(|q| Quaternion::new(q.q0 * 1.001, q.q1 * 1.001, q.q2 * 1.001, q.q3 * 1.001));
+        let dcms = quats.map(|q| q.to_dcm());
+        let marg = samples(true);
+        // The same samples in FRD axes of an unmounted sensor (x ↔ y, z negated): the convention
+        // alone, without a mounting.
+        let frd = |v: [f32; 3]| [v[1], v[0], -v[2]];
+        let marg_ned = marg.map(|s| hot::ImuSample {
+            gyro_rad_s: frd(s.gyro_rad_s),
+            accel_m_s2: frd(s.accel_m_s2),
+            mag: s.mag.map(frd),
+            dt_s: s.dt_s,
+        });
+        let imu = samples(false);
+        Self {
+            quats,
+            drifted,
+            dcms,
+            imu,
+            marg,
+            marg_ned,
+        }
+    }
+}
+
+/// One backend's rows. A function of its own, so that its filters and tables (kilobytes) are
+/// on the stack only while it runs: expanded in `main` for every backend, they left too little
+/// of the micro:bit's 16 KiB for the updates' own frames.
+#[inline(never)]
+fn bench_backend<M: Math<f32> + Clone>(bench: &mut Bench, name: &str, inputs: &Inputs) {
+    bench.report(name, "normalize", &inputs.drifted, hot::normalize::<f32, M>);
+    bench.report(
+        name,
+        "dcm_to_quaternion",
+        &inputs.dcms,
+        hot::dcm_to_quaternion::<f32, M>,
+    );
+    bench.report(
+        name,
+        "to_textbook",
+        &inputs.quats,
+        hot::to_textbook::<f32, M>,
+    );
+    bench.report(name, "to_zyx", &inputs.quats, hot::to_zyx::<f32, M>);
+    bench.report(name, "to_ano", &inputs.quats, hot::to_ano::<f32, M>);
+    let tb = inputs.quats.map(|q| q.with_math::<M>().to_textbook_euler());
+    let zyx = inputs.quats.map(|q| q.with_math::<M>().to_zyx_euler());
+    let ano = inputs.quats.map(|q| q.with_math::<M>().to_ano_euler());
+    bench.report(name, "from_textbook", &tb, hot::from_textbook::<f32, M>);
+    bench.report(name, "from_zyx", &zyx, hot::from_zyx::<f32, M>);
+    bench.report(name, "from_ano", &ano, hot::from_ano::<f32, M>);
+
+    let start = inputs.quats[0];
+    bench.report_mut(
+        name,
+        "integrate_first_order",
+        &start,
+        &inputs.imu,
+        hot::integrate_first_order::<f32, M>,
+    );
+    bench.report_mut(
+        name,
+        "integrate_rk4",
+        &start,
+        &inputs.imu,
+        hot::integrate_rk4::<f32, M>,
+    );
+    bench.report(
+        name,
+        "initial_attitude",
+        &inputs.marg,
+        hot::initial_attitude::<f32, M>,
+    );
+    match Mahony::<f32, M>::new(MahonyConfig::default()) {
+        Ok(f) => {
+            bench.report_mut(
+                name,
+                "mahony_imu",
+                &f,
+                &inputs.imu,
+                hot::mahony_update::<f32, M>,
+            );
+            bench.report_mut(
+                name,
+                "mahony_marg",
+                &f,
+                &inputs.marg,
+                hot::mahony_update::<f32, M>,
+            );
+        }
+        Err(_) => hprintln!("bench {} mahony: default config rejected", name),
+    }
+    match Madgwick::<f32, M>::new(MadgwickConfig::default()) {
+        Ok(f) => {
+            bench.report_mut(
+                name,
+                "madgwick_imu",
+                &f,
+                &inputs.imu,
+                hot::madgwick_update::<f32, M>,
+            );
+            bench.report_mut(
+                name,
+                "madgwick_marg",
+                &f,
+                &inputs.marg,
+                hot::madgwick_update::<f32, M>,
+            );
+        }
+        Err(_) => hprintln!("bench {} madgwick: default config rejected", name),
+    }
+    match DecoupledFilter::<f32, M>::new(DecoupledParams::default()) {
+        Ok(f) => {
+            bench.report_mut(
+                name,
+                "decoupled_imu",
+                &f,
+                &inputs.imu,
+                hot::decoupled_update::<f32, M>,
+            );
+            bench.report_mut(
+                name,
+                "decoupled_marg",
+                &f,
+                &inputs.marg,
+                hot::decoupled_update::<f32, M>,
+            );
+            // The rows above time the first second after a start (running means,
+            // no confirmed magnetic reference); this one the steady state that a
+            // flight spends nearly all its updates in.
+            let warm =
+                warmed_up_decoupled(f.clone(), &inputs.marg, hot::decoupled_update::<f32, M>);
+            bench.report_mut(
+                name,
+                "decoupled_marg_steady",
+                &warm,
+                &inputs.marg,
+                hot::decoupled_update::<f32, M>,
+            );
+            bench.report_mut(
+                name,
+                "decoupled_marg_ned",
+                &f.clone().framed::<NedFrd>(Mounting::NONE),
+                &inputs.marg_ned,
+                hot::framed_decoupled_update::<f32, M>,
+            );
+            // The same filter fed FRD samples of a board mounted roll_180_yaw_90
+            // (x ↔ y, z negated: the ENU/RFU samples above, relabelled and mounted).
+            let framed = f
+                .clone()
+                .framed::<NedFrd>(Mounting::named(BoardRotation::Roll180Yaw90));
+            bench.report_mut(
+                name,
+                "decoupled_marg_ned_mounted",
+                &framed,
+                &inputs.marg,
+                hot::framed_decoupled_update::<f32, M>,
+            );
+            let framed45 = f
+                .clone()
+                .framed::<NedFrd>(Mounting::named(BoardRotation::Yaw45));
+            bench.report_mut(
+                name,
+                "decoupled_marg_ned_yaw45",
+                &framed45,
+                &inputs.marg,
+                hot::framed_decoupled_update::<f32, M>,
+            );
+        }
+        Err(_) => hprintln!("bench {} decoupled: default params rejected", name),
+    }
 }
 
 /// The calibration rows (f32 through its default backend, so one column "-"). Cortex-M4F only:
