@@ -391,36 +391,39 @@ fn the_offset_estimate_stays_bounded_through_garbage() {
     assert!(largest <= 10.0, "{largest} µT");
 }
 
-/// Turning at 30 °/s about a tilted axis for 40 s (the reference confirmed), then, as a
-/// drone whose motors add a field fixed to the sensor, turning at `slow_deg_s` about an axis
-/// 3° from the vertical for 360 s with 12 µT more on the sensor's axes: the heading RMS (°)
-/// over the last 120 s.
-fn heading_rms_with_a_magnet_turning_slowly(slow_deg_s: f64, learn: bool, seed: u64) -> f64 {
+/// A drone's yaw: tilted by `tilt_deg`, turning about the vertical at 30 °/s for 40 s (the
+/// reference confirmed), then at `slow_deg_s` for 360 s with `magnet_ut` more on the sensor's
+/// axes (its motors) and, from then on, a gyro bias of `bias_z_deg_s` on its z axis (a
+/// bias that changed at take-off). Returns the heading RMS (°) over the last 120 s and the z
+/// bias estimate at the end (°/s).
+fn magnet_turning_slowly(
+    slow_deg_s: f64,
+    learn: bool,
+    bias_z_deg_s: f64,
+    magnet_ut: [f64; 3],
+    tilt_deg: f64,
+    seed: u64,
+) -> (f64, f64) {
     const DT: f64 = 0.01;
     let mut sensor = Sensor::new(seed);
     let mut p = DecoupledParams::<f32>::default();
     p.heading.learn_sensor_offset = learn;
     let mut f = DecoupledFilter::<f32>::new(p).unwrap();
-    let unit = |v: [f64; 3]| {
-        let n = v.iter().map(|x| x * x).sum::<f64>().sqrt();
-        v.map(|x| x / n)
-    };
-    let mut truth = q([1.0, 0.0, 0.0], 3.0);
+    let mut truth = q([1.0, 0.3, 0.0], tilt_deg);
     let (_, a, m) = sensor.sample(truth, [0.0; 3]);
     f.initialize(cast(a), Some(cast(m))).unwrap();
     let mut sq = vec![];
-    let segments = [
-        (40.0, TURN_AXIS, 30.0, [0.0; 3]),
-        (360.0, [0.04, -0.03, 1.0], slow_deg_s, [7.0, -6.0, 7.0]),
-    ];
-    for (seconds, axis, rate_deg_s, magnet_ut) in segments {
-        let axis = unit(axis);
-        let step = q(axis, rate_deg_s * DT);
-        let w = axis.map(|x| x * f64::to_radians(rate_deg_s));
+    for (seconds, rate_deg_s, magnet) in [(40.0, 30.0, None), (360.0, slow_deg_s, Some(magnet_ut))]
+    {
+        if magnet.is_some() {
+            sensor.gyro_bias_rad_s = [0.0, 0.0, bias_z_deg_s.to_radians()];
+        }
+        let step = q([0.0, 0.0, 1.0], rate_deg_s * DT);
         for _ in 0..(seconds / DT) as usize {
-            truth = (truth * step).normalize_or_identity().into_inner();
+            truth = (step * truth).normalize_or_identity().into_inner();
+            let w = truth.rotate_nav_to_body([0.0, 0.0, rate_deg_s.to_radians()]);
             let (g, a, mut m) = sensor.sample(truth, w);
-            for (mi, bi) in m.iter_mut().zip(magnet_ut) {
+            for (mi, bi) in m.iter_mut().zip(magnet.unwrap_or([0.0; 3])) {
                 *mi += bi;
             }
             f.update(cast(g), cast(a), Some(cast(m)), DT as f32);
@@ -432,7 +435,12 @@ fn heading_rms_with_a_magnet_turning_slowly(slow_deg_s: f64, learn: bool, seed: 
         }
     }
     let last = &sq[sq.len() - (120.0 / DT) as usize..];
-    (last.iter().sum::<f64>() / last.len() as f64).sqrt()
+    let rms = (last.iter().sum::<f64>() / last.len() as f64).sqrt();
+    (rms, f.gyro_bias_rad_s()[2].to_degrees() as f64)
+}
+
+fn heading_rms_with_a_magnet_turning_slowly(slow_deg_s: f64, learn: bool, seed: u64) -> f64 {
+    magnet_turning_slowly(slow_deg_s, learn, 0.0, [7.0, -6.0, 7.0], 3.0, seed).0
 }
 
 #[test]
@@ -440,7 +448,7 @@ fn an_attached_magnet_is_learned_while_turning_slowly() {
     // The offset's average runs over the angle turned: at 5 °/s (a drone's yaw) it takes
     // four times as long as at 20 °/s, and is learned all the same (a learner that waited for
     // 20 °/s gives the heading without it). Turning about the vertical alone, the heading
-    // error feeds back into what is learned: the offset removes only part of the error.
+    // error feeds back into what is learned: the offset removes a third of the error.
     for seed in [1, 2] {
         let learned = heading_rms_with_a_magnet_turning_slowly(5.0, true, seed);
         let unlearned = heading_rms_with_a_magnet_turning_slowly(5.0, false, seed);
@@ -448,8 +456,25 @@ fn an_attached_magnet_is_learned_while_turning_slowly() {
             "seed {seed}: heading RMS {learned:.2}° learning the offset, {unlearned:.2}° without"
         );
         assert!(
-            learned < 0.7 * unlearned,
+            learned < 0.8 * unlearned,
             "seed {seed}: {learned} {unlearned}"
+        );
+    }
+}
+
+#[test]
+fn the_vertical_bias_is_learned_from_the_field_without_the_offset() {
+    // A drone never rests and its motors' field, here strong enough that the raw field never
+    // passes, never goes: the heading loop that learns the bias about the vertical must run
+    // on the offset-corrected field, or a bias on the yaw axis that appears in flight stays
+    // (the tilt learner cannot see the axis that stays vertical). Learned only from an
+    // undisturbed field: 0.001 of 0.8 °/s, heading RMS 8.2°.
+    for seed in [1, 2] {
+        let (rms, bias_z) = magnet_turning_slowly(5.0, true, 0.8, [3.0, -2.0, 25.0], 0.0, seed);
+        eprintln!("seed {seed}: heading RMS {rms:.2}°, z bias learned {bias_z:.3} °/s of 0.8");
+        assert!(
+            (bias_z - 0.8).abs() < 0.2 && rms < 1.0,
+            "seed {seed}: {bias_z} {rms}"
         );
     }
 }

@@ -469,8 +469,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let error_rad = small_atan2::<F, M>(east, north);
         // Only the small residual of steady tracking says something about the bias; a large
         // error is the transient of a start or a new reference, and integrating it would
-        // wind the bias up (to its clip) for minutes.
-        if verdict == MagUse::Used && k < F::ONE && error_rad.abs() * F::from_u32(10) < F::ONE {
+        // wind the bias up (to its clip) for minutes. A field without the learned sensor
+        // offset tracks as steadily as an undisturbed one: on a drone, whose motors' field is
+        // never gone, it is the only heading the vertical bias can be learned from.
+        let tracked = matches!(verdict, MagUse::Used | MagUse::Offset);
+        if tracked && k < F::ONE && error_rad.abs() * F::from_u32(10) < F::ONE {
             self.learn_vertical_bias(k * error_rad, &q_6d);
         }
         // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
