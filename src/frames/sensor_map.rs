@@ -87,12 +87,12 @@ impl<F: Real, C: Convention> SensorMap<F, C> {
         macro_rules! arms {
             ($($code:literal)*) => {
                 match self.filter_axes.code() {
-                    $($code => through_axes::<F, Fi, $code>(
-                        filter, gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, given,
+                    $($code => through(
+                        filter, Axes::<$code>, gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, given,
                     ),)*
-                    _ => through_rows::<F, Fi>(
-                        filter, &self.filter_rows, gx, gy, gz, ax, ay, az, mx, my, mz, dt_s,
-                        given,
+                    _ => through(
+                        filter, Rows(&self.filter_rows), gx, gy, gz, ax, ay, az, mx, my, mz,
+                        dt_s, given,
                     ),
                 }
             };
@@ -118,36 +118,40 @@ impl<F: Real, C: Convention> SensorMap<F, C> {
     }
 }
 
-/// The arm of [`SensorMap::update`] for the axis map `CODE` (of the relabelled axes): renames
-/// and negates the relabelled samples.
-#[allow(clippy::too_many_arguments)]
-#[inline(never)]
-fn through_axes<F: Real, Fi: AttitudeFilter<F>, const CODE: u8>(
-    filter: &mut Fi,
-    gx: F,
-    gy: F,
-    gz: F,
-    ax: F,
-    ay: F,
-    az: F,
-    mx: F,
-    my: F,
-    mz: F,
-    dt_s: F,
-    mag_given: bool,
-) -> UpdateReport {
-    let into = AxisMap::fixed::<F, CODE>;
-    let [g, a, m] = [[gx, gy, gz], [ax, ay, az], [mx, my, mz]].map(into);
-    filter.update_mag_flagged(g, a, m, mag_given, dt_s)
+/// How an arm of [`SensorMap::update`] turns the relabelled samples.
+trait Turn<F: Real>: Copy {
+    fn turn(self, v: [F; 3]) -> [F; 3];
 }
 
-/// The arm of [`SensorMap::update`] for a mounting that is no renaming of axes: S·R·S⁻¹ times
-/// each relabelled sample, one product per vector.
+/// The axis map `CODE` (of the relabelled axes): renames and negates, nothing to pass.
+#[derive(Clone, Copy)]
+struct Axes<const CODE: u8>;
+
+impl<F: Real, const CODE: u8> Turn<F> for Axes<CODE> {
+    #[inline(always)]
+    fn turn(self, v: [F; 3]) -> [F; 3] {
+        AxisMap::fixed::<F, CODE>(v)
+    }
+}
+
+/// A mounting that is no renaming of axes: S·R·S⁻¹, one product per vector.
+#[derive(Clone, Copy)]
+struct Rows<'a, F>(&'a [[F; 3]; 3]);
+
+impl<F: Real> Turn<F> for Rows<'_, F> {
+    #[inline(always)]
+    fn turn(self, v: [F; 3]) -> [F; 3] {
+        self.0.map(|r| vec3::dot(r, v))
+    }
+}
+
+/// An arm of [`SensorMap::update`]: the relabelled samples turned by `turn`, in the FPU's
+/// registers, and handed to the filter.
 #[allow(clippy::too_many_arguments)]
 #[inline(never)]
-fn through_rows<F: Real, Fi: AttitudeFilter<F>>(
+fn through<F: Real, Fi: AttitudeFilter<F>, T: Turn<F>>(
     filter: &mut Fi,
-    rows: &[[F; 3]; 3],
+    turn: T,
     gx: F,
     gy: F,
     gz: F,
@@ -160,7 +164,6 @@ fn through_rows<F: Real, Fi: AttitudeFilter<F>>(
     dt_s: F,
     mag_given: bool,
 ) -> UpdateReport {
-    let into = |v: [F; 3]| rows.map(|r| vec3::dot(r, v));
-    let [g, a, m] = [[gx, gy, gz], [ax, ay, az], [mx, my, mz]].map(into);
+    let [g, a, m] = [[gx, gy, gz], [ax, ay, az], [mx, my, mz]].map(|v| turn.turn(v));
     filter.update_mag_flagged(g, a, m, mag_given, dt_s)
 }
