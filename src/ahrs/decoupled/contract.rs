@@ -142,10 +142,8 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         mag: Option<[F; 3]>,
         dt_s: F,
     ) -> UpdateReport {
-        let [gx, gy, gz] = gyro_rad_s;
-        let [ax, ay, az] = accel_m_s2;
-        let [mx, my, mz] = mag.unwrap_or([F::ZERO; 3]);
-        self.update_scalars(gx, gy, gz, ax, ay, az, mx, my, mz, dt_s, mag.is_some())
+        let m = mag.unwrap_or([F::ZERO; 3]);
+        self.update_mag_flagged(gyro_rad_s, accel_m_s2, m, mag.is_some(), dt_s)
     }
 
     #[inline(always)]
