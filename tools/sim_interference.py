@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""The magnetic interference a simulated recording holds, measured from its exact truth, and the
+centre an attitude-free sphere fit finds from the readings alone.
+
+    pip install numpy scipy
+    python3 tools/sim_interference.py DIR/flight_s001_1000hz.csv.gz ...
+
+Files written by `cargo run --release -p attitude-sim` (ENU, opt_* = the true sensor-to-ENU
+quaternion, Earth's field 49 µT dipping 64° due north as in `sim/src/magnetic.rs`). Per file:
+the reading minus Earth's field rotated into the sensor (what the sensor sees beyond Earth),
+its mean and standard deviation per sensor axis in µT, then the least-squares sphere centre
+of the readings over the first 60 s and over the whole file (|m|² = 2·m·b + c, linear in b
+and c). Every 100th row is used.
+"""
+import argparse
+import gzip
+
+import numpy as np
+from scipy.spatial.transform import Rotation
+
+EARTH_UT = 49.0
+DIP_RAD = 1.117010721276371
+
+
+def load(path):
+    with gzip.open(path, "rt") if path.endswith(".gz") else open(path) as f:
+        rows = [
+            [float(c) if c else np.nan for c in line.split(",")]
+            for line in f
+            if not line.startswith("#") and not line.startswith("gyr_x")
+        ]
+    return np.array(rows, dtype=float)
+
+
+def sphere_centre(m):
+    a = np.c_[2.0 * m, np.ones(len(m))]
+    sol, *_ = np.linalg.lstsq(a, (m * m).sum(axis=1), rcond=None)
+    return sol[:3]
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("files", nargs="+")
+    ap.add_argument("--every", type=int, default=100, help="use every Nth row (default 100)")
+    args = ap.parse_args()
+    earth = np.array([0.0, EARTH_UT * np.cos(DIP_RAD), -EARTH_UT * np.sin(DIP_RAD)])
+    fmt = lambda v: "[" + ", ".join(f"{x:6.2f}" for x in v) + "]"
+    for path in args.files:
+        d = load(path)
+        rate = 1000.0
+        with gzip.open(path, "rt") if path.endswith(".gz") else open(path) as f:
+            for line in f:
+                if "sampling_rate_hz=" in line:
+                    rate = float(line.split("sampling_rate_hz=")[1].split(";")[0])
+                    break
+        d = d[:: args.every]
+        ok = np.all(np.isfinite(d[:, 9:13]), axis=1)
+        q = d[ok, 9:13]
+        seen = Rotation.from_quat(np.c_[q[:, 1:], q[:, 0]]).inv().apply(earth)
+        extra = d[ok, 6:9] - seen
+        first = d[: max(4, int(60.0 * rate / args.every)), 6:9]
+        name = path.rsplit("/", 1)[-1]
+        print(
+            f"{name} interference mean {fmt(extra.mean(axis=0))} std {fmt(extra.std(axis=0))} "
+            f"sphere centre 60 s {fmt(sphere_centre(first))} all {fmt(sphere_centre(d[:, 6:9]))}"
+        )
+
+
+if __name__ == "__main__":
+    main()
