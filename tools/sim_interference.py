@@ -10,26 +10,20 @@ quaternion, Earth's field 49 µT dipping 64° due north as in `sim/src/magnetic.
 the reading minus Earth's field rotated into the sensor (what the sensor sees beyond Earth),
 its mean and standard deviation per sensor axis in µT, then the least-squares sphere centre
 of the readings over the first 60 s and over the whole file (|m|² = 2·m·b + c, linear in b
-and c). Every 100th row is used.
+and c). Every 100th row is used (`--every N`). Files are read with `vqf_compare.load`.
 """
 import argparse
-import gzip
+import os
+import sys
 
 import numpy as np
 from scipy.spatial.transform import Rotation
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from vqf_compare import load  # noqa: E402  (the trials' one loader)
+
 EARTH_UT = 49.0
 DIP_RAD = 1.117010721276371
-
-
-def load(path):
-    with gzip.open(path, "rt") if path.endswith(".gz") else open(path) as f:
-        rows = [
-            [float(c) if c else np.nan for c in line.split(",")]
-            for line in f
-            if not line.startswith("#") and not line.startswith("gyr_x")
-        ]
-    return np.array(rows, dtype=float)
 
 
 def sphere_centre(m):
@@ -46,20 +40,13 @@ def main():
     earth = np.array([0.0, EARTH_UT * np.cos(DIP_RAD), -EARTH_UT * np.sin(DIP_RAD)])
     fmt = lambda v: "[" + ", ".join(f"{x:6.2f}" for x in v) + "]"
     for path in args.files:
-        d = load(path)
-        rate = 1000.0
-        with gzip.open(path, "rt") if path.endswith(".gz") else open(path) as f:
-            for line in f:
-                if "sampling_rate_hz=" in line:
-                    rate = float(line.split("sampling_rate_hz=")[1].split(";")[0])
-                    break
+        name, rate, d = load(path)
         d = d[:: args.every]
         ok = np.all(np.isfinite(d[:, 9:13]), axis=1)
         q = d[ok, 9:13]
         seen = Rotation.from_quat(np.c_[q[:, 1:], q[:, 0]]).inv().apply(earth)
         extra = d[ok, 6:9] - seen
         first = d[: max(4, int(60.0 * rate / args.every)), 6:9]
-        name = path.rsplit("/", 1)[-1]
         print(
             f"{name} interference mean {fmt(extra.mean(axis=0))} std {fmt(extra.std(axis=0))} "
             f"sphere centre 60 s {fmt(sphere_centre(first))} all {fmt(sphere_centre(d[:, 6:9]))}"
