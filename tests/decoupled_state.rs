@@ -167,7 +167,7 @@ fn bad_states_are_refused_and_change_nothing() {
         f.update(cast(g), cast(a), Some(cast(m)), DT as f32);
     }
     let good = f.state();
-    let cases: [(Spoil, AttitudeError); 20] = [
+    let cases: [(Spoil, AttitudeError); 22] = [
         (|s| s.gyro_frame[1] = f32::NAN, AttitudeError::NonFinite),
         (
             |s| s.timers_s[3][1] = f32::INFINITY,
@@ -188,6 +188,9 @@ fn bad_states_are_refused_and_change_nothing() {
         (|s| s.samples[1] = -2.0, AttitudeError::OutOfRange),
         (|s| s.gyro_bias_rad_s[2] = 1.0, AttitudeError::OutOfRange),
         (|s| s.mag_offset[0] = 1e17, AttitudeError::OutOfRange),
+        // The offset fit's turning time since its last step, in the carry's place.
+        (|s| s.timers_s[6][1] = -0.01, AttitudeError::OutOfRange),
+        (|s| s.mag_offset_fit[3] = -1.0, AttitudeError::OutOfRange),
         // A field's norm is positive (a provisional reference is held as its norm negated).
         (
             |s| s.mag_fields[3] = [0.0, 1.0, 1.0, 1.0],

@@ -149,6 +149,13 @@ impl<F: Real> ShortTimer<F> {
         self.s = s;
     }
 
+    /// Subtracts `dt_s` (finite, ≥ 0), never below zero.
+    #[inline]
+    pub(crate) fn sub_down_to_zero(&mut self, dt_s: F) {
+        let t = self.s - dt_s;
+        self.s = if t > F::ZERO { t } else { F::ZERO };
+    }
+
     /// The total and a zero carry, the layout of [`Elapsed::parts`] for a saved state.
     #[inline]
     pub(crate) fn parts(&self) -> [F; 2] {

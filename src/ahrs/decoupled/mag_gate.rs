@@ -9,9 +9,10 @@
 //! Where the reference comes from is the heart of a cold start: the first sample may well be
 //! disturbed (a car roof, a laptop, a steel bench), so it is never trusted by itself. A
 //! *candidate* field is followed instead, and becomes the reference only once it has stayed
-//! consistent for `mag_new_first_s` (later: `mag_new_s`) of rotation faster than
-//! `mag_new_gyro_rad_s`: a homogeneous field looks the same from every attitude, a local
-//! disturbance does not stay consistent while the sensor turns and moves.
+//! consistent for `mag_new_first_s` (later: `mag_new_s`) of rotation at
+//! `mag_new_gyro_rad_s`, slower rotation counting in proportion (the angle turned decides): a
+//! homogeneous field looks the same from every attitude, a local disturbance does not stay
+//! consistent while the sensor turns and moves.
 //!
 //! Before any confirmation the first steady field is the provisional reference; a different
 //! one replaces it after more rotation, or, at rest, once it has stayed consistent for
@@ -55,8 +56,8 @@ pub(crate) enum MagUse {
     Fallback,
     /// Disturbed (or a match too short to trust): the heading is left to the gyro.
     Disturbed,
-    /// Disturbed, but the field minus the learned sensor-fixed offset matches the reference
-    /// (see `mag_offset`): the reduced gain.
+    /// The field minus the learned sensor-fixed offset matches the reference (see
+    /// `mag_offset`): the full gain.
     Offset,
     /// The field is (almost) vertical in the inclination-corrected frame: it has no bearing.
     NoHorizontal,
@@ -215,8 +216,10 @@ pub(super) struct MagGate<F: Real> {
     /// confirmed, which is never taken back. Two timers in one word.
     pub(super) undisturbed_s: ShortTimer<F>,
     pub(super) candidate: Slot<F>,
-    /// Rotation time during which the candidate has stayed consistent.
-    pub(super) candidate_s: Elapsed<F>,
+    /// Rotation time during which the candidate has stayed consistent, saturated at
+    /// `mag_new_s` or `mag_new_first_s` (20 s by default: without a carry a step at 2 kHz
+    /// is rounded by at most 0.24 %, see `ShortTimer`; the word went to the offset fit).
+    pub(super) candidate_s: ShortTimer<F>,
     /// Time (rotating or not) it has stayed consistent. Not saturated: it is only compared
     /// with `mag_min_undisturbed_s` and `settled_s`, which any value beyond them passes
     /// alike, and it keeps its carry, so it counts exactly for as long as a field stays; a cap
@@ -240,7 +243,7 @@ impl<F: Real> MagGate<F> {
             reference: Reference::none(),
             undisturbed_s: ShortTimer::zero(),
             candidate: Slot::none(),
-            candidate_s: Elapsed::zero(),
+            candidate_s: ShortTimer::zero(),
             candidate_age_s: Elapsed::zero(),
             rejected_s: Elapsed::zero(),
             cos_dip_max,
@@ -292,6 +295,12 @@ impl<F: Real> MagGate<F> {
         Some([F::ZERO, r.horizontal, r.vertical])
     }
 
+    /// The confirmed reference as a field vector in ENU, if there is one.
+    pub(super) fn confirmed_nav(&self) -> Option<[F; 3]> {
+        let r = self.reference.get()?;
+        Some([F::ZERO, r.horizontal, r.vertical])
+    }
+
     /// Makes `field_nav` (finite, with a horizontal part) the confirmed reference, matched
     /// from now on: a reference saved before a reboot.
     pub(super) fn set_reference<M: Math<F>>(
@@ -304,6 +313,12 @@ impl<F: Real> MagGate<F> {
         self.reference = Reference::confirmed(r);
         self.candidate = Slot::none();
         self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
+    }
+
+    /// How long the field has been refused, less twice the time it was used since (the
+    /// rejection budget spent).
+    pub(super) fn refused_s(&self) -> F {
+        self.rejected_s.s()
     }
 
     /// Whether one field vector (inclination-corrected frame) matches the best reference.
@@ -464,15 +479,25 @@ impl<F: Real> MagGate<F> {
             .filter(|c| current.close_to(c, p, cos))
         else {
             self.candidate = Slot::some(current);
-            self.candidate_s = Elapsed::zero();
+            self.candidate_s = ShortTimer::zero();
             self.candidate_age_s = Elapsed::zero();
             return false;
         };
         self.candidate_age_s.add(dt_s);
-        if rate2_rad2_s2 >= p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s {
-            // Saturated: a field seen for an hour is not more confirmed than one seen for a minute.
+        let full2 = p.heading.mag_new_gyro_rad_s * p.heading.mag_new_gyro_rad_s;
+        let still2 = p.bias.rest_gyro_rad_s * p.bias.rest_gyro_rad_s;
+        if rate2_rad2_s2 >= still2 && rate2_rad2_s2 > F::ZERO {
+            let turned_s = if rate2_rad2_s2 >= full2 {
+                dt_s
+            } else {
+                dt_s * rate_fraction(rate2_rad2_s2 / full2)
+            };
+            // The rotation counts as time at `mag_new_gyro_rad_s`: what confirms a field is
+            // the angle it stayed consistent through, so a drone yawing at 5 °/s confirms one
+            // in four times the time, not never. Saturated: a field seen for an hour is not
+            // more confirmed than one seen for a minute.
             self.candidate_s.add_up_to(
-                dt_s,
+                turned_s,
                 at_least(p.heading.mag_new_s, p.heading.mag_new_first_s),
             );
         }
@@ -492,9 +517,36 @@ impl<F: Real> MagGate<F> {
     }
 }
 
+/// √x for x = (|ω|/`mag_new_gyro_rad_s`)² in (0, 1): two of Heron's steps from (1 + x)/2,
+/// divisions and adds only (a square-root kernel there cost 65 instructions an update on the
+/// M4F, spilling the gate's registers). Exact at 1, within 1 % from x = 0.1 (6 °/s at the
+/// defaults), 3 % at 1/16, and above the root below that: it counts rotation at the rest
+/// threshold (x = 0.01) as 15 % of full instead of 10 %.
+#[inline(always)]
+fn rate_fraction<F: Real>(x: F) -> F {
+    let g = (F::ONE + x) * F::HALF;
+    let g = (g + x / g) * F::HALF;
+    (g + x / g) * F::HALF
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_rate_fraction_is_the_root_where_it_counts_and_never_below_it() {
+        assert_eq!(rate_fraction(1.0f32), 1.0);
+        let mut x = 0.01f32;
+        while x < 1.0 {
+            let (got, root) = (rate_fraction(x), x.sqrt());
+            assert!(got >= root * 0.999_99 && got <= 1.0, "{x}: {got} vs {root}");
+            if x >= 0.1 {
+                assert!(got <= root * 1.011, "{x}: {got} vs {root}");
+            }
+            x *= 1.01;
+        }
+        assert!(rate_fraction(0.01f32) < 0.151);
+    }
 
     #[test]
     fn one_reference_slot_tells_confirmed_provisional_and_none_apart() {

@@ -1,119 +1,163 @@
-//! A magnet that turns with the sensor (a battery, a motor, a speaker next to the IMU) adds a
-//! constant vector to every reading in the *sensor* frame: m = Cᵀ·m_earth + b. Its norm and
-//! dip sweep through Earth's values as the sensor turns, so the gate refuses it most of the
-//! time and lets chance matches through. Instead, b is estimated like a hard-iron offset: the
-//! difference between the reading and the field the reference predicts at the estimated
-//! attitude. That difference is b plus a term from the attitude error, which turns with the
-//! sensor and averages out while it rotates; at rest nothing is learned (there it would
-//! absorb the heading error itself). So the average runs over the angle turned, not over
-//! time: below `mag_new_gyro_rad_s` a step counts in proportion to the rate, and learning the
-//! offset takes the same half turn (`tau_mag_s` at 20 °/s by default) at any speed. A drone
-//! yawing at 3–8 °/s (whose motors add a field fixed to the sensor) learns it in one to two
-//! minutes; a learner that counted time would average over too small an angle to separate
-//! b from the heading error, and one that waited for 20 °/s would never learn. The corrected field m − b is used once it has matched
-//! the reference for `mag_min_undisturbed_s`. A disturbance fixed in the room does not turn
-//! with the sensor: its b keeps changing, the corrected field keeps failing the gate.
+//! A magnet that turns with the sensor (a battery, a motor and its wires, a speaker next to
+//! the IMU) adds a constant vector to every reading in the *sensor* frame: m = Cᵀ·m_earth + b.
+//! Its norm and dip sweep through Earth's values as the sensor turns, so the gate refuses the
+//! raw field most of the time, lets chance matches through, and cannot confirm a reference
+//! from it.
+//!
+//! b is found mostly without the attitude: as the sensor turns, m − b stays on a sphere of
+//! Earth's radius, so b is the sphere's centre, fitted online from the readings alone. A fit
+//! against the field the estimate predicts learns the estimate's own heading error, and an
+//! estimate pulled by the magnet teaches the magnet back (simulated drones yawing at 3–8 °/s
+//! with 6–13 µT of motor field, `docs/estimation.md`). A field fixed in the room leaves the
+//! centre where it is: rotation keeps Cᵀ·(m_earth + d) on a sphere about the same centre; only
+//! the radius changes, and the gate refuses the field for that.
+//!
+//! The fit is a normalised gradient step on (|m − b| − r)² along u − ū, the reading's
+//! direction from the centre minus its running mean: the directions in which the readings
+//! vary. A sensor turning about one axis sees u sweep a cone about it, so the centre's part
+//! along the axis and the radius cannot be told apart; stepping along u − ū leaves that pair
+//! to the radius and fits the rest at the rate of any rotation (1 − |ū|², the spread of u,
+//! normalises the step).
+//!
+//! What the rotation has not shown (the vertical part, for a drone that only yaws) comes from
+//! the confirmed reference instead, and only while the gate refuses the field: then the heading
+//! rests on the gyro, the reading's difference from the reference seen at the estimated
+//! attitude is mostly the disturbance, and that difference is stepped into b as a running mean
+//! since the readings came onto the sphere (a magnet that just came is learned in seconds). A
+//! field the gate accepts teaches it nothing: its difference from the reference is the
+//! estimate's own tilt and heading error (a car's long accelerations).
+//!
+//! A reading off the sphere by more than the gate tolerates (`mag_norm_rel`) moves the fit by
+//! that much at most, and takes ten times its time from the rotation after which the corrected
+//! field is used: a magnet that came or went, or garbage, moves every reading and is not
+//! subtracted until the fit explains the readings again; vibration and spikes that leave the
+//! sphere once in a while do not stop it.
+//!
+//! The fit runs at `FIT_RATE_HZ` (its turning time summed between steps), not per sample.
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, nan, V3};
 use super::params::DecoupledParams;
 use crate::ahrs::elapsed::ShortTimer;
+use crate::math::Math;
 use crate::real::Real;
-use crate::vec3::{dot, is_finite, sub};
+use crate::vec3::{dot, sub};
+
+/// The spread 1 − |ū|² below which the readings' directions have not varied enough to place
+/// the centre (a cone of ≈ 6° half-angle): the fit then holds the centre and follows the
+/// radius only.
+const MIN_SPREAD_INV: u32 = 100;
+
+/// The fit's rate. Magnetometers sample at 10–200 Hz, so a 1 kHz loop mostly sees the same
+/// reading again, and the fit is a low-pass over `tau_mag_s` (9 s), which a hundred readings a
+/// second resolve as well as a thousand. A loop slower than this fits every reading.
+const FIT_RATE_HZ: u32 = 50;
+
+/// How much more an off-sphere reading takes from the learned time than an on-sphere one adds:
+/// the fit counts as explaining the readings while fewer than one in this many leave the
+/// sphere (a magnet that came or went moves them all, and is unlearned within `tau_mag_s` /
+/// this; vibration and spikes leave a few).
+const OFF_SPHERE_WEIGHT: u32 = 10;
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagOffset<F: Real> {
     /// The estimate of b, sensor frame, in the magnetometer's unit.
     pub(super) offset: V3<F>,
-    /// Learning done, as the time it takes at `mag_new_gyro_rad_s` (the angle turned over
-    /// that rate; saturated at `tau_mag_s`, the heading's time constant, seconds: short enough
-    /// for a timer without carry, see `ShortTimer`).
+    /// The running mean of the readings' directions from the centre (unit vectors).
+    pub(super) mean_dir: V3<F>,
+    /// The sphere's radius, or NaN before the first reading.
+    pub(super) radius: F,
+    /// Rotation seen since the readings last left the sphere, saturated at `tau_mag_s`, the
+    /// heading's time constant (short enough for a timer without carry, see `ShortTimer`).
     pub(super) learned_s: ShortTimer<F>,
-    /// How long the corrected field has matched the reference without a break.
-    pub(super) matched_s: ShortTimer<F>,
-    /// The previous reading `observe` saw, or NaN before the first (an `Option` would take
-    /// 4 bytes more; a reading that reaches here passed the sample gate, so it is finite).
-    last: V3<F>,
+    /// Turning time since the last step of the fit, below 1/`FIT_RATE_HZ`.
+    pub(super) pending_s: F,
 }
 
 impl<F: Real> MagOffset<F> {
     pub(super) fn new() -> Self {
         Self {
             offset: [F::ZERO; 3],
+            mean_dir: [F::ZERO; 3],
+            radius: nan(),
             learned_s: ShortTimer::zero(),
-            matched_s: ShortTimer::zero(),
-            last: [nan(); 3],
+            pending_s: F::ZERO,
         }
     }
 
-    /// The previous reading `observe` saw (`None` before the first).
-    pub(super) fn last(&self) -> Option<V3<F>> {
-        (!self.last[0].is_nan()).then_some(self.last)
+    /// Counts `dt_s` of turning, and gives the turning time the next step of the fit spans
+    /// once it reaches 1/`FIT_RATE_HZ`.
+    #[inline]
+    pub(super) fn due(&mut self, dt_s: F) -> Option<F> {
+        let t = self.pending_s + dt_s;
+        if t * F::from_u32(FIT_RATE_HZ) >= F::ONE {
+            self.pending_s = F::ZERO;
+            Some(t)
+        } else {
+            self.pending_s = t;
+            None
+        }
     }
 
-    /// Sets what [`last`](Self::last) returns (a reading: finite).
-    pub(super) fn set_last(&mut self, last: Option<V3<F>>) {
-        self.last = last.unwrap_or([nan(); 3]);
-    }
-
-    /// One step of the estimate while the raw field is refused and the sensor turns at
-    /// `rate_rad_s`; `predicted` is the reference field at the estimated attitude, sensor
-    /// frame.
-    pub(super) fn learn(
+    /// One step of the fit with a reading taken while the sensor turns (a reading that
+    /// reaches here passed the sample gate: finite and within the magnetometer's range), over
+    /// `dt_s` of turning. `predicted` is the confirmed reference in the sensor frame at the
+    /// estimated attitude, given while the gate refuses the field. Not inlined: it runs on
+    /// one sample in many, and inlined it cost the others registers.
+    #[inline(never)]
+    pub(super) fn learn<M: Math<F>>(
         &mut self,
         mag: V3<F>,
-        predicted: V3<F>,
-        rate_rad_s: F,
+        predicted: Option<V3<F>>,
         dt_s: F,
         p: &DecoupledParams<F>,
     ) {
-        let d = sub(mag, predicted);
-        if !is_finite(d) {
+        let d = sub(mag, self.offset);
+        let n2 = dot(d, d);
+        if !(n2 > F::ZERO && n2.is_finite()) {
             return;
         }
-        // The angle turned, as time at `mag_new_gyro_rad_s` (see the module's docs); a rate
-        // below it implies that rate is positive, so the quotient is finite.
-        let full = p.heading.mag_new_gyro_rad_s;
-        let dt_s = if rate_rad_s < full {
-            dt_s * (rate_rad_s / full)
-        } else {
-            dt_s
-        };
-        // Running mean first, so that a fresh disturbance is estimated within a few turns.
-        let n = self.learned_s.s() / dt_s + F::ONE;
-        let k = at_least(lowpass_gain(p.heading.tau_mag_s, dt_s), F::ONE / n);
-        lowpass(&mut self.offset, d, k);
-        // An offset beyond the range of a magnetometer axis could not have been measured:
-        // each axis is bounded by the gate's largest field, whatever the samples were.
+        let inv = M::inv_sqrt(n2);
+        let n = n2 * inv;
+        let u = [d[0] * inv, d[1] * inv, d[2] * inv];
+        if self.radius.is_nan() {
+            self.radius = n;
+            self.mean_dir = u;
+            return;
+        }
+        let k = lowpass_gain(p.heading.tau_mag_s, dt_s);
+        let limit = p.heading.mag_norm_rel * self.radius;
+        let off_by = n - self.radius;
+        let on_sphere = off_by.abs() <= limit;
+        let residual = at_most(at_least(off_by, -limit), limit);
+        let mean = lowpass(&mut self.mean_dir, u, k);
+        // Bounded like the gate's fields: a radius no magnetometer could have measured.
+        self.radius = at_most(self.radius + k * residual, F::TWO * p.gate.max_mag_ut);
+        let spread = F::ONE - dot(mean, mean);
+        // An offset beyond the range of a magnetometer axis could not have been measured.
         let max = p.gate.max_mag_ut;
-        for b in self.offset.iter_mut() {
-            *b = at_most(at_least(*b, -max), max);
+        let mut step = |dir: V3<F>, g: F| {
+            for (b, x) in self.offset.iter_mut().zip(dir) {
+                *b = at_most(at_least(*b + g * x, -max), max);
+            }
+        };
+        if spread * F::from_u32(MIN_SPREAD_INV) > F::ONE {
+            let across = sub(u, mean);
+            step(across, k * residual / (F::TWO * spread));
         }
-        self.learned_s.add_up_to(dt_s, p.heading.tau_mag_s);
-    }
-
-    /// Whether a refused reading can teach the offset: it did not jump from the previous
-    /// one `observe` saw by more than the rotation can turn it (|Δm| ≤ |ω|·dt·|m|) plus
-    /// `mag_norm_rel` of its norm. A magnet fixed to the sensor is constant in this frame; a
-    /// reading that jumps is garbage or a field changing in the room, and teaches nothing, so
-    /// one bad sample cannot move the estimate by its own size. `rate2_rad2_s2` is the
-    /// squared rotation rate.
-    pub(super) fn observe(
-        &mut self,
-        mag: V3<F>,
-        rate2_rad2_s2: F,
-        dt_s: F,
-        p: &DecoupledParams<F>,
-    ) -> bool {
-        let last = core::mem::replace(&mut self.last, mag);
-        if last[0].is_nan() {
-            return false;
+        if let (Some(predicted), true) = (predicted, on_sphere) {
+            // A direct measurement, so a running mean over the rotation since the readings
+            // came onto the sphere, each axis clipped like the radius. Off the sphere
+            // (garbage, a field changing) it teaches nothing.
+            let count = self.learned_s.s() / dt_s + F::TWO;
+            let e = sub(d, predicted).map(|x| at_most(at_least(x, -limit), limit));
+            step(e, at_least(k, F::ONE / count));
         }
-        let jump = sub(mag, last);
-        // (a + b)² ≤ 2a² + 2b²: a bound without a square root.
-        let allowed2 = F::TWO
-            * (rate2_rad2_s2 * dt_s * dt_s + p.heading.mag_norm_rel * p.heading.mag_norm_rel)
-            * dot(last, last);
-        dot(jump, jump) <= allowed2
+        if on_sphere {
+            self.learned_s.add_up_to(dt_s, p.heading.tau_mag_s);
+        } else {
+            self.learned_s
+                .sub_down_to_zero(F::from_u32(OFF_SPHERE_WEIGHT) * dt_s);
+        }
     }
 
     /// The estimate of the sensor-fixed offset (sensor frame, the magnetometer's unit).
@@ -122,56 +166,194 @@ impl<F: Real> MagOffset<F> {
         self.offset
     }
 
-    /// The reading without the estimated offset, once the estimate has seen `tau_mag_s` of
-    /// rotation.
+    /// The reading without the estimated offset, once the readings have stayed on the sphere
+    /// for `tau_mag_s` of rotation and the offset is one the gate would notice: beyond
+    /// `mag_norm_rel` of the field. A smaller one is within what the gate accepts anyway, and
+    /// is as much the room's unevenness seen while moving as a magnet (BROAD's fast
+    /// translation: 1 µT, which used would cost 2° of heading).
     pub(super) fn corrected(&self, mag: V3<F>, p: &DecoupledParams<F>) -> Option<V3<F>> {
+        self.usable(p).then(|| sub(mag, self.offset))
+    }
+
+    /// The reading without the estimated offset, once the readings have stayed on the sphere
+    /// for `tau_mag_s` of rotation, whatever the offset's size: what a refused field is
+    /// tried as, a second time.
+    pub(super) fn learned_field(&self, mag: V3<F>, p: &DecoupledParams<F>) -> Option<V3<F>> {
         (self.learned_s.s() >= p.heading.tau_mag_s).then(|| sub(mag, self.offset))
     }
 
-    /// Whether the corrected field may be used: it matched the reference (`matches`) for
-    /// `mag_min_undisturbed_s` without a break.
-    pub(super) fn confirm(&mut self, matches: bool, dt_s: F, p: &DecoupledParams<F>) -> bool {
-        if matches {
-            self.matched_s
-                .add_up_to(dt_s, p.heading.mag_min_undisturbed_s);
-        } else {
-            self.matched_s = ShortTimer::zero();
-        }
-        self.matched_s.s() >= p.heading.mag_min_undisturbed_s
+    /// Whether [`corrected`](Self::corrected) gives a field.
+    pub(super) fn usable(&self, p: &DecoupledParams<F>) -> bool {
+        let limit = p.heading.mag_norm_rel * self.radius;
+        let o = self.offset;
+        self.learned_s.s() >= p.heading.tau_mag_s && dot(o, o) > limit * limit
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Libm;
+
+    /// Earth's field (49 µT, dip 64°) seen by a sensor yawing at `rate` (rad/s) with a 5°
+    /// wobble of its tilt, plus `b`, at time `t`.
+    fn reading(t: f32, rate: f32, b: V3<f32>, earth_scale: f32) -> V3<f32> {
+        let (h, v) = (21.5 * earth_scale, -44.0 * earth_scale);
+        let (s, c) = (rate * t).sin_cos();
+        let tilt = 0.087 * (0.3 * t).sin();
+        // Yaw, then a roll by `tilt`: the field's components in the sensor frame.
+        let (x, y, z) = (c * 0.0 + s * h, -s * 0.0 + c * h, v);
+        let (st, ct) = tilt.sin_cos();
+        [x + b[0], ct * y + st * z + b[1], -st * y + ct * z + b[2]]
+    }
+
+    fn run(b: V3<f32>, earth_scale: f32, seconds: f32) -> MagOffset<f32> {
+        run_at(b, earth_scale, seconds, 0.01)
+    }
+
+    /// Samples at 1/`dt` Hz, each offered to the fit through `due` as the filter does.
+    fn run_at(b: V3<f32>, earth_scale: f32, seconds: f32, dt: f32) -> MagOffset<f32> {
+        let p = DecoupledParams::<f32>::default();
+        let mut o = MagOffset::<f32>::new();
+        for i in 0..(seconds / dt) as u32 {
+            let m = reading(i as f32 * dt, 5f32.to_radians(), b, earth_scale);
+            if let Some(fit_dt) = o.due(dt) {
+                o.learn::<Libm>(m, None, fit_dt, &p);
+            }
+        }
+        o
+    }
 
     #[test]
-    fn the_offset_stays_within_the_range_of_a_magnetometer() {
-        let p = DecoupledParams::<f32>::default();
-        let mut b = MagOffset::<f32>::new();
-        let predicted = [0.0, 20.0, -40.0];
-        // Readings that pass the gate but jump: refused. Then a steady huge reading (what a
-        // gate with its limit raised could pass): learned, but bounded per axis.
-        for i in 0..1000 {
-            let m = if i % 2 == 0 {
-                [4000.0, -3000.0, 0.0]
-            } else {
-                [-10.0, 2.0, 3.0]
-            };
-            if b.observe(m, 1.0, 0.01, &p) {
-                b.learn(m, predicted, 1.0, 0.01, &p);
+    fn the_fit_steps_at_its_own_rate_whatever_the_sample_rate() {
+        let mut o = MagOffset::<f32>::new();
+        // 1 kHz: one step in 1000 / FIT_RATE_HZ samples, spanning their time.
+        let (mut count, mut spanned) = (0, 0.0f32);
+        for _ in 0..1000 {
+            if let Some(t) = o.due(0.001) {
+                assert!((t - 1.0 / FIT_RATE_HZ as f32).abs() < 1e-4, "{t}");
+                count += 1;
+                spanned += t;
             }
         }
-        assert_eq!(b.offset(), [0.0; 3], "jumping readings taught the offset");
-        for _ in 0..1000 {
-            let m = [1e19, -1e19, 1e19];
-            if b.observe(m, 1.0, 0.01, &p) {
-                b.learn(m, predicted, 1.0, 0.01, &p);
+        assert_eq!(count, FIT_RATE_HZ);
+        assert!((spanned - 1.0).abs() < 1e-3, "{spanned}");
+        // Slower than the fit: every sample, with its own dt.
+        let mut o = MagOffset::<f32>::new();
+        assert_eq!(o.due(0.04), Some(0.04));
+        // The same motion at 2 kHz and at 25 Hz ends at the same centre.
+        let b = [9.0, -4.0, 2.0];
+        let fast = run_at(b, 1.0, 180.0, 0.0005).offset();
+        let slow = run_at(b, 1.0, 180.0, 0.04).offset();
+        assert!((fast[0] - slow[0]).abs() < 0.2 && (fast[1] - slow[1]).abs() < 0.2);
+        assert!((fast[0] - b[0]).abs() < 0.5 && (slow[1] - b[1]).abs() < 0.5);
+    }
+
+    #[test]
+    fn spikes_leave_the_fit_in_use_and_a_magnet_that_came_stops_it() {
+        let p = DecoupledParams::<f32>::default();
+        let b = [9.0, -4.0, 2.0];
+        let dt = 0.02;
+        let mut fit = run_at(b, 1.0, 180.0, dt);
+        assert!(fit.usable(&p));
+        // One reading in twenty 20 µT off the sphere (vibration, a spike): still in use.
+        let t0 = 180.0;
+        for i in 0..3000 {
+            let t = t0 + i as f32 * dt;
+            let mut m = reading(t, 5f32.to_radians(), b, 1.0);
+            if i % 20 == 0 {
+                m[0] += 20.0;
             }
+            fit.learn::<Libm>(m, None, dt, &p);
+        }
+        assert!(fit.usable(&p), "{:?}", fit.learned_s);
+        // A second magnet arrives: every reading is off the sphere, and within a tenth of
+        // tau_mag_s (with a margin) the corrected field is no longer used.
+        let t1 = t0 + 3000.0 * dt;
+        let steps = (p.heading.tau_mag_s / OFF_SPHERE_WEIGHT as f32 / dt) as u32 + 5;
+        for i in 0..steps {
+            let m = reading(
+                t1 + i as f32 * dt,
+                5f32.to_radians(),
+                [30.0, -4.0, 2.0],
+                1.0,
+            );
+            fit.learn::<Libm>(m, None, dt, &p);
+        }
+        assert!(!fit.usable(&p) && fit.learned_s.s() == 0.0);
+    }
+
+    #[test]
+    fn a_refused_field_teaches_what_the_yaw_cannot_show_from_the_reference() {
+        // A yaw about z shows nothing of b's z part; the reference at the attitude does.
+        let p = DecoupledParams::<f32>::default();
+        let b = [9.0, -4.0, 6.0];
+        let dt = 0.02;
+        let mut o = MagOffset::<f32>::new();
+        for i in 0..(120.0 / dt) as u32 {
+            let t = i as f32 * dt;
+            let m = reading(t, 5f32.to_radians(), b, 1.0);
+            let predicted = reading(t, 5f32.to_radians(), [0.0; 3], 1.0);
+            o.learn::<Libm>(m, Some(predicted), dt, &p);
+        }
+        let got = o.offset();
+        assert!(
+            got.iter().zip(b).all(|(g, w)| (g - w).abs() < 0.5),
+            "{got:?}"
+        );
+        // Without it the z part stays where the sphere fit cannot see it.
+        let blind = run_at(b, 1.0, 120.0, dt).offset();
+        assert!((blind[2] - b[2]).abs() > 2.0, "{blind:?}");
+    }
+
+    #[test]
+    fn a_slow_yaw_finds_a_motor_field_without_any_attitude() {
+        // A drone yawing at 5 °/s: 72 s a turn. The horizontal centre is what the heading needs.
+        let b = [9.0, -4.0, 2.0];
+        let o = run(b, 1.0, 180.0).offset();
+        assert!(
+            (o[0] - b[0]).abs() < 0.5 && (o[1] - b[1]).abs() < 0.5,
+            "{o:?}"
+        );
+        let p = DecoupledParams::<f32>::default();
+        let fit = run(b, 1.0, 180.0);
+        let c = fit.corrected([0.0; 3], &p).expect("a 10 µT offset is used");
+        assert!((c[0] + b[0]).abs() < 0.5, "{c:?}");
+    }
+
+    #[test]
+    fn a_field_fixed_in_the_room_is_not_taken_for_a_magnet_on_the_sensor() {
+        // A stronger field centred on zero (the room's, turning with the world): the radius
+        // changes, the centre stays, and nothing is subtracted.
+        let fit = run([0.0; 3], 1.3, 180.0);
+        let o = fit.offset();
+        assert!(dot(o, o) < 0.25, "{o:?}");
+        assert!((fit.radius - 63.7).abs() < 1.0, "{}", fit.radius);
+        let p = DecoupledParams::<f32>::default();
+        assert_eq!(fit.corrected([1.0, 2.0, 3.0], &p), None);
+    }
+
+    #[test]
+    fn bad_readings_move_the_fit_by_a_bounded_step() {
+        let p = DecoupledParams::<f32>::default();
+        let mut o = MagOffset::<f32>::new();
+        // A zero reading has no direction: ignored, the fit not even started.
+        o.learn::<Libm>([0.0; 3], None, 0.01, &p);
+        assert!(o.radius.is_nan());
+        let b = [9.0, -4.0, 2.0];
+        let mut fit = run(b, 1.0, 180.0);
+        let before = fit.offset();
+        // One reading at the magnetometer's limit: the residual is clipped to mag_norm_rel
+        // of the radius, so the centre moves by at most that times its gain.
+        fit.learn::<Libm>([4000.0, -4000.0, 4000.0], None, 0.01, &p);
+        let moved = sub(fit.offset(), before);
+        assert!(dot(moved, moved).sqrt() < 0.1, "{moved:?}");
+        // However many arrive, each axis stays within the range of a magnetometer.
+        for _ in 0..100_000 {
+            fit.learn::<Libm>([1e19, -1e19, 1e19], None, 0.01, &p);
         }
         let max = p.gate.max_mag_ut;
-        let o = b.offset();
-        assert!(o.iter().all(|x| x.abs() <= max), "{o:?}");
-        assert!(o[0] == max && o[1] == -max, "{o:?}");
+        assert!(fit.offset().iter().all(|x| x.abs() <= max && x.is_finite()));
+        assert!(fit.radius.is_finite());
     }
 }

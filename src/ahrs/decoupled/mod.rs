@@ -52,7 +52,8 @@
 //!   beside a laptop or on a steel bench sees a disturbed field, and taking it as Earth's
 //!   would keep the heading wrong for as long as the sensor stays away from it. A field
 //!   becomes the reference only after it stayed consistent during `mag_new_first_s` (later
-//!   `mag_new_s`) of rotation faster than `mag_new_gyro_rad_s`: Earth's field is the same
+//!   `mag_new_s`) of rotation at `mag_new_gyro_rad_s` (slower rotation counts in
+//!   proportion: the angle turned decides): Earth's field is the same
 //!   from every attitude, a local one changes as the sensor turns and moves. Until then a
 //!   steady field is used at `mag_fallback_gain` (and the first steady one stays the
 //!   provisional reference: a different one, at rest, is a magnet coming close as likely as
@@ -62,10 +63,15 @@
 //!   `max_mag_ut` never reaches any of this. After `mag_max_rejection_s` of refusal the reduced gain resumes, so the
 //!   heading cannot drift on the gyro alone forever.
 //! - *A magnet that turns with the sensor* (`mag_offset`): in the sensor frame it is a
-//!   constant offset, estimated (like a hard-iron offset) from the difference between the
-//!   reading and the reference at the estimated attitude while the sensor turns; the reading
-//!   without it is used once it passes the same gate. A reading that jumps by more than the
-//!   rotation explains teaches it nothing, and it is bounded per axis by `max_mag_ut`.
+//!   constant offset, the centre of the sphere the readings stay on as the sensor turns,
+//!   fitted from the readings alone (and, while the gate refuses the field, from their
+//!   difference from the confirmed reference, which places what the rotation has not shown:
+//!   the vertical part, for a yaw alone). Once the readings stay on the sphere and the offset
+//!   is one the gate would notice, the gate judges the reading without it, so that a
+//!   reference can be confirmed from that field; at rest, and once the raw field disproves
+//!   it, the raw field is judged again. A smaller offset is tried on a refused field. A
+//!   reading off the sphere moves the fit by a bounded step, and the offset is bounded per
+//!   axis by `max_mag_ut`.
 //! - *Start*: the accelerometer low-pass starts as one running mean (gain 1/(n+1)) until its
 //!   own gain is larger, so inclination is right within about `tau_acc_s`/2 from any start,
 //!   moving or tilted. The heading starts from the running mean of the field in the gyro
@@ -393,20 +399,25 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// |`rest.gyro_lp_rad_s()`|², which `RestBias::update` returns.
     fn feed_magnetometer(&mut self, mag: V3<F>, q_6d: &Quaternion<F>, rate2: F, dt_s: F) -> MagUse {
         let q_6d = *q_6d;
-        let mut mag = mag;
-        let mut mag_nav = q_6d.rotate_body_to_nav(mag);
+        let (judged, offset_used) = self.without_sensor_offset(mag, rate2, dt_s);
+        let mut mag_nav = q_6d.rotate_body_to_nav(judged);
         let mut verdict = if self.params.heading.reject_disturbances {
             self.mag_gate.judge::<M>(mag_nav, rate2, dt_s, &self.params)
         } else {
             MagUse::Used
         };
-        if matches!(verdict, MagUse::Disturbed | MagUse::Fallback)
-            && self.params.heading.learn_sensor_offset
-        {
-            if let Some(corrected) = self.without_sensor_offset(mag, &q_6d, rate2, dt_s) {
-                mag = corrected;
-                mag_nav = q_6d.rotate_body_to_nav(mag);
-                verdict = MagUse::Offset;
+        if offset_used {
+            verdict = self.offset_verdict(verdict, mag, &q_6d);
+        } else if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
+            // An offset the gate would not notice by itself (within `mag_norm_rel`) still
+            // decides the samples that noise takes just outside (a phone's 4 µT beside its
+            // vibration motor, BROAD trial 26): a refused field is tried without it.
+            if let Some(c) = self.mag_offset.learned_field(mag, &self.params) {
+                let c_nav = q_6d.rotate_body_to_nav(c);
+                if self.mag_gate.matches::<M>(c_nav, &self.params) {
+                    mag_nav = c_nav;
+                    verdict = MagUse::Offset;
+                }
             }
         }
         let (verdict, gain) = match verdict {
@@ -485,32 +496,55 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         verdict
     }
 
-    /// For a refused field: learns the sensor-fixed offset while the sensor turns, and gives
-    /// the field without it once that matches the reference (see `mag_offset`).
-    fn without_sensor_offset(
-        &mut self,
-        mag: V3<F>,
-        q_6d: &Quaternion<F>,
-        rate2: F,
-        dt_s: F,
-    ) -> Option<V3<F>> {
+    /// Learns the sensor-fixed offset while the sensor turns (see `mag_offset`) and gives the
+    /// field the gate is to judge, and whether the offset was taken from it: once learned, the
+    /// reading without it, so that a reference can be confirmed from that field. At rest the
+    /// fit learns nothing and cannot tell a magnet that came or went (a drone that landed and
+    /// stopped its motors): the raw field is judged then.
+    fn without_sensor_offset(&mut self, mag: V3<F>, rate2: F, dt_s: F) -> (V3<F>, bool) {
         let p = &self.params;
-        let reference_nav = self.mag_gate.reference_nav()?;
-        // `observe` only while turning faster than the rest detector's still (a reading kept
-        // from before a pause compares as a jump, and the first one after it teaches nothing:
-        // one sample lost).
-        let still = p.bias.rest_gyro_rad_s;
-        if rate2 >= still * still && self.mag_offset.observe(mag, rate2, dt_s, p) {
-            let predicted = self.estimate.rotate_nav_to_body(reference_nav);
-            self.mag_offset
-                .learn(mag, predicted, M::sqrt(rate2), dt_s, p);
+        if !p.heading.learn_sensor_offset {
+            return (mag, false);
         }
-        let corrected = self.mag_offset.corrected(mag, p)?;
-        let nav = q_6d.rotate_body_to_nav(corrected);
-        let matches = self.mag_gate.matches::<M>(nav, p);
-        self.mag_offset
-            .confirm(matches, dt_s, p)
-            .then_some(corrected)
+        // Learned on every turning sample: a fit fed only the samples some test lets through
+        // (those the gate refuses) would see a part of the sphere that depends on the heading.
+        let still = p.bias.rest_gyro_rad_s;
+        if rate2 >= still * still {
+            if let Some(fit_dt_s) = self.mag_offset.due(dt_s) {
+                // The reference only while the gate refuses the field: an accepted one differs
+                // from it by the estimate's own error (a car's long accelerations tilt it).
+                let predicted = if self.mag_gate.disturbed(p) {
+                    self.mag_gate
+                        .confirmed_nav()
+                        .map(|r| self.estimate.rotate_nav_to_body(r))
+                } else {
+                    None
+                };
+                self.mag_offset.learn::<M>(mag, predicted, fit_dt_s, p);
+            }
+        }
+        match self.mag_offset.corrected(mag, p) {
+            Some(c) if !self.rest.at_rest(p) => (c, true),
+            _ => (mag, false),
+        }
+    }
+
+    /// The gate's verdict on a field without the sensor offset: used, it is `Offset`. Refused
+    /// for `mag_new_first_s` (the shortest confirmation) while the raw field matches the
+    /// reference, the offset is disproved (the magnet is gone) and the fit starts again.
+    fn offset_verdict(&mut self, verdict: MagUse, raw: V3<F>, q_6d: &Quaternion<F>) -> MagUse {
+        let p = &self.params;
+        match verdict {
+            MagUse::Used => MagUse::Offset,
+            MagUse::Disturbed | MagUse::Fallback
+                if self.mag_gate.refused_s() >= p.heading.mag_new_first_s
+                    && self.mag_gate.matches::<M>(q_6d.rotate_body_to_nav(raw), p) =>
+            {
+                self.mag_offset = MagOffset::new();
+                verdict
+            }
+            _ => verdict,
+        }
     }
 
     /// With a gyro bias error ε about the vertical, the heading correction settles at a

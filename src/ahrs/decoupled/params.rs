@@ -101,7 +101,9 @@ pub struct HeadingParams<F: Real> {
     /// filter, and no reference is learned.
     pub reject_disturbances: bool,
     /// Learn a magnet fixed to the sensor (a constant offset in the sensor frame) while the
-    /// sensor turns, and remove it from refused fields once it explains them (default on).
+    /// sensor turns, and judge the field without it once it is learned and larger than
+    /// `mag_norm_rel` of the field (the raw field is judged at rest); a smaller one is taken
+    /// from a refused field that then matches the reference (default on).
     pub learn_sensor_offset: bool,
     /// Time constant of the heading correction (default 9 s): slower than inclination because
     /// indoor magnetic fields are less trustworthy than gravity.
@@ -137,7 +139,11 @@ pub struct HeadingParams<F: Real> {
     /// The heading gain, as a fraction of the normal one, while no reference is confirmed
     /// (start-up) or after `mag_max_rejection_s` (default 0.5); values above 1 act as 1.
     pub mag_fallback_gain: F,
-    /// Rotation rate above which that new field counts as confirmed (default 20 °/s).
+    /// Rotation rate at which a new field's consistency counts in full toward its confirmation
+    /// time (default 20 °/s); slower, down to the rest detector's `rest_gyro_rad_s`, it counts
+    /// in proportion to the rate (within 1 % down to a third of this rate, up to 1.5 times
+    /// that at a tenth), so what confirms a field is the angle turned (100° by default for
+    /// the first reference).
     pub mag_new_gyro_rad_s: F,
     /// Time constant with which the reference norm and dip follow an undisturbed field
     /// (default 30 s).

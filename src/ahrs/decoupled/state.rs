@@ -2,6 +2,7 @@
 //! filter learned (gyro bias, magnetic reference, sensor-fixed offset, attitude) in flash
 //! across a reboot, and a restored filter continues bit for bit as if it had never stopped.
 
+use super::kernels::nan;
 use super::mag_gate::{NormDip, Reference, Slot};
 use super::motion_bias::MotionBias;
 use super::start::StartPhase;
@@ -64,19 +65,20 @@ pub struct DecoupledState<F: Real> {
     pub gyro_bias_rad_s: [F; 3],
     /// The rest detector's gyro (rad/s) and accelerometer (m/s²) low-passes.
     pub rest_lp: [[F; 3]; 2],
-    /// The sensor-fixed magnetic offset, sensor frame, and the last reading it saw (with a
-    /// presence flag).
+    /// The sensor-fixed magnetic offset, sensor frame.
     pub mag_offset: [F; 3],
-    /// The previous magnetometer reading of the offset learner, and 1 if there is one.
-    pub mag_offset_last: [F; 4],
+    /// The offset's sphere fit: the running mean direction of the readings from the centre
+    /// (sensor frame) and the sphere's radius, or all 0 before the first reading.
+    pub mag_offset_fit: [F; 4],
     /// The magnetic gate's smoothed field, reference, candidate and provisional reference
     /// (present only while no reference is confirmed), each (norm, horizontal, vertical,
     /// present).
     pub mag_fields: [[F; 4]; 4],
     /// Timers: rest, gate undisturbed, candidate rotation, candidate age, rejection budget,
-    /// provisional rotation, offset learned, offset matched, saturation recovery left, time
-    /// refused as disturbed.
-    pub timers_s: [[F; 2]; 10],
+    /// provisional rotation, offset learned, saturation recovery left, time refused as
+    /// disturbed; each (total, carry), except the offset's: (rotation learned, turning time
+    /// since the fit's last step).
+    pub timers_s: [[F; 2]; 9],
     /// The inclination's and the heading's start: samples seen (saturated at 2²⁴, beyond
     /// which only "many" matters), or −1 for a value set from outside (`set_quaternion`,
     /// `set_heading`).
@@ -99,7 +101,7 @@ const COUNT_MAX: u32 = 1 << 24;
 
 impl<F: Real> DecoupledState<F> {
     /// The layout version this crate writes and reads.
-    pub const FORMAT: u32 = 3;
+    pub const FORMAT: u32 = 4;
 }
 
 fn flag<F: Real>(b: bool) -> F {
@@ -163,9 +165,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             gyro_bias_rad_s: self.rest.bias_rad_s,
             rest_lp: [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2],
             mag_offset: o.offset,
-            mag_offset_last: match o.last() {
-                Some([x, y, z]) => [x, y, z, F::ONE],
-                None => [F::ZERO; 4],
+            mag_offset_fit: if o.radius.is_nan() {
+                [F::ZERO; 4]
+            } else {
+                let [x, y, z] = o.mean_dir;
+                [x, y, z, o.radius]
             },
             mag_fields: [
                 field(g.current.get()),
@@ -188,8 +192,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 } else {
                     [g.provisional_s(), F::ZERO]
                 },
-                o.learned_s.parts(),
-                o.matched_s.parts(),
+                // The fit's two timers share a slot: neither has a carry.
+                [o.learned_s.s(), o.pending_s],
                 recovery.parts(),
                 self.mag_disturbed_s.parts(),
             ],
@@ -239,10 +243,12 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.rest.still_s = short(0);
         let o = &mut self.mag_offset;
         o.offset = s.mag_offset;
-        let [x, y, z, present] = s.mag_offset_last;
-        o.set_last(b(present).then_some([x, y, z]));
-        o.learned_s = short(6);
-        o.matched_s = short(7);
+        let [x, y, z, radius] = s.mag_offset_fit;
+        o.mean_dir = [x, y, z];
+        o.radius = if radius > F::ZERO { radius } else { nan() };
+        let [learned_s, pending_s] = s.timers_s[6];
+        o.learned_s = ShortTimer::from_parts([learned_s, F::ZERO]);
+        o.pending_s = pending_s;
         let g = &mut self.mag_gate;
         g.current = slot(s.mag_fields[0]);
         // A provisional field matters only while no reference is confirmed (and is not kept
@@ -259,7 +265,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         } else {
             ShortTimer::from_parts([s.timers_s[5][0], F::ZERO])
         };
-        g.candidate_s = t(2);
+        g.candidate_s = short(2);
         g.candidate_age_s = t(3);
         g.rejected_s = t(4);
         let flags = Flags {
@@ -267,8 +273,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             heading_steady: b(s.flags[1]),
             rest_seeded: b(s.flags[2]),
         };
-        self.phase = Phase::from_parts(b(s.flags[4]), t(8), flags);
-        self.mag_disturbed_s = t(9);
+        self.phase = Phase::from_parts(b(s.flags[4]), t(7), flags);
+        self.mag_disturbed_s = t(8);
         self.acc_start = n(s.samples[0]);
         self.mag_start = n(s.samples[1]);
         self.motion_bias = MotionBias::from_parts(&s.motion_bias);
@@ -287,7 +293,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             .chain(s.gyro_bias_rad_s)
             .chain(s.rest_lp.into_iter().flatten())
             .chain(s.mag_offset)
-            .chain(s.mag_offset_last)
+            .chain(s.mag_offset_fit)
             .chain(s.mag_fields.into_iter().flatten())
             .chain(s.timers_s.into_iter().flatten())
             .chain(s.samples)
@@ -320,11 +326,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             && s.flags
                 .iter()
                 .chain(s.mag_fields.iter().map(|f| &f[3]))
-                .chain(core::iter::once(&s.mag_offset_last[3]))
                 .chain(core::iter::once(&s.motion_bias[19]))
                 .all(|&f| f == F::ZERO || f == F::ONE)
             && s.samples.iter().all(|&c| whole(c))
             && s.timers_s.iter().all(|t| t[0] >= F::ZERO)
+            && s.timers_s[6][1] >= F::ZERO
             // The gate's flag is its timer against the threshold (`MagGate::disturbed`).
             && (s.flags[3] == F::ONE) == (s.timers_s[1][0] < p.heading.mag_min_undisturbed_s)
             && s.motion_bias[0] >= F::ZERO
@@ -335,6 +341,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 .iter()
                 .all(|b| b.abs() <= p.bias.bias_max_rad_s)
             && s.mag_offset.iter().all(|b| b.abs() <= max_mag)
+            // The fit's radius, 0 for none, is bounded like the gate's fields, and its mean
+            // direction is a mean of unit vectors.
+            && s.mag_offset_fit[3] >= F::ZERO
+            && s.mag_offset_fit[3] <= max_mag * F::TWO
+            && s.mag_offset_fit[..3].iter().all(|x| x.abs() <= F::ONE)
             && s.mag_fields.iter().all(|f| f[0].abs() <= max_mag * F::TWO)
             // Every field the gate holds has a positive norm (its provisional reference is
             // kept as the norm negated).
