@@ -167,7 +167,8 @@ fn a_decoupled_state_round_trips_bit_for_bit() {
         }
         let state = f.state();
         let json = serde_json::to_string(&state).unwrap();
-        assert!(json.starts_with(r#"{"format":3"#), "{json}");
+        let head = format!(r#"{{"format":{}"#, DecoupledState::<F>::FORMAT);
+        assert!(json.starts_with(&head), "{json}");
         let back: DecoupledState<F> = serde_json::from_str(&json).unwrap();
         // `==` on floats would take 0.0 for -0.0: compare the JSON, which keeps the sign.
         assert_eq!(serde_json::to_string(&back).unwrap(), json);
