@@ -506,8 +506,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         if !p.heading.learn_sensor_offset {
             return (mag, false);
         }
-        // Learned on every turning sample: a fit fed only the samples some test lets through
-        // (those the gate refuses) would see a part of the sphere that depends on the heading.
+        // Learned from turning samples whatever the gate says (one per 1/`FIT_RATE_HZ`): a fit
+        // fed only the samples some test lets through (those the gate refuses) would see a
+        // part of the sphere that depends on the heading.
         let still = p.bias.rest_gyro_rad_s;
         if rate2 >= still * still {
             if let Some(fit_dt_s) = self.mag_offset.due(dt_s) {
