@@ -11,6 +11,11 @@ the reading minus Earth's field rotated into the sensor (what the sensor sees be
 its mean and standard deviation per sensor axis in µT, then the least-squares sphere centre
 of the readings over the first 60 s and over the whole file (|m|² = 2·m·b + c, linear in b
 and c). Every 100th row is used (`--every N`). Files are read with `vqf_compare.load`.
+
+With `--fit-earth`, for recordings whose Earth field is not known (BROAD trials): over each
+third of the file, the field e (ENU) and the sensor-fixed offset b of m = Cᵀ·e + b fitted
+jointly by least squares from the truth C, with the RMS residual per axis (what neither
+explains: a field that does not turn with the sensor, or one that changes).
 """
 import argparse
 import os
@@ -32,10 +37,24 @@ def sphere_centre(m):
     return sol[:3]
 
 
+def earth_and_offset(q, m):
+    """Least squares of m = Cᵀ·e + b over rows of truth q (scalar first) and readings m."""
+    to_sensor = Rotation.from_quat(np.c_[q[:, 1:], q[:, 0]]).inv().as_matrix()
+    a = np.concatenate([to_sensor, np.broadcast_to(np.eye(3), to_sensor.shape)], axis=2)
+    sol, *_ = np.linalg.lstsq(a.reshape(-1, 6), m.reshape(-1), rcond=None)
+    residual = (a.reshape(-1, 6) @ sol - m.reshape(-1)).reshape(-1, 3)
+    return sol[:3], sol[3:], np.sqrt((residual**2).mean(axis=0))
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("files", nargs="+")
     ap.add_argument("--every", type=int, default=100, help="use every Nth row (default 100)")
+    ap.add_argument(
+        "--fit-earth",
+        action="store_true",
+        help="fit Earth's field and the offset jointly, per third of the file",
+    )
     args = ap.parse_args()
     earth = np.array([0.0, EARTH_UT * np.cos(DIP_RAD), -EARTH_UT * np.sin(DIP_RAD)])
     fmt = lambda v: "[" + ", ".join(f"{x:6.2f}" for x in v) + "]"
@@ -43,6 +62,13 @@ def main():
         name, rate, d = load(path)
         d = d[:: args.every]
         ok = np.all(np.isfinite(d[:, 9:13]), axis=1)
+        if args.fit_earth:
+            n = len(d)
+            for i, (lo, hi) in enumerate([(0, n // 3), (n // 3, 2 * n // 3), (2 * n // 3, n)]):
+                part = ok & (np.arange(n) >= lo) & (np.arange(n) < hi)
+                e, b, r = earth_and_offset(d[part, 9:13], d[part, 6:9])
+                print(f"{name} third {i + 1} earth {fmt(e)} offset {fmt(b)} residual rms {fmt(r)}")
+            continue
         q = d[ok, 9:13]
         seen = Rotation.from_quat(np.c_[q[:, 1:], q[:, 0]]).inv().apply(earth)
         extra = d[ok, 6:9] - seen

@@ -73,6 +73,11 @@ pub(super) struct NormDip<F: Real> {
 }
 
 impl<F: Real> NormDip<F> {
+    /// The field as a vector in ENU, pointing north (and down for a negative vertical).
+    fn nav(self) -> [F; 3] {
+        [F::ZERO, self.horizontal, self.vertical]
+    }
+
     fn of<M: Math<F>>(mag_nav: [F; 3], horizontal2: F) -> Self {
         let horizontal = M::sqrt(horizontal2);
         Self {
@@ -291,14 +296,12 @@ impl<F: Real> MagGate<F> {
 
     /// The best reference as a field vector in ENU (pointing north and down).
     pub(super) fn reference_nav(&self) -> Option<[F; 3]> {
-        let r = self.best_reference()?;
-        Some([F::ZERO, r.horizontal, r.vertical])
+        self.best_reference().map(NormDip::nav)
     }
 
     /// The confirmed reference as a field vector in ENU, if there is one.
     pub(super) fn confirmed_nav(&self) -> Option<[F; 3]> {
-        let r = self.reference.get()?;
-        Some([F::ZERO, r.horizontal, r.vertical])
+        self.reference.get().map(NormDip::nav)
     }
 
     /// Makes `field_nav` (finite, with a horizontal part) the confirmed reference, matched
@@ -518,8 +521,8 @@ impl<F: Real> MagGate<F> {
 }
 
 /// √x for x = (|ω|/`mag_new_gyro_rad_s`)² in (0, 1): two of Heron's steps from (1 + x)/2,
-/// divisions and adds only (a square-root kernel there cost 65 instructions an update on the
-/// M4F, spilling the gate's registers). Exact at 1, within 1 % from x = 0.1 (6 °/s at the
+/// divisions and adds only (a square-root kernel there spilled the gate's registers; the cost
+/// of each is in `docs/estimation.md`). Exact at 1, within 1 % from x = 0.1 (6 °/s at the
 /// defaults), 3 % at 1/16, and above the root below that: it counts rotation at the rest
 /// threshold (x = 0.01) as 15 % of full instead of 10 %.
 #[inline(always)]

@@ -48,7 +48,7 @@ use crate::vec3::{dot, sub};
 const MIN_SPREAD_INV: u32 = 100;
 
 /// The fit's rate. Magnetometers sample at 10–200 Hz, so a 1 kHz loop mostly sees the same
-/// reading again, and the fit is a low-pass over `tau_mag_s` (9 s), which a hundred readings a
+/// reading again, and the fit is a low-pass over `tau_mag_s` (9 s), which fifty readings a
 /// second resolve as well as a thousand. A loop slower than this fits every reading.
 const FIT_RATE_HZ: u32 = 50;
 
@@ -66,8 +66,9 @@ pub(super) struct MagOffset<F: Real> {
     pub(super) mean_dir: V3<F>,
     /// The sphere's radius, or NaN before the first reading.
     pub(super) radius: F,
-    /// Rotation seen since the readings last left the sphere, saturated at `tau_mag_s`, the
-    /// heading's time constant (short enough for a timer without carry, see `ShortTimer`).
+    /// Rotation with the readings on the sphere, less `OFF_SPHERE_WEIGHT` times the rotation
+    /// with them off it, saturated at `tau_mag_s`, the heading's time constant (short enough
+    /// for a timer without carry, see `ShortTimer`).
     pub(super) learned_s: ShortTimer<F>,
     /// Turning time since the last step of the fit, below 1/`FIT_RATE_HZ`.
     pub(super) pending_s: F,
@@ -166,27 +167,31 @@ impl<F: Real> MagOffset<F> {
         self.offset
     }
 
-    /// The reading without the estimated offset, once the readings have stayed on the sphere
-    /// for `tau_mag_s` of rotation and the offset is one the gate would notice: beyond
-    /// `mag_norm_rel` of the field. A smaller one is within what the gate accepts anyway, and
+    /// The reading without the estimated offset, once [`learned`](Self::learned) and the
+    /// offset is one the gate would notice: beyond `mag_norm_rel` of the field. A smaller one is within what the gate accepts anyway, and
     /// is as much the room's unevenness seen while moving as a magnet (BROAD's fast
     /// translation: 1 µT, which used would cost 2° of heading).
     pub(super) fn corrected(&self, mag: V3<F>, p: &DecoupledParams<F>) -> Option<V3<F>> {
         self.usable(p).then(|| sub(mag, self.offset))
     }
 
-    /// The reading without the estimated offset, once the readings have stayed on the sphere
-    /// for `tau_mag_s` of rotation, whatever the offset's size: what a refused field is
-    /// tried as, a second time.
+    /// The reading without the estimated offset, once [`learned`](Self::learned), whatever
+    /// the offset's size: what a refused field is tried as, a second time.
     pub(super) fn learned_field(&self, mag: V3<F>, p: &DecoupledParams<F>) -> Option<V3<F>> {
-        (self.learned_s.s() >= p.heading.tau_mag_s).then(|| sub(mag, self.offset))
+        self.learned(p).then(|| sub(mag, self.offset))
+    }
+
+    /// Whether the fit explains the readings: `tau_mag_s` of rotation learned (see
+    /// `learned_s`).
+    fn learned(&self, p: &DecoupledParams<F>) -> bool {
+        self.learned_s.s() >= p.heading.tau_mag_s
     }
 
     /// Whether [`corrected`](Self::corrected) gives a field.
     pub(super) fn usable(&self, p: &DecoupledParams<F>) -> bool {
         let limit = p.heading.mag_norm_rel * self.radius;
         let o = self.offset;
-        self.learned_s.s() >= p.heading.tau_mag_s && dot(o, o) > limit * limit
+        self.learned(p) && dot(o, o) > limit * limit
     }
 }
 

@@ -410,8 +410,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             verdict = self.offset_verdict(verdict, mag, &q_6d);
         } else if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
             // An offset the gate would not notice by itself (within `mag_norm_rel`) still
-            // decides the samples that noise takes just outside (a phone's 4 µT beside its
-            // vibration motor, BROAD trial 26): a refused field is tried without it.
+            // decides the samples that noise takes just outside (a phone's magnetised parts
+            // beside its vibration motor, `docs/estimation.md`): a refused field is tried
+            // without it.
             if let Some(c) = self.mag_offset.learned_field(mag, &self.params) {
                 let c_nav = q_6d.rotate_body_to_nav(c);
                 if self.mag_gate.matches::<M>(c_nav, &self.params) {
