@@ -52,31 +52,6 @@ impl<F: Real> Elapsed<F> {
         self.add_carried(dt_s + self.carry);
     }
 
-    /// Adds `dt_s`, but never beyond `cap_s` (a timer that only needs to reach a threshold
-    /// need not grow without bound). At the cap it costs a comparison. Every caller passes
-    /// the same cap at every call (a parameter fixed at construction).
-    #[inline]
-    pub(crate) fn add_up_to(&mut self, dt_s: F, cap_s: F) {
-        if self.s >= cap_s {
-            return;
-        }
-        // `add`, with the cap tested on the new total before anything is stored: each
-        // branch writes the timer once.
-        let y = dt_s + self.carry;
-        let t = self.s + y;
-        *self = if t >= cap_s {
-            Self {
-                s: cap_s,
-                carry: F::ZERO,
-            }
-        } else {
-            Self {
-                s: t,
-                carry: y - (t - self.s),
-            }
-        };
-    }
-
     /// Subtracts `dt_s` (finite, ≥ 0), never below zero.
     #[inline]
     pub(crate) fn sub_down_to_zero(&mut self, dt_s: F) {
@@ -222,16 +197,16 @@ mod tests {
 
     #[test]
     fn a_capped_timer_stays_at_its_cap() {
-        let mut t = Elapsed::<f32>::zero();
+        let mut t = ShortTimer::<f32>::zero();
         t.add_up_to(2.0, 1.5);
-        assert_eq!((t.s(), t.carry), (1.5, 0.0));
+        assert_eq!(t.s(), 1.5);
         t.add_up_to(1e-3, 1.5);
-        assert_eq!((t.s(), t.carry), (1.5, 0.0));
+        assert_eq!(t.s(), 1.5);
     }
 
     #[test]
     fn caps_and_floors_hold() {
-        let mut t = Elapsed::<f32>::zero();
+        let mut t = ShortTimer::<f32>::zero();
         for _ in 0..100 {
             t.add_up_to(0.1, 1.5);
         }
@@ -240,6 +215,14 @@ mod tests {
             t.sub_down_to_zero(0.1);
         }
         assert_eq!(t.s(), 0.0);
+        let mut e = Elapsed::<f32>::zero();
+        for _ in 0..15 {
+            e.add(0.1);
+        }
+        for _ in 0..100 {
+            e.sub_down_to_zero(0.1);
+        }
+        assert_eq!(e.s(), 0.0);
     }
 
     #[test]

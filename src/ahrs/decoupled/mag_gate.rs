@@ -230,8 +230,11 @@ pub(super) struct MagGate<F: Real> {
     /// alike, and it keeps its carry, so it counts exactly for as long as a field stays; a cap
     /// would cost a stored `settled_s` (or 12 instructions an update to compute it).
     pub(super) candidate_age_s: Elapsed<F>,
-    /// Rejection time spent from the budget `mag_max_rejection_s`.
-    pub(super) rejected_s: Elapsed<F>,
+    /// Rejection time spent from the budget `mag_max_rejection_s`, saturated there (60 s by
+    /// default: without a carry a step at 2 kHz is rounded by at most 0.4 %, see
+    /// `ShortTimer`, and the budget is a minute's scale, not a clock; the carry's word went
+    /// to the offset fit).
+    pub(super) rejected_s: ShortTimer<F>,
     /// cos(`mag_dip_rad`), −1 from 180° on: the dip test without a per-sample cosine.
     pub(super) cos_dip_max: F,
 }
@@ -250,7 +253,7 @@ impl<F: Real> MagGate<F> {
             candidate: Slot::none(),
             candidate_s: ShortTimer::zero(),
             candidate_age_s: Elapsed::zero(),
-            rejected_s: Elapsed::zero(),
+            rejected_s: ShortTimer::zero(),
             cos_dip_max,
         }
     }

@@ -3,38 +3,43 @@
 
 use crate::real::Real;
 
-/// The start phase of one correction (inclination or heading), in one `u32` (an enum of a
-/// count and a unit variant takes two):
+/// The start phase of one correction (inclination or heading), in one `u16` (an enum of a
+/// count and a unit variant takes two; the filter's two phases share a word):
 ///
 /// - *counting*: started from measurements, `n` samples seen. While 1/(n+1) is larger than
 ///   the low-pass gain, the estimate is their running mean (the best one from what was seen);
 ///   after that the low-pass takes over by itself.
-/// - *set* (`u32::MAX`): set from outside (`set_quaternion`, `set_heading`): the value is
+/// - *set* (`u16::MAX`): set from outside (`set_quaternion`, `set_heading`): the value is
 ///   trusted, and the low-pass continues from it at its normal gain, never as a running mean
 ///   that the next sample would replace.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) struct StartPhase(u32);
+pub(super) struct StartPhase(u16);
 
-/// The largest count: it saturates one below the mark of *set*. In f32 both round to 2³², so
-/// nothing changes; in f64 the count is 1 short after 4·10⁹ samples, 50 days at 1 kHz, where
-/// the running mean weighs 2.3·10⁻¹⁰ either way.
-const COUNT_MAX: u32 = u32::MAX - 1;
+/// The largest count, one below the mark of *set*: one sample more and the phase is *set*, so
+/// the running mean ends there whatever the low-pass gain (with no compare of its own on the
+/// path of every sample). By then it weighs a sample 1.5·10⁻⁵, and the low-pass that takes
+/// over weighs one less than that (its gain was still below the mean's), so the hand-over is
+/// as smooth as the one the gain makes. It comes first only where τ/2 exceeds 65 534 samples
+/// (the inclination's 3 s beyond 44 kHz, the heading's 9 s beyond 7 kHz) and in a heading
+/// start that sees no steady field for that long (gain 0: the mean of the doubtful fields
+/// then stays the heading until one is seen, as a mean of ever more of them would).
+const COUNT_MAX: u16 = u16::MAX - 1;
 
 impl StartPhase {
     /// No sample seen yet (the state of `new`, `reset`, and after gyro saturation).
     pub(super) const FRESH: Self = StartPhase(0);
 
     /// Set from outside.
-    pub(super) const SET: Self = StartPhase(u32::MAX);
+    pub(super) const SET: Self = StartPhase(u16::MAX);
 
     /// Counting, `n` samples seen (saturated at `COUNT_MAX`).
     pub(super) fn counting(n: u32) -> Self {
-        StartPhase(n.min(COUNT_MAX))
+        StartPhase(n.min(u32::from(COUNT_MAX)) as u16)
     }
 
     /// The samples seen while counting; `None` once set from outside.
     pub(super) fn count(self) -> Option<u32> {
-        (self != Self::SET).then_some(self.0)
+        (self != Self::SET).then_some(u32::from(self.0))
     }
 
     /// The running-mean count n + 1 of this sample, if the mean still weighs more than the
@@ -46,10 +51,10 @@ impl StartPhase {
         (k_lp * count < F::ONE).then_some(count)
     }
 
-    /// One more sample seen.
+    /// One more sample seen: past `COUNT_MAX`, *set* (the mean is over).
     #[inline]
     pub(super) fn advance(&mut self) {
-        if self.0 < COUNT_MAX {
+        if self != &Self::SET {
             self.0 += 1;
         }
     }
@@ -66,9 +71,12 @@ mod tests {
         assert_eq!(set.count(), None);
         assert_eq!(set.mean_count(0.0f32), None);
         let mut full = StartPhase::counting(u32::MAX);
-        assert_eq!(full.count(), Some(COUNT_MAX));
+        assert_eq!(full.count(), Some(u32::from(COUNT_MAX)));
+        assert_eq!(full.mean_count(0.0f32), Some(f32::from(u16::MAX)));
+        // One more and the mean is over, even at a gain of 0.
         full.advance();
-        assert_eq!(full.count(), Some(COUNT_MAX));
+        assert_eq!(full, StartPhase::SET);
+        assert_eq!(full.mean_count(0.0f32), None);
         let mut fresh = StartPhase::FRESH;
         assert_eq!(fresh.mean_count(0.5f32), Some(1.0));
         fresh.advance();

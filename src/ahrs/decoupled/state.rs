@@ -267,7 +267,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         };
         g.candidate_s = short(2);
         g.candidate_age_s = t(3);
-        g.rejected_s = t(4);
+        g.rejected_s = short(4);
         let flags = Flags {
             acc_starting: b(s.flags[0]),
             heading_steady: b(s.flags[1]),
