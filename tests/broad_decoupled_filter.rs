@@ -346,14 +346,16 @@ fn every_invalid_parameter_is_refused_by_name() {
 #[test]
 fn state_is_small_enough_for_a_flight_controller() {
     // The whole filter, parameters included, is a plain Copy struct: 512 bytes in f32 (124 of
-    // them parameters, 68 the magnetic gate, 76 the bias learner in motion, 44 the
-    // accelerometer trust), the budget set for it. The learner in motion, the accelerometer
+    // them parameters, 60 the magnetic gate, 44 the offset fit, 76 the bias learner in
+    // motion, 44 the accelerometer trust), the budget set for it. The learner in motion, the accelerometer
     // trust and the stage switches took it to 596, and the state was then packed back (absent
     // fields as NaN rather than Option, derived flags and caps recomputed, the flags in the
     // padding of the start phase, the carry dropped from timers capped at seconds, the gate's
     // provisional reference and its rotation time in the words of the confirmed reference and
     // of its undisturbed timer, each dead while the other is used, the candidate's age
-    // uncapped instead of a stored cap), with every result unchanged.
+    // uncapped instead of a stored cap), with every result unchanged. The offset fit's
+    // fitness took two words more, bought by start phases of a u16 each and a rejection
+    // budget without a carry.
     let bytes = std::mem::size_of::<DecoupledFilter<f32>>();
     eprintln!("DecoupledFilter<f32>: {bytes} bytes");
     assert!(bytes <= 512, "{bytes} bytes");

@@ -478,3 +478,74 @@ fn the_vertical_bias_is_learned_from_the_field_without_the_offset() {
         );
     }
 }
+
+/// A drone restarted in the air: its motors' field (`magnet_ut`, sensor frame) is on the
+/// sensor from the first sample, and the reference was confirmed from the raw field, the
+/// motors' field inside (set here as a saved reference; a slow yaw lets the gate confirm such
+/// a field). Yawing at 5 °/s for 300 s. Returns the confirmed reference's strength (µT) 60 s
+/// in and the heading RMS (°) over the last 120 s.
+fn air_start_with_a_wrong_reference(magnet_ut: [f64; 3], seed: u64) -> (f64, f64) {
+    const DT: f64 = 0.01;
+    const RATE_DEG_S: f64 = 5.0;
+    let mut sensor = Sensor::new(seed);
+    let mut f = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+    let mut truth = q([1.0, 0.3, 0.0], 3.0);
+    let with_magnet = |m: [f64; 3]| [0, 1, 2].map(|i| m[i] + magnet_ut[i]);
+    let (_, a, m) = sensor.sample(truth, [0.0; 3]);
+    let raw = with_magnet(m);
+    f.initialize(cast(a), Some(cast(raw))).unwrap();
+    f.set_mag_reference_enu(cast(truth.rotate_body_to_nav(raw)))
+        .unwrap();
+    let step = q([0.0, 0.0, 1.0], RATE_DEG_S * DT);
+    let strength = |f: &DecoupledFilter<f32>| {
+        f.mag_reference_enu().map_or(f64::NAN, |r| {
+            r.iter().map(|&x| f64::from(x).powi(2)).sum::<f64>().sqrt()
+        })
+    };
+    let (mut at_60_s, mut sq) = (f64::NAN, vec![]);
+    for k in 1..=(300.0 / DT) as usize {
+        truth = (step * truth).normalize_or_identity().into_inner();
+        let w = truth.rotate_nav_to_body([0.0, 0.0, RATE_DEG_S.to_radians()]);
+        let (g, a, m) = sensor.sample(truth, w);
+        f.update(cast(g), cast(a), Some(cast(with_magnet(m))), DT as f32);
+        sq.push(
+            split_error(to_f64(f.quaternion().into_inner()), truth)
+                .0
+                .powi(2),
+        );
+        if k == (60.0 / DT) as usize {
+            at_60_s = strength(&f);
+        }
+    }
+    let last = &sq[sq.len() - (120.0 / DT) as usize..];
+    (
+        at_60_s,
+        (last.iter().sum::<f64>() / last.len() as f64).sqrt(),
+    )
+}
+
+#[test]
+fn a_reference_confirmed_with_the_motors_field_in_it_is_replaced() {
+    // While the sensor turns, a learned offset that explains how the raw strength varies is
+    // real: once the field without it is refused and the raw one matches the reference, the
+    // reference is what is wrong, and the field without the offset replaces it. (Disproving
+    // the offset instead, the reference was still 6 % too strong at 60 s, and came back only
+    // as it followed the field, over minutes.) The magnet points north at the start, so the
+    // raw field is 14 % stronger than Earth's and dips 12° less. The heading bound is loose:
+    // the field is adopted while the offset is still a few µT off, and the heading then
+    // settles with the fit (0.2° RMS over the last 120 s; disproving the offset instead gave
+    // 0.05° there, and the heading back within 5° about 10 s sooner).
+    let earth = MAG_ENU.iter().map(|x| x * x).sum::<f64>().sqrt();
+    for (seed, magnet) in [
+        (1, [0.0, 12.0, 0.0]),
+        (2, [0.0, 12.0, 0.0]),
+        (3, [2.0, 12.0, -2.0]),
+    ] {
+        let (at_60_s, rms) = air_start_with_a_wrong_reference(magnet, seed);
+        eprintln!("seed {seed}: reference {at_60_s:.1} µT at 60 s (Earth's {earth:.1}), heading RMS {rms:.2}° over the last 120 s");
+        assert!(
+            (at_60_s - earth).abs() < 0.03 * earth && rms < 1.0,
+            "seed {seed}: reference {at_60_s} µT, heading RMS {rms}°"
+        );
+    }
+}

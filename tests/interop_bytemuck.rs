@@ -91,9 +91,9 @@ fn a_decoupled_state_casts_to_flash_words_and_back() {
         );
     }
     let state = f.state();
-    // As flash words (114 of them) and as bytes, the way firmware writes a page.
+    // As flash words (116 of them) and as bytes, the way firmware writes a page.
     let words: &[f32] = bytemuck::cast_slice(core::slice::from_ref(&state));
-    assert_eq!(words.len(), 114);
+    assert_eq!(words.len(), 116);
     assert_eq!(
         words[0],
         DecoupledState::<f32>::FORMAT as f32,

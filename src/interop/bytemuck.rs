@@ -42,7 +42,7 @@ pod!(ZyxEuler, 3, f32, f64);
 pod!(AnoEuler, 3, f32, f64);
 pod!(MagCalibration, 16, f32, f64);
 pod!(AccelCalibration, 13, f32, f64);
-pod!(DecoupledState, 114, f32, f64);
+pod!(DecoupledState, 116, f32, f64);
 
 // SAFETY: `#[repr(C)]` around one `Quaternion<f32>` / `Quaternion<f64>` (checked: same size),
 // which has no padding (above); `NoUninit` asks nothing of the bit patterns.

@@ -181,7 +181,7 @@ through_mirror!(
         gyro_bias_rad_s: [F; 3],
         rest_lp: [[F; 3]; 2],
         mag_offset: [F; 3],
-        mag_offset_fit: [F; 4],
+        mag_offset_fit: [F; 6],
         mag_fields: [[F; 4]; 4],
         timers_s: [[F; 2]; 9],
         samples: [F; 2],

@@ -321,6 +321,18 @@ impl<F: Real> MagGate<F> {
         self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
     }
 
+    /// Makes the smoothed field the gate last judged the confirmed reference, matched from now
+    /// on; `false` (nothing changed) before the first field.
+    pub(super) fn adopt_current(&mut self, p: &DecoupledParams<F>) -> bool {
+        let Some(c) = self.current.get() else {
+            return false;
+        };
+        self.reference = Reference::confirmed(c);
+        self.candidate = Slot::none();
+        self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
+        true
+    }
+
     /// How long the field has been refused, less twice the time it was used since (the
     /// rejection budget spent).
     pub(super) fn refused_s(&self) -> F {

@@ -52,6 +52,13 @@ const MIN_SPREAD_INV: u32 = 100;
 /// second resolve as well as a thousand. A loop slower than this fits every reading.
 const FIT_RATE_HZ: u32 = 50;
 
+/// The share of the raw field's strength variation the offset must explain to prove itself:
+/// more than 1 − 1/`UNEXPLAINED_INV` (half). An offset that explains more of it than it
+/// leaves is the better account of the readings; the raw field is, where the readings turn
+/// about one axis only (a sphere through their circle is not unique), or where the field
+/// changes with the place rather than the orientation.
+const UNEXPLAINED_INV: u32 = 2;
+
 /// How much more an off-sphere reading takes from the learned time than an on-sphere one adds:
 /// the fit counts as explaining the readings while fewer than one in this many leave the
 /// sphere (a magnet that came or went moves them all, and is unlearned within `tau_mag_s` /
@@ -72,6 +79,13 @@ pub(super) struct MagOffset<F: Real> {
     pub(super) learned_s: ShortTimer<F>,
     /// Turning time since the last step of the fit, below 1/`FIT_RATE_HZ`.
     pub(super) pending_s: F,
+    /// The raw readings' strength, low-passed like the radius (NaN before the second step).
+    pub(super) raw_norm: F,
+    /// The mean square of the raw strength's deviation from `raw_norm`, less
+    /// `UNEXPLAINED_INV` times that of the readings' from the sphere, both clipped like the
+    /// radius's step: positive once the offset explains the share of the variation
+    /// `UNEXPLAINED_INV` asks for.
+    pub(super) fitness: F,
 }
 
 impl<F: Real> MagOffset<F> {
@@ -82,6 +96,8 @@ impl<F: Real> MagOffset<F> {
             radius: nan(),
             learned_s: ShortTimer::zero(),
             pending_s: F::ZERO,
+            raw_norm: nan(),
+            fitness: F::ZERO,
         }
     }
 
@@ -131,6 +147,17 @@ impl<F: Real> MagOffset<F> {
         let on_sphere = off_by.abs() <= limit;
         let residual = at_most(at_least(off_by, -limit), limit);
         let mean = lowpass(&mut self.mean_dir, u, k);
+        let m2 = dot(mag, mag);
+        if m2 > F::ZERO {
+            let raw_n = m2 * M::inv_sqrt(m2);
+            if self.raw_norm.is_nan() {
+                self.raw_norm = raw_n;
+            }
+            self.raw_norm += k * (raw_n - self.raw_norm);
+            let raw = at_most(at_least(raw_n - self.raw_norm, -limit), limit);
+            let w = raw * raw - F::from_u32(UNEXPLAINED_INV) * residual * residual;
+            self.fitness += k * (w - self.fitness);
+        }
         // Bounded like the gate's fields: a radius no magnetometer could have measured.
         self.radius = at_most(self.radius + k * residual, F::TWO * p.gate.max_mag_ut);
         let spread = F::ONE - dot(mean, mean);
@@ -185,6 +212,12 @@ impl<F: Real> MagOffset<F> {
     /// `learned_s`).
     fn learned(&self, p: &DecoupledParams<F>) -> bool {
         self.learned_s.s() >= p.heading.tau_mag_s
+    }
+
+    /// Whether the offset explains how the raw field's strength varies (see
+    /// `UNEXPLAINED_INV`) better than the raw field does.
+    pub(super) fn proven(&self) -> bool {
+        self.fitness > F::ZERO
     }
 
     /// Whether [`corrected`](Self::corrected) gives a field.
@@ -252,6 +285,28 @@ mod tests {
         let slow = run_at(b, 1.0, 180.0, 0.04).offset();
         assert!((fast[0] - slow[0]).abs() < 0.2 && (fast[1] - slow[1]).abs() < 0.2);
         assert!((fast[0] - b[0]).abs() < 0.5 && (slow[1] - b[1]).abs() < 0.5);
+    }
+
+    #[test]
+    fn an_offset_is_proven_only_where_it_explains_the_raw_strength() {
+        // A magnet on a yawing sensor: the raw strength swings with the yaw, the corrected
+        // one does not.
+        let proven = run([9.0, -4.0, 2.0], 1.0, 120.0);
+        assert!(proven.proven(), "{}", proven.fitness);
+        // No magnet: whatever centre the fit holds, the raw strength is as steady as the
+        // corrected one, and the raw field stays the better account.
+        let none = run([0.0; 3], 1.0, 120.0);
+        assert!(!none.proven(), "{}", none.fitness);
+        // A wrong centre along the axis the sensor turns about (the readings' circle lies on
+        // a sphere around it too) is not proven either.
+        let p = DecoupledParams::<f32>::default();
+        let mut wrong = MagOffset::<f32>::new();
+        wrong.offset = [0.0, 0.0, 10.0];
+        for i in 0..(120.0 / 0.02) as u32 {
+            let m = reading(i as f32 * 0.02, 5f32.to_radians(), [0.0; 3], 1.0);
+            wrong.learn::<Libm>(m, None, 0.02, &p);
+        }
+        assert!(!wrong.proven(), "{}", wrong.fitness);
     }
 
     #[test]

@@ -407,7 +407,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             MagUse::Used
         };
         if offset_used {
-            verdict = self.offset_verdict(verdict, mag, &q_6d);
+            verdict = self.offset_verdict(verdict, mag, &q_6d, rate2);
         } else if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
             // An offset the gate would not notice by itself (within `mag_norm_rel`) still
             // decides the samples that noise takes just outside (a phone's magnetised parts
@@ -531,10 +531,26 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
     }
 
-    /// The gate's verdict on a field without the sensor offset: used, it is `Offset`. Refused
-    /// for `mag_new_first_s` (the shortest confirmation) while the raw field matches the
-    /// reference, the offset is disproved (the magnet is gone) and the fit starts again.
-    fn offset_verdict(&mut self, verdict: MagUse, raw: V3<F>, q_6d: &Quaternion<F>) -> MagUse {
+    /// The gate's verdict on a field without the sensor offset (`corrected_nav`, in the
+    /// inclination-corrected frame): used, it is `Offset`. Refused for `mag_new_first_s` (the
+    /// shortest confirmation) while the raw field matches the reference, one of the two is
+    /// wrong, and which depends on whether the sensor turns:
+    /// - Turning, with the readings still on the fit's sphere (a magnet that went would have
+    ///   taken them off it, and the offset out of use within `tau_mag_s`/10) and the offset
+    ///   [proven](MagOffset::proven) (it explains how the raw strength varies): the offset is
+    ///   real, and the reference was confirmed from a field with it inside. A drone restarted
+    ///   in the air has its motors' field from the first sample, and a slow yaw lets that
+    ///   field pass for Earth's. The corrected field becomes the reference.
+    /// - Otherwise the raw field is believed: not turning, the fit learns nothing and cannot
+    ///   see a magnet go; unproven, the raw field's strength is as steady as the corrected
+    ///   one's. The offset is disproved and the fit starts again.
+    fn offset_verdict(
+        &mut self,
+        verdict: MagUse,
+        raw: V3<F>,
+        q_6d: &Quaternion<F>,
+        rate2: F,
+    ) -> MagUse {
         let p = &self.params;
         match verdict {
             MagUse::Used => MagUse::Offset,
@@ -542,6 +558,13 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 if self.mag_gate.refused_s() >= p.heading.mag_new_first_s
                     && self.mag_gate.matches::<M>(q_6d.rotate_body_to_nav(raw), p) =>
             {
+                let still = p.bias.rest_gyro_rad_s;
+                if rate2 >= still * still
+                    && self.mag_offset.proven()
+                    && self.mag_gate.adopt_current(p)
+                {
+                    return MagUse::Offset;
+                }
                 self.mag_offset = MagOffset::new();
                 verdict
             }

@@ -68,8 +68,10 @@ pub struct DecoupledState<F: Real> {
     /// The sensor-fixed magnetic offset, sensor frame.
     pub mag_offset: [F; 3],
     /// The offset's sphere fit: the running mean direction of the readings from the centre
-    /// (sensor frame) and the sphere's radius, or all 0 before the first reading.
-    pub mag_offset_fit: [F; 4],
+    /// (sensor frame), the sphere's radius, the raw readings' mean strength (0 before the
+    /// fit's second step) and the offset's fitness (how much more of the raw strength's
+    /// variation it explains than it leaves), or all 0 before the first reading.
+    pub mag_offset_fit: [F; 6],
     /// The magnetic gate's smoothed field, reference, candidate and provisional reference
     /// (present only while no reference is confirmed), each (norm, horizontal, vertical,
     /// present).
@@ -101,7 +103,7 @@ const COUNT_MAX: u32 = 1 << 24;
 
 impl<F: Real> DecoupledState<F> {
     /// The layout version this crate writes and reads.
-    pub const FORMAT: u32 = 4;
+    pub const FORMAT: u32 = 5;
 }
 
 fn flag<F: Real>(b: bool) -> F {
@@ -166,10 +168,15 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             rest_lp: [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2],
             mag_offset: o.offset,
             mag_offset_fit: if o.radius.is_nan() {
-                [F::ZERO; 4]
+                [F::ZERO; 6]
             } else {
                 let [x, y, z] = o.mean_dir;
-                [x, y, z, o.radius]
+                let raw = if o.raw_norm.is_nan() {
+                    F::ZERO
+                } else {
+                    o.raw_norm
+                };
+                [x, y, z, o.radius, raw, o.fitness]
             },
             mag_fields: [
                 field(g.current.get()),
@@ -243,9 +250,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.rest.still_s = short(0);
         let o = &mut self.mag_offset;
         o.offset = s.mag_offset;
-        let [x, y, z, radius] = s.mag_offset_fit;
+        let [x, y, z, radius, raw_norm, fitness] = s.mag_offset_fit;
         o.mean_dir = [x, y, z];
         o.radius = if radius > F::ZERO { radius } else { nan() };
+        o.raw_norm = if raw_norm > F::ZERO { raw_norm } else { nan() };
+        o.fitness = fitness;
         let [learned_s, pending_s] = s.timers_s[6];
         o.learned_s = ShortTimer::from_parts([learned_s, F::ZERO]);
         o.pending_s = pending_s;
@@ -341,10 +350,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 .iter()
                 .all(|b| b.abs() <= p.bias.bias_max_rad_s)
             && s.mag_offset.iter().all(|b| b.abs() <= max_mag)
-            // The fit's radius, 0 for none, is bounded like the gate's fields, and its mean
-            // direction is a mean of unit vectors.
-            && s.mag_offset_fit[3] >= F::ZERO
-            && s.mag_offset_fit[3] <= max_mag * F::TWO
+            // The fit's radius and the raw strength, 0 for none, are bounded like the gate's
+            // fields, and its mean direction is a mean of unit vectors.
+            && s.mag_offset_fit[3..5]
+                .iter()
+                .all(|&r| r >= F::ZERO && r <= max_mag * F::TWO)
             && s.mag_offset_fit[..3].iter().all(|x| x.abs() <= F::ONE)
             && s.mag_fields.iter().all(|f| f[0].abs() <= max_mag * F::TWO)
             // Every field the gate holds has a positive norm (its provisional reference is
