@@ -24,24 +24,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from vqf_compare import load  # noqa: E402  (same directory)
-
-
-def error_quaternion(est, ref):
-    """e = est ⊗ ref⁻¹ (scalar first), sign chosen so that e0 ≥ 0."""
-    w1, x1, y1, z1 = est.T
-    w2, x2, y2, z2 = ref[:, 0], -ref[:, 1], -ref[:, 2], -ref[:, 3]
-    e = np.stack(
-        [
-            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
-        ],
-        axis=1,
-    )
-    e /= np.linalg.norm(e, axis=1, keepdims=True)
-    return e * np.where(e[:, :1] < 0, -1.0, 1.0)
+from vqf_compare import error_quaternion, load  # noqa: E402  (same directory)
 
 
 def analyse(path, qdir):
@@ -59,7 +42,8 @@ def analyse(path, qdir):
     if keep.sum() < 10:
         return f"{name}: fewer than 10 scored samples"
     est, ref = est[keep], ref[keep] / np.linalg.norm(ref[keep], axis=1, keepdims=True)
-    e = error_quaternion(est / np.linalg.norm(est, axis=1, keepdims=True), ref)
+    e = error_quaternion(est, ref)
+    e *= np.where(e[:, :1] < 0, -1.0, 1.0)
     deg = 180.0 / math.pi
     h = 2.0 * np.arctan2(e[:, 3], e[:, 0]) * deg
     tilt_east, tilt_north = 2.0 * e[:, 1] * deg, 2.0 * e[:, 2] * deg

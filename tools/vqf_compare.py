@@ -50,12 +50,10 @@ def load(path):
     return name, rate, np.array(rows, dtype=float)
 
 
-def rmse_deg(est, data):
-    """BROAD's metric: e = est ⊗ ref⁻¹, total/heading/inclination RMSE in degrees."""
-    ref = data[:, 9:13]
-    scored = (data[:, 13] == 1) & np.all(np.isfinite(ref), axis=1)
-    a = est[scored] / np.linalg.norm(est[scored], axis=1, keepdims=True)
-    b = ref[scored] / np.linalg.norm(ref[scored], axis=1, keepdims=True)
+def error_quaternion(est, ref):
+    """e = est ⊗ ref⁻¹ (rows scalar first, each normalised first), normalised."""
+    a = est / np.linalg.norm(est, axis=1, keepdims=True)
+    b = ref / np.linalg.norm(ref, axis=1, keepdims=True)
     w1, x1, y1, z1 = a.T
     w2, x2, y2, z2 = b[:, 0], -b[:, 1], -b[:, 2], -b[:, 3]
     e = np.stack(
@@ -67,7 +65,14 @@ def rmse_deg(est, data):
         ],
         axis=1,
     )
-    e /= np.linalg.norm(e, axis=1, keepdims=True)
+    return e / np.linalg.norm(e, axis=1, keepdims=True)
+
+
+def rmse_deg(est, data):
+    """BROAD's metric: e = est ⊗ ref⁻¹, total/heading/inclination RMSE in degrees."""
+    ref = data[:, 9:13]
+    scored = (data[:, 13] == 1) & np.all(np.isfinite(ref), axis=1)
+    e = error_quaternion(est[scored], ref[scored])
     total = 2 * np.arccos(np.minimum(np.abs(e[:, 0]), 1))
     with np.errstate(divide="ignore"):
         heading = np.where(e[:, 0] == 0, math.pi, 2 * np.arctan(np.abs(e[:, 3] / e[:, 0])))
