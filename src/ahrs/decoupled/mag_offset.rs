@@ -59,6 +59,12 @@ const FIT_RATE_HZ: u32 = 50;
 /// changes with the place rather than the orientation.
 const UNEXPLAINED_INV: u32 = 2;
 
+/// The least swing of the raw strength an offset must explain to prove itself, as a fraction
+/// 1/`PROVEN_MIN_INV` of the field (RMS; 0.5 µT of Earth's 49 µT, a magnetometer's noise): a
+/// field that turns with the world, and rounding, leave the strength as steady as that, and an
+/// offset that swings it less turns the heading by less than its own estimate is worth.
+const PROVEN_MIN_INV: u32 = 100;
+
 /// How much more an off-sphere reading takes from the learned time than an on-sphere one adds:
 /// the fit counts as explaining the readings while fewer than one in this many leave the
 /// sphere (a magnet that came or went moves them all, and is unlearned within `tau_mag_s` /
@@ -195,9 +201,11 @@ impl<F: Real> MagOffset<F> {
     }
 
     /// The reading without the estimated offset, once [`learned`](Self::learned) and the
-    /// offset is one the gate would notice: beyond `mag_norm_rel` of the field. A smaller one is within what the gate accepts anyway, and
-    /// is as much the room's unevenness seen while moving as a magnet (BROAD's fast
-    /// translation: 1 µT, which used would cost 2° of heading).
+    /// offset is either one the gate would notice (beyond `mag_norm_rel` of the field) or
+    /// [proven](Self::proven). A smaller one the raw field explains as well is as much the
+    /// room's unevenness seen while moving as a magnet (BROAD's fast translation: 1 µT, which
+    /// used would cost 2° of heading); a proven one turns the heading by up to its size over
+    /// the horizontal field (a drone's 4 µT: 10°) though the gate accepts the raw field.
     pub(super) fn corrected(&self, mag: V3<F>, p: &DecoupledParams<F>) -> Option<V3<F>> {
         self.usable(p).then(|| sub(mag, self.offset))
     }
@@ -215,16 +223,19 @@ impl<F: Real> MagOffset<F> {
     }
 
     /// Whether the offset explains how the raw field's strength varies (see
-    /// `UNEXPLAINED_INV`) better than the raw field does.
+    /// `UNEXPLAINED_INV`) better than the raw field does, by more than noise
+    /// (`PROVEN_MIN_INV`).
     pub(super) fn proven(&self) -> bool {
-        self.fitness > F::ZERO
+        // NaN before the first reading: not proven.
+        let floor = self.radius / F::from_u32(PROVEN_MIN_INV);
+        self.fitness > floor * floor
     }
 
     /// Whether [`corrected`](Self::corrected) gives a field.
     pub(super) fn usable(&self, p: &DecoupledParams<F>) -> bool {
         let limit = p.heading.mag_norm_rel * self.radius;
         let o = self.offset;
-        self.learned(p) && dot(o, o) > limit * limit
+        self.learned(p) && (dot(o, o) > limit * limit || self.proven())
     }
 }
 
@@ -307,6 +318,25 @@ mod tests {
             wrong.learn::<Libm>(m, None, 0.02, &p);
         }
         assert!(!wrong.proven(), "{}", wrong.fitness);
+    }
+
+    #[test]
+    fn a_small_proven_offset_is_used() {
+        // 4 µT on a yawing sensor, below the 4.9 µT the gate would notice: it turns the
+        // heading by up to 10°, and proven, it is taken out.
+        let p = DecoupledParams::<f32>::default();
+        let b = [-2.8, 2.9, 0.0];
+        let fit = run(b, 1.0, 180.0);
+        assert!(dot(b, b) < (p.heading.mag_norm_rel * fit.radius).powi(2));
+        assert!(fit.proven(), "{}", fit.fitness);
+        let m = [10.0, 20.0, -40.0];
+        let c = fit.corrected(m, &p).expect("used");
+        let o = fit.offset();
+        assert_eq!(c, sub(m, o));
+        assert!(
+            (o[0] - b[0]).abs() < 0.5 && (o[1] - b[1]).abs() < 0.5,
+            "{o:?}"
+        );
     }
 
     #[test]

@@ -409,8 +409,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         if offset_used {
             verdict = self.offset_verdict(verdict, mag, &q_6d, rate2);
         } else if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
-            // An offset the gate would not notice by itself (within `mag_norm_rel`) still
-            // decides the samples that noise takes just outside (a phone's magnetised parts
+            // An offset the gate would not notice by itself (within `mag_norm_rel`), and not
+            // proven, still decides the samples that noise takes just outside (a phone's magnetised parts
             // beside its vibration motor, `docs/estimation.md`): a refused field is tried
             // without it.
             if let Some(c) = self.mag_offset.learned_field(mag, &self.params) {

@@ -101,9 +101,10 @@ pub struct HeadingParams<F: Real> {
     /// filter, and no reference is learned.
     pub reject_disturbances: bool,
     /// Learn a magnet fixed to the sensor (a constant offset in the sensor frame) while the
-    /// sensor turns, and judge the field without it once it is learned and larger than
-    /// `mag_norm_rel` of the field (the raw field is judged at rest); a smaller one is taken
-    /// from a refused field that then matches the reference (default on).
+    /// sensor turns, and judge the field without it once it is learned and either larger than
+    /// `mag_norm_rel` of the field or explaining more than half of how the raw field's
+    /// strength varies (the raw field is judged at rest); a smaller unproven one is taken from
+    /// a refused field that then matches the reference (default on).
     pub learn_sensor_offset: bool,
     /// Time constant of the heading correction (default 9 s): slower than inclination because
     /// indoor magnetic fields are less trustworthy than gravity.
