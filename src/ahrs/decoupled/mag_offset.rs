@@ -33,6 +33,13 @@
 //! subtracted until the fit explains the readings again; vibration and spikes that leave the
 //! sphere once in a while do not stop it.
 //!
+//! Whether b is real is a second question, answered by the raw field's strength: with a
+//! magnet on the sensor it swings as the sensor turns, and b takes the swing out; a field fixed
+//! in the room, or a centre the fit drew along the axis of a single-axis turn, leaves the raw
+//! strength as steady as the corrected one. An offset that explains more than half of that
+//! swing is *proven* (`UNEXPLAINED_INV`): it is used however small, and while the sensor turns
+//! it outweighs a reference that the raw field matches.
+//!
 //! The fit runs at `FIT_RATE_HZ` (its turning time summed between steps), not per sample.
 
 use super::kernels::{at_least, at_most, lowpass, lowpass_gain, nan, V3};

@@ -410,9 +410,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             verdict = self.offset_verdict(verdict, mag, &q_6d, rate2);
         } else if matches!(verdict, MagUse::Disturbed | MagUse::Fallback) {
             // An offset the gate would not notice by itself (within `mag_norm_rel`), and not
-            // proven, still decides the samples that noise takes just outside (a phone's magnetised parts
-            // beside its vibration motor, `docs/estimation.md`): a refused field is tried
-            // without it.
+            // proven, still decides the samples that noise takes just outside (a phone's
+            // magnetised parts beside its vibration motor, `docs/estimation.md`): a refused
+            // field is tried without it.
             if let Some(c) = self.mag_offset.learned_field(mag, &self.params) {
                 let c_nav = q_6d.rotate_body_to_nav(c);
                 if self.mag_gate.matches::<M>(c_nav, &self.params) {
@@ -531,10 +531,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
     }
 
-    /// The gate's verdict on a field without the sensor offset (`corrected_nav`, in the
-    /// inclination-corrected frame): used, it is `Offset`. Refused for `mag_new_first_s` (the
-    /// shortest confirmation) while the raw field matches the reference, one of the two is
-    /// wrong, and which depends on whether the sensor turns:
+    /// The gate's verdict on a field without the sensor offset (`raw` is the reading with it,
+    /// sensor frame): used, it is `Offset`. Refused for `mag_new_first_s` (the shortest
+    /// confirmation) while the raw field matches the reference, one of the two is wrong, and
+    /// which depends on whether the sensor turns (`rate2`, as `feed_magnetometer`'s):
     /// - Turning, with the readings still on the fit's sphere (a magnet that went would have
     ///   taken them off it, and the offset out of use within `tau_mag_s`/10) and the offset
     ///   [proven](MagOffset::proven) (it explains how the raw strength varies): the offset is
