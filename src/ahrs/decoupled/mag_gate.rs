@@ -315,10 +315,7 @@ impl<F: Real> MagGate<F> {
         horizontal2: F,
         p: &DecoupledParams<F>,
     ) {
-        let r = NormDip::of::<M>(field_nav, horizontal2);
-        self.reference = Reference::confirmed(r);
-        self.candidate = Slot::none();
-        self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
+        self.confirm(NormDip::of::<M>(field_nav, horizontal2), p);
     }
 
     /// Makes the smoothed field the gate last judged the confirmed reference, matched from now
@@ -327,10 +324,15 @@ impl<F: Real> MagGate<F> {
         let Some(c) = self.current.get() else {
             return false;
         };
-        self.reference = Reference::confirmed(c);
+        self.confirm(c, p);
+        true
+    }
+
+    /// `r` as the confirmed reference, matched from now on, with no candidate beside it.
+    fn confirm(&mut self, r: NormDip<F>, p: &DecoupledParams<F>) {
+        self.reference = Reference::confirmed(r);
         self.candidate = Slot::none();
         self.undisturbed_s.set(p.heading.mag_min_undisturbed_s);
-        true
     }
 
     /// How long the field has been refused, less twice the time it was used since (the

@@ -67,11 +67,12 @@
 //!   fitted from the readings alone (and, while the gate refuses the field, from their
 //!   difference from the confirmed reference, which places what the rotation has not shown:
 //!   the vertical part, for a yaw alone). Once the readings stay on the sphere and the offset
-//!   is one the gate would notice, the gate judges the reading without it, so that a
-//!   reference can be confirmed from that field; at rest, and once the raw field disproves
-//!   it, the raw field is judged again. A smaller offset is tried on a refused field. A
-//!   reading off the sphere moves the fit by a bounded step, and the offset is bounded per
-//!   axis by `max_mag_ut`.
+//!   is one the gate would notice, or proven (it explains how the raw strength swings as the
+//!   sensor turns), the gate judges the reading without it, so that a reference can be
+//!   confirmed from that field; a proven offset also replaces a reference confirmed with it
+//!   inside. At rest, and once the raw field disproves it, the raw field is judged again. A
+//!   smaller unproven offset is tried on a refused field. A reading off the sphere moves the
+//!   fit by a bounded step, and the offset is bounded per axis by `max_mag_ut`.
 //! - *Start*: the accelerometer low-pass starts as one running mean (gain 1/(n+1)) until its
 //!   own gain is larger, so inclination is right within about `tau_acc_s`/2 from any start,
 //!   moving or tilted. The heading starts from the running mean of the field in the gyro
