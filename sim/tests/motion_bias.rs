@@ -13,7 +13,9 @@ mod common;
 
 use attitude::ahrs::{DecoupledFilter, DecoupledParams};
 use attitude_sim::profile::{Profile, Scenario};
-use attitude_sim::sensors::Recording;
+use attitude_sim::rng::Rng;
+use attitude_sim::sensors::{record, Recording, Vibration};
+use attitude_sim::truth::{Kinematics, Motion};
 
 fn decoupled() -> DecoupledFilter<f32> {
     DecoupledFilter::new(DecoupledParams::default()).unwrap()
@@ -95,6 +97,46 @@ fn the_same_motion_gives_the_same_accuracy_at_every_rate_from_50_hz_to_2_khz() {
             hi - lo <= SAME_ACCURACY_DEG,
             "{}: {totals:.3?}",
             profile.name()
+        );
+    }
+}
+
+/// The steady turn with its rotors running: a motion's vibration follows its throttle, which
+/// the turn, a motion without thrust, leaves at zero.
+struct WithRotors(Box<dyn Motion>);
+
+impl Motion for WithRotors {
+    fn at(&self, t_s: f64) -> Kinematics {
+        Kinematics {
+            throttle: 1.0,
+            ..self.0.at(t_s)
+        }
+    }
+}
+
+/// Rotor vibration is no linear acceleration: the bias learner judges a block's mean
+/// accelerometer, not one sample, so the steady turn with a multicopter's vibration (four rotors
+/// near 150 Hz, 1.5 m/s² per rotor and axis as the flight profile has, twice that along z) learns
+/// the bias as it does without. Judged on one sample, most blocks were refused, and seed 21 was
+/// 1.54° off at worst over 50–60 s (0.19° now).
+#[test]
+fn rotor_vibration_does_not_keep_the_bias_from_being_learned() {
+    for (rate_hz, seed) in [(1000.0, 21), (2000.0, 22)] {
+        let profile = Profile::Turning;
+        let motion = WithRotors(profile.motion(seed, 60.0));
+        // Its own stream: the vibration's draws must not shift the profile's sensor draws.
+        let mut rng = Rng::new(seed, 0x7669_6272);
+        let mut spec = profile.sensors(rate_hz, &mut rng);
+        spec.vibration = Some(Vibration::random(&mut rng, 150.0, 1.5, 0.02));
+        let rec = record(&motion, &spec, 60.0, &mut rng);
+        let est = common::run(&mut decoupled(), &rec);
+        let (worst, rms) = worst_and_rms_after(&est, &rec, 50.0);
+        eprintln!(
+            "vibrating turn, seed {seed} at {rate_hz} Hz, 50–60 s: worst {worst:.3}°, RMS {rms:.3}°"
+        );
+        assert!(
+            worst <= 0.5,
+            "seed {seed} at {rate_hz} Hz: worst {worst:.3}°"
         );
     }
 }

@@ -176,7 +176,7 @@ through_mirror!(
         inclination: [F; 3],
         heading_half: [F; 2],
         estimate: [F; 4],
-        acc_lp_m_s2: [[F; 3]; 3],
+        acc_lp_m_s2: [[F; 3]; 2],
         mag_mean_nav: [F; 3],
         gyro_bias_rad_s: [F; 3],
         rest_lp: [[F; 3]; 2],
@@ -186,7 +186,7 @@ through_mirror!(
         timers_s: [[F; 2]; 9],
         samples: [F; 2],
         flags: [F; 5],
-        motion_bias: [F; 20],
+        motion_bias: [F; 23],
         acc_trust: [F; 11]
     }
 );

@@ -180,7 +180,6 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         let up = [F::ZERO, F::ZERO, F::from_f64(STANDARD_GRAVITY_M_S2)];
         self.acc_lp1_m_s2 = up;
         self.acc_lp2_m_s2 = up;
-        self.acc_at_inc_m_s2 = up;
         self.acc_trust.seed(up);
         // Likewise for the inclination: the low-pass continues from gravity at normal gain.
         self.acc_start = StartPhase::SET;

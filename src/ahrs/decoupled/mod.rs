@@ -38,8 +38,9 @@
 //!   second stage lags the first by (τ/2)·L(P·R·ε) (τ = `tau_acc_s`, L the two stages, P·R the
 //!   horizontal rows of the sensor's rotation), a measurement linear in ε whose regressor
 //!   P·L(R) is kept too; a least-squares step normalized by how much of each axis the turns
-//!   have shown, every 40 ms, skipped while the accelerometer differs from the estimated
-//!   gravity by more than a bias can explain (τ·`bias_max_rad_s`·g). Convergence: critically
+//!   have shown, every 40 ms, skipped while the accelerometer's mean over those 40 ms (which
+//!   takes rotor vibration out) differs from the estimated gravity by more than a bias can
+//!   explain (τ·`bias_max_rad_s`·g). Convergence: critically
 //!   damped with a double pole at 1.5·`tau_acc_s` (4.5 s) on an axis seen all the time, about
 //!   20 s on the axes a steady turn shows a third of the time; a steady turn with 0.5 °/s on
 //!   each axis and no rest is within 0.4° after 50 s (0.5 °/s unlearned would leave 2.6° of tilt).
@@ -115,10 +116,6 @@ mod trust;
 pub use params::{BiasParams, DecoupledParams, HeadingParams, InclinationParams};
 pub use state::DecoupledState;
 
-/// 1/INC_STALE_RAD²: `q_inc` is rebuilt once the low-passed gravity has turned by
-/// INC_STALE_RAD = 2⁻¹³ rad (0.007°) since it was last built.
-const INC_STALE_INV2: u32 = 1 << 26;
-
 /// 1/sin²(α/2) of the tilt α of `q_inc` above which the gyro frame is re-anchored (α > 29°,
 /// see `fold_inclination`): far from the arc's singularity at 180°, and rare, since `q_inc`
 /// only grows with the start's tilt and the bias error's drift.
@@ -132,8 +129,8 @@ use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::rotation_arc::arc_to_up;
+use crate::vec3::dot;
 use crate::vec3::up_in_sensor;
-use crate::vec3::{dot, sub};
 use kernels::{
     at_least, at_most, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_atan2,
     small_sin_cos, V3,
@@ -166,8 +163,6 @@ pub struct DecoupledFilter<F: Real, M: Math<F> = <F as Real>::DefaultMath> {
     acc_lp2_m_s2: V3<F>,
     /// The inclination's start (running mean or low-pass).
     acc_start: StartPhase,
-    /// The low-pass value `q_inc` was built from.
-    acc_at_inc_m_s2: V3<F>,
     /// q0, q1, q2 of `q_inc`: a tilt has no vertical part (q3 = 0, see `arc_to_up`).
     q_inc: [F; 3],
     /// Rz(δ) as (cos δ/2, sin δ/2): kept as a unit pair rather than an angle, so that neither
@@ -230,7 +225,6 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             acc_lp1_m_s2: [F::ZERO; 3],
             acc_lp2_m_s2: [F::ZERO; 3],
             acc_start: StartPhase::FRESH,
-            acc_at_inc_m_s2: [F::ZERO; 3],
             mag_mean_nav: [F::ZERO; 3],
             q_inc: [F::ONE, F::ZERO, F::ZERO],
             heading_half: [F::ONE, F::ZERO],
@@ -328,6 +322,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
 
     fn feed_accelerometer(&mut self, acc_m_s2: V3<F>, dt_s: F) {
         let acc_gyr = self.q_gyr.rotate_body_to_nav(acc_m_s2);
+        self.motion_bias.accumulate(acc_gyr, dt_s);
         // Two equal stages of half the time constant: critically damped, no overshoot, and
         // -40 dB/decade against the oscillating accelerations of hand-held or vehicle motion.
         let k_lp = lowpass_gain(self.acc_trust.tau_acc_s() * F::HALF, dt_s);
@@ -354,13 +349,14 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         };
         self.acc_start.advance();
 
+        // q_inc (two roots) is rebuilt from the first sample and then once per motion-bias
+        // block (40 ms): the low-pass moves by k·|deviation| per sample, so a linear
+        // acceleration a moves it by 40 ms/(τ/2)·a/g rad in a block at most (0.03·a/g at the
+        // shortest τ, against the tilt of a/g it leaves in the low-pass itself).
         let n2 = dot(v, v);
-        // The low-pass moves by ~k·|deviation| per sample (10⁻⁵ of g at 1 kHz in steady
-        // state): q_inc is rebuilt (two roots) only once the low-pass has moved by
-        // INC_STALE_RAD·|v| from the value it was built from, far below the filter's accuracy.
-        let moved = sub(v, self.acc_at_inc_m_s2);
-        let stale2 = F::ONE / F::from_u32(INC_STALE_INV2);
-        if dot(moved, moved) >= stale2 * n2 && n2 > F::EPSILON && n2.is_finite() {
+        let first = mean_count == Some(F::ONE);
+        let rebuild = first || self.motion_bias.block_due(dt_s);
+        if rebuild && n2 > F::EPSILON && n2.is_finite() {
             let r = M::inv_sqrt(n2);
             let q_inc = arc_to_up::<F, M>([v[0] * r, v[1] * r, v[2] * r]);
             // The heading start's mean field is kept in the inclination-corrected frame, so
@@ -370,7 +366,6 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 .rotate_nav_to_body(self.mag_mean_nav);
             self.mag_mean_nav = q_inc.rotate_body_to_nav(mean_gyr);
             self.q_inc = [q_inc.q0, q_inc.q1, q_inc.q2];
-            self.acc_at_inc_m_s2 = v;
             if q_inc.q1 * q_inc.q1 + q_inc.q2 * q_inc.q2 > F::ONE / F::from_u32(INC_FOLD_INV2) {
                 self.fold_inclination();
             }
@@ -387,8 +382,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.q_gyr = renormalize::<F, M>(q_inc * self.q_gyr, self.q_gyr);
         self.acc_lp1_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp1_m_s2);
         self.acc_lp2_m_s2 = q_inc.rotate_body_to_nav(self.acc_lp2_m_s2);
-        self.acc_at_inc_m_s2 = self.acc_lp2_m_s2;
         self.acc_trust.turn(&q_inc);
+        self.motion_bias.turn(&q_inc);
         // `mag_mean_nav` is in the inclination-corrected frame, which does not change.
         self.q_inc = [F::ONE, F::ZERO, F::ZERO];
     }

@@ -25,7 +25,7 @@ use super::DecoupledFilter;
 use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
-use crate::vec3::{dot, sub, up_in_sensor};
+use crate::vec3::{dot, sub};
 
 /// The bias is learned once per 1/`BLOCK_PER_S` s (40 ms), whatever the sample rate: the
 /// measurement and H move with the time constant `tau_acc_s`, so 25 updates a second sample them
@@ -52,6 +52,9 @@ const T_BIAS_PER_TAU_ACC: f64 = 3.375;
 pub(super) struct MotionBias<F: Real> {
     /// Time since the bias was last learned.
     block_s: F,
+    /// The accelerometer in the gyro frame integrated over the block (m/s): its mean is what
+    /// the block's linear acceleration is judged from (see [`MotionBias::learn`]).
+    acc_sum_gyr_m_s: V3<F>,
     rows_lp1: [V3<F>; 2],
     rows_lp2: [V3<F>; 2],
     /// HᵀH low-passed with the bias time constant (a, b, c, d, e, f of the symmetric
@@ -69,10 +72,31 @@ impl<F: Real> MotionBias<F> {
     pub(super) fn new() -> Self {
         Self {
             block_s: F::ZERO,
+            acc_sum_gyr_m_s: [F::ZERO; 3],
             rows_lp1: [[F::ZERO; 3]; 2],
             rows_lp2: [[F::ZERO; 3]; 2],
             info: [nan(), F::ZERO, F::ZERO, F::ZERO, F::ZERO, F::ZERO],
         }
+    }
+
+    /// Adds one accelerometer sample (gyro frame) over `dt_s` to the block's integral.
+    #[inline]
+    pub(super) fn accumulate(&mut self, acc_gyr_m_s2: V3<F>, dt_s: F) {
+        for (sum, a) in self.acc_sum_gyr_m_s.iter_mut().zip(acc_gyr_m_s2) {
+            *sum += a * dt_s;
+        }
+    }
+
+    /// Whether the sample of `dt_s` about to be counted ends a block.
+    #[inline]
+    pub(super) fn block_due(&self, dt_s: F) -> bool {
+        (self.block_s + dt_s) * F::from_u32(BLOCK_PER_S) >= F::ONE
+    }
+
+    /// The gyro frame was re-anchored by `q_inc` (`fold_inclination`): the block's integral
+    /// turns with it.
+    pub(super) fn turn(&mut self, q_inc: &Quaternion<F>) {
+        self.acc_sum_gyr_m_s = q_inc.rotate_body_to_nav(self.acc_sum_gyr_m_s);
     }
 
     /// Whether the rows hold a low-pass (else the next block seeds them).
@@ -87,11 +111,11 @@ impl<F: Real> MotionBias<F> {
     }
 
     /// The state as plain numbers (for `DecoupledState`): the block time, the two stages of
-    /// both regressor rows, HᵀH (its mark of not seeded as 0), and 1 when the rows are
-    /// seeded.
-    pub(super) fn parts(&self) -> [F; 20] {
+    /// both regressor rows, HᵀH (its mark of not seeded as 0), 1 when the rows are seeded,
+    /// and the block's accelerometer integral.
+    pub(super) fn parts(&self) -> [F; 23] {
         let seeded = self.seeded();
-        let mut p = [F::ZERO; 20];
+        let mut p = [F::ZERO; 23];
         p[0] = self.block_s;
         let rows = self.rows_lp1.iter().chain(&self.rows_lp2).flatten();
         for (d, &x) in p[1..13].iter_mut().zip(rows) {
@@ -102,16 +126,18 @@ impl<F: Real> MotionBias<F> {
             p[13] = F::ZERO;
         }
         p[19] = if seeded { F::ONE } else { F::ZERO };
+        p[20..23].copy_from_slice(&self.acc_sum_gyr_m_s);
         p
     }
 
     /// The inverse of [`parts`](Self::parts) (the caller has checked the values).
-    pub(super) fn from_parts(p: &[F; 20]) -> Self {
+    pub(super) fn from_parts(p: &[F; 23]) -> Self {
         let row = |i: usize| [p[i], p[i + 1], p[i + 2]];
         let mut info = [F::ZERO; 6];
         info.copy_from_slice(&p[13..19]);
         let mut state = Self {
             block_s: p[0],
+            acc_sum_gyr_m_s: row(20),
             rows_lp1: [row(1), row(4)],
             rows_lp2: [row(7), row(10)],
             info,
@@ -178,9 +204,12 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         let dt_block_s = mb.block_s;
         mb.block_s = F::ZERO;
+        let r = F::ONE / dt_block_s;
+        let sum = core::mem::replace(&mut mb.acc_sum_gyr_m_s, [F::ZERO; 3]);
         let input = Block {
             dt_block_s,
-            acc_m_s2,
+            acc_given: acc_m_s2.is_some(),
+            acc_mean_gyr_m_s2: [sum[0] * r, sum[1] * r, sum[2] * r],
             q_6d: *q_6d,
             acc_starting: self.phase.flags.acc_starting,
             lag_gyr_m_s2: sub(self.acc_lp1_m_s2, self.acc_lp2_m_s2),
@@ -200,7 +229,11 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
 /// so every math backend shares one copy of it.
 struct Block<F: Real> {
     dt_block_s: F,
-    acc_m_s2: Option<V3<F>>,
+    /// Whether the block's last sample had an accelerometer reading.
+    acc_given: bool,
+    /// The accelerometer's mean over the block, gyro frame (samples without a reading count
+    /// as zero).
+    acc_mean_gyr_m_s2: V3<F>,
     q_6d: Quaternion<F>,
     acc_starting: bool,
     /// Stage 1 − stage 2 of the accelerometer low-pass, gyro frame.
@@ -217,7 +250,8 @@ impl<F: Real> MotionBias<F> {
     fn learn(&mut self, rest: &mut RestBias<F>, params: &DecoupledParams<F>, input: Block<F>) {
         let Block {
             dt_block_s,
-            acc_m_s2,
+            acc_given,
+            acc_mean_gyr_m_s2,
             q_6d,
             acc_starting,
             lag_gyr_m_s2,
@@ -249,11 +283,19 @@ impl<F: Real> MotionBias<F> {
         // What a bias can make the accelerometer differ from the estimated gravity by: the
         // second stage's lag τ·|ε|, below τ·bias_max (as a fraction of g). A larger difference
         // is a linear acceleration, which also tilts the low-pass: no measurement of the bias
-        // then (a vehicle's sustained acceleration would otherwise be learned as one).
+        // then (a vehicle's sustained acceleration would otherwise be learned as one). Judged
+        // on the block's mean, not on one sample: vibration (a multicopter's rotors at
+        // 100–170 Hz, a few m/s²) is no linear acceleration and tilts nothing, but a single
+        // sample carries all of it, and it kept nine blocks in ten of a simulated flight's
+        // first 30 s out, where the bias is furthest off. The mean over 40 ms takes it down by
+        // 1/(π·f·40 ms), to under a tenth; a block with samples missing has a short mean and
+        // is judged as the acceleration that would leave it.
         let limit = tau_acc_s * params.bias.bias_max_rad_s * g;
-        let Some(acc) = acc_m_s2 else { return };
-        let up = up_in_sensor(&q_6d);
-        let dev = [acc[0] - g * up[0], acc[1] - g * up[1], acc[2] - g * up[2]];
+        if !acc_given {
+            return;
+        }
+        let mean_nav = q_inc.rotate_body_to_nav(acc_mean_gyr_m_s2);
+        let dev = [mean_nav[0], mean_nav[1], mean_nav[2] - g];
         // (A NaN cannot pass on: `learn_in_motion` refuses a non-finite step.)
         if dot(dev, dev) > limit * limit {
             return;

@@ -56,9 +56,8 @@ pub struct DecoupledState<F: Real> {
     pub heading_half: [F; 2],
     /// The estimate (q0, q1, q2, q3; unit).
     pub estimate: [F; 4],
-    /// The two accelerometer low-pass stages and the value the inclination was built from,
-    /// gyro frame, m/s².
-    pub acc_lp_m_s2: [[F; 3]; 3],
+    /// The two accelerometer low-pass stages, gyro frame, m/s².
+    pub acc_lp_m_s2: [[F; 3]; 2],
     /// The start's mean field, inclination-corrected frame.
     pub mag_mean_nav: [F; 3],
     /// The gyro bias estimate, sensor frame, rad/s.
@@ -90,8 +89,9 @@ pub struct DecoupledState<F: Real> {
     pub flags: [F; 5],
     /// The bias learner in motion: time since its last step, the two low-pass stages of the
     /// sensor's two horizontal rotation rows, HᵀH (a, b, c, d, e, f of the symmetric matrix),
-    /// and 1 when the rows are seeded.
-    pub motion_bias: [F; 20],
+    /// 1 when the rows are seeded, and the accelerometer integrated over the current block
+    /// (gyro frame, m/s).
+    pub motion_bias: [F; 23],
     /// The accelerometer trust: its three low-pass stages (gyro frame, m/s²), the mean square
     /// lag of the third behind the second (m²/s⁴) and the time constant in use (s).
     pub acc_trust: [F; 11],
@@ -103,7 +103,7 @@ const COUNT_MAX: u32 = 1 << 24;
 
 impl<F: Real> DecoupledState<F> {
     /// The layout version this crate writes and reads.
-    pub const FORMAT: u32 = 5;
+    pub const FORMAT: u32 = 6;
 }
 
 fn flag<F: Real>(b: bool) -> F {
@@ -162,7 +162,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             inclination: self.q_inc,
             heading_half: self.heading_half,
             estimate: quaternion(self.estimate),
-            acc_lp_m_s2: [self.acc_lp1_m_s2, self.acc_lp2_m_s2, self.acc_at_inc_m_s2],
+            acc_lp_m_s2: [self.acc_lp1_m_s2, self.acc_lp2_m_s2],
             mag_mean_nav: self.mag_mean_nav,
             gyro_bias_rad_s: self.rest.bias_rad_s,
             rest_lp: [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2],
@@ -243,7 +243,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         self.q_inc = s.inclination;
         self.heading_half = s.heading_half;
         self.estimate = Quaternion::new(e0, e1, e2, e3);
-        [self.acc_lp1_m_s2, self.acc_lp2_m_s2, self.acc_at_inc_m_s2] = s.acc_lp_m_s2;
+        [self.acc_lp1_m_s2, self.acc_lp2_m_s2] = s.acc_lp_m_s2;
         self.mag_mean_nav = s.mag_mean_nav;
         self.rest.bias_rad_s = s.gyro_bias_rad_s;
         [self.rest.gyro_lp_rad_s, self.rest.acc_lp_m_s2] = s.rest_lp;
