@@ -549,3 +549,64 @@ fn a_reference_confirmed_with_the_motors_field_in_it_is_replaced() {
         );
     }
 }
+
+/// A drone on the ground, still and at rest for 3 s; its motors start (their field, sensor-fixed,
+/// and their vibration on the accelerometer) while it lifts off without turning for 1 s, then it
+/// yaws at 5 °/s. Returns the worst heading error (°) after the take-off, and the RMS over the
+/// last 60 s.
+fn take_off_with_the_motors_field(motors_ut: [f64; 3], seed: u64) -> (f64, f64) {
+    const DT: f64 = 0.01;
+    const RATE_DEG_S: f64 = 5.0;
+    let mut sensor = Sensor::new(seed);
+    let mut f = DecoupledFilter::<f32>::new(DecoupledParams::default()).unwrap();
+    let mut truth = q([1.0, 0.3, 0.0], 3.0);
+    let (_, a, m) = sensor.sample(truth, [0.0; 3]);
+    f.initialize(cast(a), Some(cast(m))).unwrap();
+    let (mut worst, mut sq) = (0.0f64, vec![]);
+    for k in 1..=(125.0 / DT) as usize {
+        let t = k as f64 * DT;
+        let flying = t > 3.0;
+        let rate = if t > 4.0 { RATE_DEG_S } else { 0.0 };
+        truth = (q([0.0, 0.0, 1.0], rate * DT) * truth)
+            .normalize_or_identity()
+            .into_inner();
+        let w = truth.rotate_nav_to_body([0.0, 0.0, rate.to_radians()]);
+        sensor.acc_noise_m_s2 = if flying { 1.5 } else { 0.03 };
+        let (g, a, mut m) = sensor.sample(truth, w);
+        if flying {
+            for (mi, bi) in m.iter_mut().zip(motors_ut) {
+                *mi += bi;
+            }
+        }
+        f.update(cast(g), cast(a), Some(cast(m)), DT as f32);
+        let (heading, _) = split_error(to_f64(f.quaternion().into_inner()), truth);
+        if flying {
+            worst = worst.max(heading);
+        }
+        sq.push(heading * heading);
+    }
+    let last = &sq[sq.len() - (60.0 / DT) as usize..];
+    (worst, (last.iter().sum::<f64>() / last.len() as f64).sqrt())
+}
+
+#[test]
+fn a_field_that_steps_at_take_off_is_held_as_the_motors_offset() {
+    // The step of the field on a sensor that does not turn is taken as a sensor-fixed offset
+    // (`seed_offset_from_step`): the heading holds through the take-off instead of following
+    // the motors' field, which the gate took as Earth's once the drone turned (12.9°, 10.1°
+    // and 13.7° at worst before). Fields of 11–14 µT, mostly along the thrust as on a frame's
+    // power leads, each a step the gate refuses (a smaller one it accepts is learned as the
+    // drone turns); Earth's field here is 44.7 µT, 20 µT of it horizontal.
+    for (seed, motors) in [
+        (1, [5.0, -3.0, 10.0]),
+        (2, [-6.0, 4.0, 12.0]),
+        (3, [2.0, 6.0, -12.0]),
+    ] {
+        let (worst, rms) = take_off_with_the_motors_field(motors, seed);
+        eprintln!("seed {seed}: worst heading error {worst:.2}° after take-off, RMS {rms:.2}° over the last 60 s");
+        assert!(
+            worst < 4.0 && rms < 1.0,
+            "seed {seed}: worst {worst}°, RMS {rms}°"
+        );
+    }
+}

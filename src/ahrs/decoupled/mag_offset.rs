@@ -201,6 +201,28 @@ impl<F: Real> MagOffset<F> {
         }
     }
 
+    /// Takes `step`, a change of the field seen on a sensor that did not turn, as the offset,
+    /// learned (see `DecoupledFilter::seed_offset_from_step`), with the sphere's radius the
+    /// reference's strength (`radius2` its square) and the raw strength (`raw2` its square)
+    /// as the mean the fitness measures the swing from, so that the step itself is no swing.
+    /// Not proven: only turning can show that the offset explains the raw strength.
+    pub(super) fn seed<M: Math<F>>(
+        &mut self,
+        step: V3<F>,
+        radius2: F,
+        raw2: F,
+        p: &DecoupledParams<F>,
+    ) {
+        let max = p.gate.max_mag_ut;
+        self.offset = step.map(|b| at_most(at_least(b, -max), max));
+        self.radius = radius2 * M::inv_sqrt(radius2);
+        self.raw_norm = raw2 * M::inv_sqrt(raw2);
+        self.fitness = F::ZERO;
+        self.learned_s = ShortTimer::zero();
+        self.learned_s
+            .add_up_to(p.heading.tau_mag_s, p.heading.tau_mag_s);
+    }
+
     /// The estimate of the sensor-fixed offset (sensor frame, the magnetometer's unit).
     #[cfg(test)]
     pub(super) fn offset(&self) -> V3<F> {
@@ -225,7 +247,7 @@ impl<F: Real> MagOffset<F> {
 
     /// Whether the fit explains the readings: `tau_mag_s` of rotation learned (see
     /// `learned_s`).
-    fn learned(&self, p: &DecoupledParams<F>) -> bool {
+    pub(super) fn learned(&self, p: &DecoupledParams<F>) -> bool {
         self.learned_s.s() >= p.heading.tau_mag_s
     }
 

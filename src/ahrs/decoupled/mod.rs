@@ -73,7 +73,10 @@
 //!   confirmed from that field; a proven offset also replaces a reference confirmed with it
 //!   inside. At rest, and once the raw field disproves it, the raw field is judged again. A
 //!   smaller unproven offset is tried on a refused field. A reading off the sphere moves the
-//!   fit by a bounded step, and the offset is bounded per axis by `max_mag_ut`.
+//!   fit by a bounded step, and the offset is bounded per axis by `max_mag_ut`. A step of the
+//!   field's strength on a sensor that does not turn, right after an accepted sample (a
+//!   drone's motors starting), is taken as the offset at once, learned, for the fit to test
+//!   as soon as the sensor turns (`seed_offset_from_step`).
 //! - *Start*: the accelerometer low-pass starts as one running mean (gain 1/(n+1)) until its
 //!   own gain is larger, so inclination is right within about `tau_acc_s`/2 from any start,
 //!   moving or tilted. The heading starts from the running mean of the field in the gyro
@@ -129,8 +132,8 @@ use crate::math::Math;
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::rotation_arc::arc_to_up;
-use crate::vec3::dot;
 use crate::vec3::up_in_sensor;
+use crate::vec3::{dot, sub};
 use kernels::{
     at_least, at_most, inv_norm_near_one, lowpass, lowpass_gain, renormalize, small_atan2,
     small_sin_cos, V3,
@@ -520,11 +523,54 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 };
                 self.mag_offset.learn::<M>(mag, predicted, fit_dt_s, p);
             }
+        } else if self.mag_disturbed_s.s() == F::ZERO {
+            self.seed_offset_from_step(mag, dt_s);
         }
+        let p = &self.params;
         match self.mag_offset.corrected(mag, p) {
             Some(c) if !self.rest.at_rest(p) => (c, true),
             _ => (mag, false),
         }
+    }
+
+    /// A step of the field on a sensor that does not turn, the sample after one the gate
+    /// accepted, is a sensor-fixed field switched on: the motors of a drone taking off (their
+    /// field grows with the current), a relay, a current in a wire next to the magnetometer.
+    /// Nothing in the world moved relative to a sensor that neither turns nor, in that instant,
+    /// travels, so the step becomes the offset, as learned (`MagOffset::seed`): the field
+    /// without it still matches the reference, and the heading holds instead of following the
+    /// new field, which would otherwise replace the provisional reference once the sensor turned
+    /// for `mag_new_first_s` (simulated ground starts: 12–20° of heading error over the first
+    /// minute). The fit tests the step as soon as the sensor turns: a field fixed in the world
+    /// (a magnet brought to a still sensor) takes the readings off its sphere and unlearns it
+    /// ten times faster than rotation on the sphere learned it. Only a step of the strength, by
+    /// more than `mag_norm_rel` of the reference's, counts: a tilt error of the estimate (a
+    /// car's long acceleration) turns the field in the inclination-corrected frame but cannot
+    /// change its strength. Not at rest (where the offset is never used, `without_sensor_offset`),
+    /// not over a learned offset, and not before the heading start has seen
+    /// `mag_min_undisturbed_s` of samples (the first field may itself be the disturbed one, and
+    /// the heading then has nothing to hold yet).
+    fn seed_offset_from_step(&mut self, mag: V3<F>, dt_s: F) {
+        let p = &self.params;
+        let young = self
+            .mag_start
+            .count()
+            .is_some_and(|n| F::from_u32(n) * dt_s < p.heading.mag_min_undisturbed_s);
+        if young || self.mag_offset.learned(p) || self.rest.at_rest(p) {
+            return;
+        }
+        let Some(reference) = self.mag_gate.reference_nav() else {
+            return;
+        };
+        let (r2, m2) = (dot(reference, reference), dot(mag, mag));
+        // |m| outside (1 ± mag_norm_rel)·|r|, without a root.
+        let lo = at_least(F::ONE - p.heading.mag_norm_rel, F::ZERO);
+        let hi = F::ONE + p.heading.mag_norm_rel;
+        if m2 >= lo * lo * r2 && m2 <= hi * hi * r2 {
+            return;
+        }
+        let predicted = self.estimate.rotate_nav_to_body(reference);
+        self.mag_offset.seed::<M>(sub(mag, predicted), r2, m2, p);
     }
 
     /// The gate's verdict on a field without the sensor offset (`raw` is the reading with it,
