@@ -170,6 +170,36 @@ fn learns_the_gyro_bias_at_rest() {
 }
 
 #[test]
+fn a_short_rest_learns_the_whole_bias() {
+    // At rest the gyro reads its bias, to a noise far below it: a rest of `rest_min_s` + 1 s
+    // (one second past its detection) gives the bias as its mean. A low-pass of `tau_bias_s`
+    // (3 s) from the previous estimate, as before, kept 72 % of the error then (e^(−1/3)).
+    let bias = [0.01, -0.02, 0.015];
+    let truth = q([1.0, 0.0, 0.0], 10.0);
+    let (acc, _) = sense(truth, [0.0; 3], MAG_ENU);
+    let mut f = filter::<f32>();
+    f.initialize(cast(acc), None).unwrap();
+    let rest_s = f64::from(f.params().bias.rest_min_s) + 1.0;
+    let mut noise = 777u32;
+    for _ in 0..(rest_s / DT).round() as usize {
+        noise = noise.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+        let n = (f64::from(noise >> 8) / f64::from(1u32 << 24) - 0.5) * 0.003;
+        let g = [bias[0] + n, bias[1] - n, bias[2] + 0.5 * n];
+        f.update(cast(g), cast(acc), None, DT as f32);
+    }
+    assert!(f.at_rest());
+    let b = f.gyro_bias_rad_s();
+    for k in 0..3 {
+        let left = (f64::from(b[k]) - bias[k]).abs() / bias[k].abs();
+        assert!(
+            left < 0.05,
+            "axis {k}: {:.0} % of the bias left ({b:?})",
+            left * 100.0
+        );
+    }
+}
+
+#[test]
 fn rejects_a_magnetic_disturbance() {
     let truth = q([0.0, 1.0, 0.0], 15.0);
     let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);

@@ -86,7 +86,10 @@ pub struct BiasParams<F: Real> {
     /// Rest detection: how long both conditions must hold (default 1.5 s).
     pub rest_min_s: F,
     /// Time constant of the gyro bias estimate while at rest (default 3 s): long against the
-    /// 0.1 °/s per-sample noise, short against a rest phase of a few seconds.
+    /// 0.1 °/s per-sample noise, short against a rest phase of a few seconds. For the first
+    /// `tau_bias_s` of each rest the estimate is the running mean of the rest's gyro instead
+    /// (its best estimate: the gyro reads nothing but the bias there), so a short rest is not
+    /// wasted on a low-pass starting from the estimate before it.
     pub tau_bias_s: F,
     /// Largest credible gyro bias per axis (default 2 °/s): the estimate is clipped to it.
     pub bias_max_rad_s: F,

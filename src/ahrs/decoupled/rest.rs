@@ -1,7 +1,7 @@
 //! Rest detection and the gyro bias estimate it feeds.
 //!
 //! At rest the gyro reads its bias plus noise (Earth's rotation, 0.004 °/s, is far below the
-//! bias of a MEMS gyro), so a low-pass of the gyro during rest *is* the bias. Rest is declared
+//! bias of a MEMS gyro), so the mean of the gyro during rest *is* the bias. Rest is declared
 //! when, for `rest_min_s` without a break, the gyro and the accelerometer both stay close to
 //! their own 0.5 s low-pass values and the gyro's low-pass is itself small (a slow steady turn
 //! is not rest).
@@ -94,11 +94,17 @@ impl<F: Real> RestBias<F> {
             self.still_s = ShortTimer::zero();
             return rate2;
         }
-        // Saturated: only reaching `rest_min_s` matters.
+        // Saturated: beyond `rest_min_s` only the first `tau_bias_s` of the rest matter.
         self.still_s
-            .add_up_to(dt_s, p.bias.rest_min_s + p.bias.rest_min_s);
+            .add_up_to(dt_s, p.bias.rest_min_s + p.bias.tau_bias_s);
         if p.bias.at_rest && self.at_rest(p) {
-            let kb = lowpass_gain(p.bias.tau_bias_s, dt_s);
+            // The running mean of the rest's gyro (its first sample taken whole: the 0.5 s
+            // low-pass has settled over `rest_min_s`), then the low-pass: a rest of a few
+            // seconds, a drone's 3 s on the ground before its motors start, gives the whole
+            // bias, where a low-pass from the estimate before the rest kept e^(−t/τ) of its
+            // error (72 % after 1 s).
+            let since = self.still_s.s() - p.bias.rest_min_s;
+            let kb = at_least(lowpass_gain(p.bias.tau_bias_s, dt_s), dt_s / (since + dt_s));
             lowpass(&mut self.bias_rad_s, self.gyro_lp_rad_s, kb);
             let max = p.bias.bias_max_rad_s;
             for b in self.bias_rad_s.iter_mut() {
