@@ -140,26 +140,36 @@ fn horizontal_acceleration_barely_tilts_the_estimate() {
     assert!(worst_incl < 0.5, "inclination error {worst_incl:.3}°");
 }
 
-#[test]
-fn learns_the_gyro_bias_at_rest() {
-    // No magnetometer: without a bias estimate the heading would drift 0.86 rad in 60 s.
-    let bias = [0.01, -0.02, 0.015];
-    let truth = q([1.0, 0.0, 0.0], 10.0);
+/// The gyro bias of the rest tests, rad/s.
+const REST_BIAS: [f64; 3] = [0.01, -0.02, 0.015];
+
+/// A filter started at `truth` and held still there for `seconds`, its gyro reading
+/// `REST_BIAS` plus a small deterministic noise (so that rest is judged on realistic data); no
+/// magnetometer.
+fn at_rest_for(truth: Quaternion<f64>, seconds: f64, seed: u32) -> DecoupledFilter<f32> {
     let (acc, _) = sense(truth, [0.0; 3], MAG_ENU);
     let mut f = filter::<f32>();
     f.initialize(cast(acc), None).unwrap();
-    let mut noise = 12345u32;
-    for _ in 0..12_000 {
-        // Small deterministic noise so "rest" is judged on realistic data.
+    let mut noise = seed;
+    for _ in 0..(seconds / DT).round() as usize {
         noise = noise.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
         let n = (f64::from(noise >> 8) / f64::from(1u32 << 24) - 0.5) * 0.003;
-        let g = [bias[0] + n, bias[1] - n, bias[2] + 0.5 * n];
+        let b = REST_BIAS;
+        let g = [b[0] + n, b[1] - n, b[2] + 0.5 * n];
         f.update(cast(g), cast(acc), None, DT as f32);
     }
+    f
+}
+
+#[test]
+fn learns_the_gyro_bias_at_rest() {
+    // No magnetometer: without a bias estimate the heading would drift 0.86 rad in 60 s.
+    let truth = q([1.0, 0.0, 0.0], 10.0);
+    let f = at_rest_for(truth, 60.0, 12345);
     assert!(f.at_rest());
     let b = f.gyro_bias_rad_s();
     for k in 0..3 {
-        assert!((f64::from(b[k]) - bias[k]).abs() < 5e-4, "bias {b:?}");
+        assert!((f64::from(b[k]) - REST_BIAS[k]).abs() < 5e-4, "bias {b:?}");
     }
     let (heading, incl) = split_error(to_f64(f.quaternion().into_inner()), truth);
     assert!(
@@ -174,23 +184,12 @@ fn a_short_rest_learns_the_whole_bias() {
     // At rest the gyro reads its bias, to a noise far below it: a rest of `rest_min_s` + 1 s
     // (one second past its detection) gives the bias as its mean. A low-pass of `tau_bias_s`
     // (3 s) from the previous estimate, as before, kept 72 % of the error then (e^(−1/3)).
-    let bias = [0.01, -0.02, 0.015];
-    let truth = q([1.0, 0.0, 0.0], 10.0);
-    let (acc, _) = sense(truth, [0.0; 3], MAG_ENU);
-    let mut f = filter::<f32>();
-    f.initialize(cast(acc), None).unwrap();
-    let rest_s = f64::from(f.params().bias.rest_min_s) + 1.0;
-    let mut noise = 777u32;
-    for _ in 0..(rest_s / DT).round() as usize {
-        noise = noise.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
-        let n = (f64::from(noise >> 8) / f64::from(1u32 << 24) - 0.5) * 0.003;
-        let g = [bias[0] + n, bias[1] - n, bias[2] + 0.5 * n];
-        f.update(cast(g), cast(acc), None, DT as f32);
-    }
+    let rest_min_s = DecoupledParams::<f32>::default().bias.rest_min_s;
+    let f = at_rest_for(q([1.0, 0.0, 0.0], 10.0), f64::from(rest_min_s) + 1.0, 777);
     assert!(f.at_rest());
     let b = f.gyro_bias_rad_s();
     for k in 0..3 {
-        let left = (f64::from(b[k]) - bias[k]).abs() / bias[k].abs();
+        let left = (f64::from(b[k]) - REST_BIAS[k]).abs() / REST_BIAS[k].abs();
         assert!(
             left < 0.05,
             "axis {k}: {:.0} % of the bias left ({b:?})",
