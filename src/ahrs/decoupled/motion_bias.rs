@@ -286,7 +286,7 @@ impl<F: Real> MotionBias<F> {
         // then (a vehicle's sustained acceleration would otherwise be learned as one). Judged
         // on the block's mean, not on one sample: vibration (a multicopter's rotors at
         // 100–170 Hz, a few m/s²) is no linear acceleration and tilts nothing, but a single
-        // sample carries all of it, and it kept nine blocks in ten of a simulated flight's
+        // sample carries all of it, and it kept four blocks in five of a simulated flight's
         // first 30 s out, where the bias is furthest off. The mean over 40 ms takes it down by
         // 1/(π·f·40 ms), to under a tenth; a block with samples missing has a short mean and
         // is judged as the acceleration that would leave it.
