@@ -540,8 +540,8 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// travels, so the step becomes the offset, as learned (`MagOffset::seed`): the field
     /// without it still matches the reference, and the heading holds instead of following the
     /// new field, which would otherwise replace the provisional reference once the sensor turned
-    /// for `mag_new_first_s` (simulated ground starts: 12–20° of heading error over the first
-    /// minute). The fit tests the step as soon as the sensor turns: a field fixed in the world
+    /// for `mag_new_first_s` (simulated ground starts: 5–18° RMS of heading error over the
+    /// first minute). The fit tests the step as soon as the sensor turns: a field fixed in the world
     /// (a magnet brought to a still sensor) takes the readings off its sphere and unlearns it
     /// ten times faster than rotation on the sphere learned it. Only a step of the strength, by
     /// more than `mag_norm_rel` of the reference's, counts: a tilt error of the estimate (a
