@@ -218,9 +218,7 @@ impl<F: Real> MagOffset<F> {
         self.radius = radius2 * M::inv_sqrt(radius2);
         self.raw_norm = raw2 * M::inv_sqrt(raw2);
         self.fitness = F::ZERO;
-        self.learned_s = ShortTimer::zero();
-        self.learned_s
-            .add_up_to(p.heading.tau_mag_s, p.heading.tau_mag_s);
+        self.learned_s.set(p.heading.tau_mag_s);
     }
 
     /// The estimate of the sensor-fixed offset (sensor frame, the magnetometer's unit).

@@ -552,11 +552,12 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// the heading then has nothing to hold yet).
     fn seed_offset_from_step(&mut self, mag: V3<F>, dt_s: F) {
         let p = &self.params;
-        let young = self
-            .mag_start
-            .count()
-            .is_some_and(|n| F::from_u32(n) * dt_s < p.heading.mag_min_undisturbed_s);
-        if young || self.mag_offset.learned(p) || self.rest.at_rest(p) {
+        let young = || {
+            self.mag_start
+                .count()
+                .is_some_and(|n| F::from_u32(n) * dt_s < p.heading.mag_min_undisturbed_s)
+        };
+        if self.mag_offset.learned(p) || self.rest.at_rest(p) || young() {
             return;
         }
         let Some(reference) = self.mag_gate.reference_nav() else {
