@@ -37,6 +37,16 @@ def product(a, b):
     )
 
 
+def true_bias(rate, data):
+    """Per row, the gyro minus the body rate of the truth quaternions, averaged over 2 s (rad/s):
+    the bias, its noise averaged away. `data` as `vqf_compare.load` gives it, truth complete."""
+    q = data[:, 9:13] / np.linalg.norm(data[:, 9:13], axis=1, keepdims=True)
+    dq = product(q[:-1] * np.array([1, -1, -1, -1]), q[1:])
+    dq *= np.where(dq[:, :1] < 0, -1.0, 1.0)
+    rate_body = np.vstack([2.0 * dq[:, 1:] * rate, 2.0 * dq[-1:, 1:] * rate])
+    return uniform_filter1d(data[:, 0:3] - rate_body, size=int(2 * rate), axis=0, mode="nearest")
+
+
 def main():
     if len(sys.argv) < 3:
         sys.exit(__doc__)
@@ -44,16 +54,10 @@ def main():
     os.makedirs(out_dir, exist_ok=True)
     for path in sys.argv[2:]:
         name, rate, data = load(path)
-        q = data[:, 9:13]
-        if not np.all(np.isfinite(q)) or not np.all(np.isfinite(data[:, 0:3])):
+        if not np.all(np.isfinite(data[:, 9:13])) or not np.all(np.isfinite(data[:, 0:3])):
             print(f"{name}: rows without gyro or truth; this tool needs a complete truth")
             continue
-        q = q / np.linalg.norm(q, axis=1, keepdims=True)
-        dq = product(q[:-1] * np.array([1, -1, -1, -1]), q[1:])
-        dq *= np.where(dq[:, :1] < 0, -1.0, 1.0)
-        rate_body = np.vstack([2.0 * dq[:, 1:] * rate, 2.0 * dq[-1:, 1:] * rate])
-        bias = uniform_filter1d(data[:, 0:3] - rate_body, size=int(2 * rate), axis=0, mode="nearest")
-        data[:, 0:3] -= bias
+        data[:, 0:3] -= true_bias(rate, data)
         opener = gzip.open if path.endswith(".gz") else open
         with opener(path, "rt") as f:
             header = [line for line in f if line.startswith("#") or line.startswith("gyr_x")]

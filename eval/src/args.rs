@@ -36,6 +36,8 @@ pub struct Args {
     pub files: Vec<PathBuf>,
     /// `--write-quaternions DIR`.
     pub quaternion_dir: Option<PathBuf>,
+    /// `--write-bias DIR`.
+    pub bias_dir: Option<PathBuf>,
     /// `--plot FILE.svg`.
     pub plot: Option<PathBuf>,
     /// `--time`: also report the host cost per update.
@@ -65,8 +67,8 @@ pub enum Command {
 
 /// The usage text.
 pub const USAGE: &str = "\
-usage: broad [--filter NAME] [--param KEY=VALUE]... [--write-quaternions DIR] [--plot FILE.svg]
-             [--precision f32|f64] [--math libm|micromath|fast] [--time] [--stats]
+usage: broad [--filter NAME] [--param KEY=VALUE]... [--write-quaternions DIR] [--write-bias DIR]
+             [--plot FILE.svg] [--precision f32|f64] [--math libm|micromath|fast] [--time] [--stats]
              [--start-fraction F] [--frame enu-rfu|ned-frd|nwu-flu] [--mounting NAME]
              FILE.csv[.gz]...
 
@@ -80,6 +82,8 @@ reference), then the mean over the files.
 default; ned-frd: PX4/ArduPilot, a flat accelerometer reads -g on z; nwu-flu: ANO/Fusion), their
 reference quaternions, and those --write-quaternions writes, are that body relative to the
 navigation frame of C, scalar first.
+--write-bias DIR: DIR/NAME.csv gets the filter's gyro bias estimate after each update
+(`bx,by,bz`, rad/s, in the body axes of the files' convention).
 --mounting NAME: the sensor is mounted rotated on the body, v_body = R·v_sensor with
 R = Rz(yaw)·Ry(pitch)·Rx(roll) about the axes of C's body frame; NAME is PX4's rotation name in
 lower case without ROTATION_ (none, the default; yaw_90, roll_180, roll_180_yaw_90, pitch_270,
@@ -91,6 +95,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
     let mut params = Vec::new();
     let mut files = Vec::new();
     let mut quaternion_dir = None;
+    let mut bias_dir = None;
     let mut plot = None;
     let mut time = false;
     let mut stats = false;
@@ -111,6 +116,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
             }
             "--param" => params.push(parse_param(&value("--param")?)?),
             "--write-quaternions" => quaternion_dir = Some(PathBuf::from(value(&arg)?)),
+            "--write-bias" => bias_dir = Some(PathBuf::from(value(&arg)?)),
             "--plot" => plot = Some(PathBuf::from(value(&arg)?)),
             "--time" => time = true,
             "--stats" => stats = true,
@@ -148,6 +154,7 @@ pub fn parse(args: impl IntoIterator<Item = String>) -> Result<Command, String> 
         },
         files,
         quaternion_dir,
+        bias_dir,
         plot,
         time,
         precision,

@@ -22,6 +22,9 @@ pub struct Run {
     /// One estimate per sample, scalar first: the body relative to the navigation frame of
     /// the run's [`Frame`] (for [`run`], the sensor relative to ENU).
     pub quaternions: Vec<[f64; 4]>,
+    /// The filter's gyro bias estimate after each sample (rad/s, in the body axes of the
+    /// run's [`Frame`]).
+    pub gyro_bias_rad_s: Vec<[f64; 3]>,
     /// BROAD's RMSE over the movement samples with a reference.
     pub rmse: Rmse,
     /// Host wall time per `update` call, nanoseconds.
@@ -71,6 +74,7 @@ fn run_in<F: Real, M: Math<F> + 'static, C: Convention>(
         .map_err(|e| format!("{}: cannot start from the first sample: {e}", trial.name))?;
     let dt = F::from_f64(1.0 / trial.rate_hz);
     let mut out = Vec::with_capacity(trial.samples.len());
+    let mut bias = Vec::with_capacity(trial.samples.len());
     let mut tally = Tally::default();
     let start = Instant::now();
     for s in &trial.samples {
@@ -78,6 +82,7 @@ fn run_in<F: Real, M: Math<F> + 'static, C: Convention>(
         tally.add(&o, !s.is_finite());
         let q = filter.attitude().quaternion();
         out.push([q.q0.to_f64(), q.q1.to_f64(), q.q2.to_f64(), q.q3.to_f64()]);
+        bias.push(filter.gyro_bias_body_rad_s().map(|b| b.to_f64()));
     }
     let elapsed = start.elapsed().as_secs_f64();
     let scored = trial
@@ -95,6 +100,7 @@ fn run_in<F: Real, M: Math<F> + 'static, C: Convention>(
     Ok(Run {
         ns_per_update: elapsed * 1e9 / out.len() as f64,
         quaternions: out,
+        gyro_bias_rad_s: bias,
         rmse,
         tally,
     })

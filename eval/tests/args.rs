@@ -17,6 +17,16 @@ fn spec(name: &str, params: &[(&str, f64)]) -> FilterSpec {
 }
 
 #[test]
+fn write_bias_takes_a_directory() {
+    let Ok(Command::Run(a)) = p(&["--write-bias", "biases", "a.csv"]) else {
+        panic!()
+    };
+    assert_eq!(a.bias_dir.unwrap().to_str(), Some("biases"));
+    assert!(a.quaternion_dir.is_none());
+    assert!(p(&["a.csv", "--write-bias"]).is_err());
+}
+
+#[test]
 fn defaults_run_the_recommended_filter() {
     let Ok(Command::Run(a)) = p(&["a.csv.gz", "b.csv"]) else {
         panic!()

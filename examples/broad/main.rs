@@ -9,7 +9,8 @@
 //! Prints one line per file, `NAME FILTER total=X heading=Y inclination=Z` (RMSE in degrees,
 //! BROAD's metric, movement samples with a reference only), then the mean over the files.
 //! `--write-quaternions DIR` writes `DIR/NAME.csv` (`q0,q1,q2,q3` per sample, relative to ENU,
-//! or to the navigation frame of `--frame`), `--plot FILE.svg` the heading, pitch, roll and
+//! or to the navigation frame of `--frame`), `--write-bias DIR` the gyro bias estimate
+//! (`bx,by,bz`, rad/s), `--plot FILE.svg` the heading, pitch, roll and
 //! error over time. `--frame enu-rfu|ned-frd|nwu-flu` says which convention the file's sensor
 //! columns and reference quaternions are in, `--mounting NAME` (PX4's rotation names: `yaw_90`,
 //! `roll_180_yaw_90`, ...) how its sensor sits on the body; see `--help`.
@@ -157,7 +158,10 @@ fn run_all(a: &Args) -> Result<Verdict, String> {
             ))?;
         }
         if let Some(dir) = &a.quaternion_dir {
-            write_quaternions(dir, &trial.name, &r.quaternions)?;
+            write_rows(dir, &trial.name, &r.quaternions)?;
+        }
+        if let Some(dir) = &a.bias_dir {
+            write_rows(dir, &trial.name, &r.gyro_bias_rad_s)?;
         }
         if let Some(svg) = &a.plot {
             let target = plot_path(svg, &trial.name, a.files.len(), i);
@@ -238,12 +242,15 @@ fn plot_path(svg: &Path, trial: &str, count: usize, _index: usize) -> PathBuf {
     svg.with_file_name(format!("{stem}_{trial}.svg"))
 }
 
-fn write_quaternions(dir: &Path, name: &str, q: &[[f64; 4]]) -> Result<(), String> {
+/// `DIR/NAME.csv`, one row of comma-separated values per sample (quaternions, biases).
+fn write_rows<const N: usize>(dir: &Path, name: &str, rows: &[[f64; N]]) -> Result<(), String> {
     fs::create_dir_all(dir).map_err(|e| format!("{}: {e}", dir.display()))?;
     let path = dir.join(format!("{name}.csv"));
-    let mut text = String::with_capacity(q.len() * 48);
-    for [a, b, c, d] in q {
-        text.push_str(&format!("{a:.9},{b:.9},{c:.9},{d:.9}\n"));
+    let mut text = String::with_capacity(rows.len() * 12 * N);
+    for row in rows {
+        let cells: Vec<String> = row.iter().map(|x| format!("{x:.9}")).collect();
+        text.push_str(&cells.join(","));
+        text.push('\n');
     }
     fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
 }
