@@ -2,32 +2,36 @@
 //!
 //! ```text
 //! cargo run --release -p attitude-sim -- --profile flight|flight-air|car|handheld|turning \
-//!     --seed N [--rate-hz R] [--seconds S] --out DIR
-//! cargo run --release -p attitude-sim -- --suite tune|check|all|small --out DIR
+//!     --seed N [--rate-hz R] [--seconds S] [--without PARTS] --out DIR
+//! cargo run --release -p attitude-sim -- --suite tune|check|all|small [--without PARTS] --out DIR
 //! ```
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use attitude_sim::profile::{Profile, Scenario};
+use attitude_sim::profile::{Profile, Scenario, Without};
 use attitude_sim::suite;
 use attitude_sim::write::write_gz;
 
 const USAGE: &str =
     "usage: attitude-sim --profile flight|flight-air|car|handheld|turning --seed N \
-[--rate-hz R] [--seconds S] --out DIR
-       attitude-sim --suite tune|check|all|small --out DIR
+[--rate-hz R] [--seconds S] [--without PARTS] --out DIR
+       attitude-sim --suite tune|check|all|small [--without PARTS] --out DIR
 rates 50–2000 Hz; defaults: flight 1000 Hz 600 s, car 100 Hz 600 s, handheld 100 Hz 300 s,
-turning 500 Hz 300 s. Seeds 1–6 are for tuning, 101–106 for checking (docs/simulation.md).";
+turning 500 Hz 300 s. Seeds 1–6 are for tuning, 101–106 for checking (docs/simulation.md).
+--without interference,bias-walk,vibration (any of them) leaves those parts of the sensors out
+of otherwise the same recording.";
 
 struct Args {
     scenarios: Vec<Scenario>,
+    without: Without,
     out: PathBuf,
 }
 
 fn parse(mut it: impl Iterator<Item = String>) -> Result<Option<Args>, String> {
     let (mut profile, mut seed, mut rate, mut seconds, mut out, mut suite_name) =
         (None, None, None, None, None, None);
+    let mut without = Without::NOTHING;
     while let Some(a) = it.next() {
         let mut value = || it.next().ok_or_else(|| format!("{a} needs a value"));
         match a.as_str() {
@@ -50,6 +54,7 @@ fn parse(mut it: impl Iterator<Item = String>) -> Result<Option<Args>, String> {
             }
             "--out" => out = Some(PathBuf::from(value()?)),
             "--suite" => suite_name = Some(value()?),
+            "--without" => without = Without::parse(&value()?)?,
             other => return Err(format!("unknown argument `{other}`")),
         }
     }
@@ -81,7 +86,11 @@ fn parse(mut it: impl Iterator<Item = String>) -> Result<Option<Args>, String> {
     for s in &scenarios {
         s.check()?;
     }
-    Ok(Some(Args { scenarios, out }))
+    Ok(Some(Args {
+        scenarios,
+        without,
+        out,
+    }))
 }
 
 fn main() -> ExitCode {
@@ -101,14 +110,17 @@ fn main() -> ExitCode {
         return ExitCode::FAILURE;
     }
     for s in &args.scenarios {
-        let rec = s.simulate();
+        let rec = s.simulate_without(args.without);
         let path = args.out.join(s.file_name());
-        let title = format!(
+        let mut title = format!(
             "attitude-sim profile={} seed={} role={}",
             s.profile.name(),
             s.seed,
             suite::role(s.seed)
         );
+        if args.without != Without::NOTHING {
+            title += &format!(" without={}", args.without.list());
+        }
         if let Err(e) = write_gz(&path, &rec, &title) {
             eprintln!("attitude-sim: {}: {e}", path.display());
             return ExitCode::FAILURE;

@@ -169,9 +169,78 @@ impl Scenario {
 
     /// Generates the recording.
     pub fn simulate(&self) -> Recording {
+        self.simulate_without(Without::NOTHING)
+    }
+
+    /// Generates the recording with the parts `without` names left out of the sensors, and
+    /// everything else as [`simulate`](Self::simulate) draws it: the same motion and constant
+    /// bias (the parts are drawn, then dropped), so that the difference is what those parts
+    /// cost. Without the interference the noise is the same too; without the bias walk or the
+    /// vibration it is drawn alike but not the same (those parts no longer draw from the
+    /// stream they share with it).
+    pub fn simulate_without(&self, without: Without) -> Recording {
         let motion = self.profile.motion(self.seed, self.seconds);
         let mut rng = Rng::new(self.seed, SENSOR_STREAM);
-        let spec = self.profile.sensors(self.rate_hz, &mut rng);
+        let mut spec = self.profile.sensors(self.rate_hz, &mut rng);
+        if without.interference {
+            spec.interference = None;
+        }
+        if without.bias_walk {
+            spec.gyro_bias_walk_rad_s_sqrt_s = 0.0;
+        }
+        if without.vibration {
+            spec.vibration = None;
+        }
         record(motion.as_ref(), &spec, self.seconds, &mut rng)
+    }
+}
+
+/// Parts of a profile's sensors to leave out (`attitude-sim --without LIST`): judges of what
+/// each part costs a filter, on otherwise the same recording.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Without {
+    /// The magnetic interference that follows the throttle (flights).
+    pub interference: bool,
+    /// The gyro bias's random walk (the constant bias stays).
+    pub bias_walk: bool,
+    /// The rotors' vibration (flights).
+    pub vibration: bool,
+}
+
+impl Without {
+    /// Nothing left out.
+    pub const NOTHING: Self = Without {
+        interference: false,
+        bias_walk: false,
+        vibration: false,
+    };
+
+    /// The parts of a comma-separated list of `interference`, `bias-walk`, `vibration`.
+    pub fn parse(list: &str) -> Result<Self, String> {
+        let mut w = Self::NOTHING;
+        for part in list.split(',') {
+            match part.trim() {
+                "interference" => w.interference = true,
+                "bias-walk" => w.bias_walk = true,
+                "vibration" => w.vibration = true,
+                other => {
+                    return Err(format!(
+                        "unknown part `{other}` (known: interference, bias-walk, vibration)"
+                    ))
+                }
+            }
+        }
+        Ok(w)
+    }
+
+    /// The list, as `parse` reads it (empty for nothing).
+    pub fn list(&self) -> String {
+        let parts = [
+            (self.interference, "interference"),
+            (self.bias_walk, "bias-walk"),
+            (self.vibration, "vibration"),
+        ];
+        let names: Vec<&str> = parts.iter().filter(|p| p.0).map(|p| p.1).collect();
+        names.join(",")
     }
 }
