@@ -456,3 +456,43 @@ fn a_field_consistent_during_more_rotation_replaces_a_chance_steady_one() {
         "heading {before_confirmation:.1}° off after 4.5 s in Earth's field"
     );
 }
+
+#[test]
+fn a_large_vertical_bias_is_learned_without_a_rest() {
+    // Level, yawing steadily at 20 °/s from the first sample (never at rest), in a clean
+    // field, with a vertical gyro bias of 1.5 °/s: only the heading loop can see it. Its
+    // proportional part alone leaves a steady heading error of bias × tau_mag_s (13.5°), so a
+    // loop that integrated only errors under 0.1 rad (5.7°) never learned it and stayed that
+    // far off for good. The tail that counts larger errors less takes it below 0.1 rad in
+    // about 150 s; the last 100 s are judged.
+    let bias_z = 1.5f64.to_radians();
+    let rate = 20f64.to_radians();
+    let mut f = filter::<f32>();
+    let mut truth = Quaternion::IDENTITY;
+    let turn = q([0.0, 0.0, 1.0], (rate * DT).to_degrees());
+    let mut worst_late = 0.0f64;
+    const SECONDS: f64 = 400.0;
+    let n = (SECONDS / DT) as usize;
+    for k in 0..n {
+        truth = truth * turn;
+        let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);
+        f.update(
+            cast([0.0, 0.0, rate + bias_z]),
+            cast(acc),
+            Some(cast(mag)),
+            DT as f32,
+        );
+        if k * 4 >= n * 3 {
+            let (heading, _) = split_error(to_f64(f.quaternion().into_inner()), truth);
+            worst_late = worst_late.max(heading);
+        }
+    }
+    let learned = f64::from(f.gyro_bias_rad_s()[2]);
+    eprintln!(
+        "vertical bias learned {:.3} of {:.3} °/s; worst heading over the last quarter {worst_late:.2}°",
+        learned.to_degrees(),
+        bias_z.to_degrees()
+    );
+    assert!((learned - bias_z).abs() < 0.05f64.to_radians());
+    assert!(worst_late < 1.0, "heading {worst_late:.2}° off");
+}

@@ -124,6 +124,13 @@ pub use state::DecoupledState;
 /// only grows with the start's tilt and the bias error's drift.
 const INC_FOLD_INV2: u32 = 16;
 
+/// 1/c of the heading error c (rad, 5.7°) up to which the vertical-bias integral counts an
+/// error in full (see `learn_vertical_bias`): the heading error a settled loop holds on
+/// BROAD and on simulated flights is a few degrees, tilt errors turned into heading included,
+/// so larger errors are mostly transients; c/`tau_mag_s` (0.64 °/s) is the bias the loop
+/// learns at its linear rate.
+const STEADY_ERROR_INV: u32 = 10;
+
 use super::elapsed::Elapsed;
 use super::phase::Phase;
 use super::ConfigError;
@@ -478,14 +485,12 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let east = cos_d * field_nav[0] - sin_d * field_nav[1];
         let north = sin_d * field_nav[0] + cos_d * field_nav[1];
         let error_rad = small_atan2::<F, M>(east, north);
-        // Only the small residual of steady tracking says something about the bias; a large
-        // error is the transient of a start or a new reference, and integrating it would
-        // wind the bias up (to its clip) for minutes. A field without the learned sensor
-        // offset tracks as steadily as an undisturbed one: on a drone, whose motors' field is
-        // never gone, it is the only heading the vertical bias can be learned from.
+        // A field without the learned sensor offset tracks as steadily as an undisturbed one:
+        // on a drone, whose motors' field is never gone, it is the only heading the vertical
+        // bias can be learned from.
         let tracked = matches!(verdict, MagUse::Used | MagUse::Offset);
-        if tracked && k < F::ONE && error_rad.abs() * F::from_u32(10) < F::ONE {
-            self.learn_vertical_bias(k * error_rad, &q_6d);
+        if tracked && k < F::ONE {
+            self.learn_vertical_bias(k, error_rad, &q_6d);
         }
         // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
         let (sp, cp) = small_sin_cos::<F, M>(k * error_rad * F::HALF);
@@ -619,12 +624,35 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// rate of −ε: its integral is the bias, and the heading loop becomes a PI loop. The
     /// integral time 4·`tau_mag_s` makes that loop critically damped (characteristic
     /// s² + s/τ + 1/(τ·T_i), ζ = ½·√(T_i/τ) = 1), so no new parameter is needed.
-    fn learn_vertical_bias(&mut self, step_rad: F, q_6d: &Quaternion<F>) {
-        let tau_i = self.params.heading.tau_mag_s * F::TWO * F::TWO;
-        let up = up_in_sensor(q_6d);
-        let z = step_rad / tau_i;
-        self.rest
-            .learn_in_motion([up[0] * z, up[1] * z, up[2] * z], &self.params);
+    ///
+    /// `error_rad` is the heading error the correction of gain `k` steps by. The integral
+    /// counts e of it up to c = 1/[`STEADY_ERROR_INV`] rad, c³/e² beyond (signed as e), and
+    /// nothing from `bias_max_rad_s`·`tau_mag_s` on (0.31 rad), the largest steady error a bias
+    /// within range holds up. A large error is mostly the transient of a start, a new reference
+    /// or a fault, or a tilt error turned into heading (a car's long accelerations), and counted
+    /// in full it winds the bias up for minutes. But a vertical bias ε not yet learned holds the
+    /// heading ε·`tau_mag_s` off for as long as it lasts (13.5° for 1.5 °/s), and an integral
+    /// that ignored errors above c never learned a bias above c/`tau_mag_s` (0.64 °/s): a drone
+    /// started in the air, which never rests, kept it for good. The tail still counts that
+    /// steady error (13.5° as 1.0°), so the loop walks out of it, faster as it shrinks, and is
+    /// linear again below c; a transient counts for the few seconds it takes to decay, the
+    /// less the larger it is.
+    fn learn_vertical_bias(&mut self, k: F, error_rad: F, q_6d: &Quaternion<F>) {
+        let magnitude = error_rad.abs();
+        // (NaN fails the comparison: nothing is learned from it.)
+        if magnitude < self.params.bias.bias_max_rad_s * self.params.heading.tau_mag_s {
+            let c = F::ONE / F::from_u32(STEADY_ERROR_INV);
+            let counted = if magnitude > c {
+                c * c * c / (error_rad * magnitude)
+            } else {
+                error_rad
+            };
+            let tau_i = self.params.heading.tau_mag_s * F::TWO * F::TWO;
+            let up = up_in_sensor(q_6d);
+            let z = k * counted / tau_i;
+            self.rest
+                .learn_in_motion([up[0] * z, up[1] * z, up[2] * z], &self.params);
+        }
     }
 
     /// `q_inc` as a quaternion.
