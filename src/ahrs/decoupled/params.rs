@@ -91,7 +91,9 @@ pub struct BiasParams<F: Real> {
     /// (its best estimate: the gyro reads nothing but the bias there), so a short rest is not
     /// wasted on a low-pass starting from the estimate before it.
     pub tau_bias_s: F,
-    /// Largest credible gyro bias per axis (default 2 °/s): the estimate is clipped to it.
+    /// Largest credible gyro bias per axis (default 2 °/s): the estimate is clipped to it,
+    /// and the heading loop learns the vertical bias from no heading error larger than this
+    /// times `heading.tau_mag_s` (the steady error such a bias holds up there).
     pub bias_max_rad_s: F,
 }
 
