@@ -147,9 +147,20 @@ const REST_BIAS: [f64; 3] = [0.01, -0.02, 0.015];
 /// `REST_BIAS` plus a small deterministic noise (so that rest is judged on realistic data); no
 /// magnetometer.
 fn at_rest_for(truth: Quaternion<f64>, seconds: f64, seed: u32) -> DecoupledFilter<f32> {
+    at_rest_from([0.0; 3], truth, seconds, seed)
+}
+
+/// `at_rest_for` with the bias estimate set to `start_bias` after `initialize`.
+fn at_rest_from(
+    start_bias: [f64; 3],
+    truth: Quaternion<f64>,
+    seconds: f64,
+    seed: u32,
+) -> DecoupledFilter<f32> {
     let (acc, _) = sense(truth, [0.0; 3], MAG_ENU);
     let mut f = filter::<f32>();
     f.initialize(cast(acc), None).unwrap();
+    f.set_gyro_bias_rad_s(cast(start_bias)).unwrap();
     let mut noise = seed;
     for _ in 0..(seconds / DT).round() as usize {
         noise = noise.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
@@ -195,6 +206,54 @@ fn a_short_rest_learns_the_whole_bias() {
             "axis {k}: {:.0} % of the bias left ({b:?})",
             left * 100.0
         );
+    }
+}
+
+#[test]
+fn a_bias_far_from_the_estimate_is_learned_in_one_rest() {
+    // The estimate starts at minus the true bias (1.1–2.3 °/s away on each axis): the rest's
+    // running mean must replace it, and the gate that guards the estimate against the onset
+    // of motion (samples farther than 0.25 °/s from it) must not hold the old value.
+    let start = REST_BIAS.map(|b| -b);
+    let f = at_rest_from(start, q([1.0, 0.0, 0.0], 10.0), 4.0, 99);
+    assert!(f.at_rest());
+    let b = f.gyro_bias_rad_s();
+    for k in 0..3 {
+        let off = (f64::from(b[k]) - REST_BIAS[k]).abs().to_degrees();
+        assert!(off < 0.02, "axis {k}: {off:.3} °/s off ({b:?})");
+    }
+}
+
+#[test]
+fn the_slow_start_of_a_turn_is_not_learned_as_bias() {
+    // After a rest, a yaw turn that starts slowly (a raised cosine to 0.6 rad/s over 30 s, as
+    // a hand turns a sensor): the rest detector, which waits for 2 °/s, declares motion only
+    // 1.8 s in. Averaged into the bias, those 1.8 s moved it
+    // by 0.10 °/s, which then stood through the whole turn; learning only from samples within
+    // `rest_gyro_rad_s`/8 of the estimate keeps it within 0.05 °/s (0.03 measured).
+    let truth0 = q([1.0, 0.0, 0.0], 10.0);
+    let mut f = at_rest_for(truth0, 10.0, 4242);
+    assert!(f.at_rest());
+    let before = f.gyro_bias_rad_s().map(f64::from);
+    let (peak, period) = (0.6, 30.0);
+    let mut truth = truth0;
+    let mut left_rest = None;
+    for k in 0..(period / DT) as usize {
+        let t = (k as f64 + 0.5) * DT;
+        let rate = peak * 0.5 * (1.0 - (core::f64::consts::TAU * t / period).cos());
+        truth = truth * q([0.0, 0.0, 1.0], (rate * DT).to_degrees());
+        let (acc, _) = sense(truth, [0.0; 3], MAG_ENU);
+        let g = [0, 1, 2].map(|i| REST_BIAS[i] + if i == 2 { rate } else { 0.0 });
+        f.update(cast(g), cast(acc), None, DT as f32);
+        if left_rest.is_none() && !f.at_rest() {
+            left_rest = Some((t, f.gyro_bias_rad_s().map(f64::from)));
+        }
+    }
+    let (t, after) = left_rest.expect("the turn ends the rest");
+    eprintln!("rest ended at {t:.2} s; bias {before:?} before the turn, {after:?} then");
+    for k in 0..3 {
+        let moved = (after[k] - REST_BIAS[k]).abs().to_degrees();
+        assert!(moved < 0.05, "axis {k}: {moved:.3} °/s off ({after:?})");
     }
 }
 

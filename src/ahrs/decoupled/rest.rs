@@ -21,6 +21,17 @@ use crate::vec3::{dot, is_finite, sub};
 /// estimate's input, is trusted.
 const REST_LOWPASS_PER_S: u32 = 2;
 
+/// From 0.5 s into a rest on, a rest sample is learned from only while the 0.5 s gyro low-pass
+/// stays within `rest_gyro_rad_s`/8 of the bias estimate (0.25 °/s at the default). Why: the
+/// detector declares motion only once the low-pass passes `rest_gyro_rad_s`, so the first
+/// second or two of a turn that starts slowly from rest still count as rest; averaged in, they
+/// moved the bias by up to 0.17 °/s on a simulated hand-held sensor, and that error stood
+/// through the whole motion. At rest the low-pass keeps far closer to its mean: its
+/// 99th-percentile deviation was 0.02–0.07 °/s on BROAD's rests and on the simulated hand-held
+/// sensor, so the bound is over 3× the noise and loses no true rest sample; and a bias walks
+/// far less than 0.25 °/s within one rest.
+const REST_DRIFT_DIVISOR: u32 = 8;
+
 #[derive(Clone, Copy, Debug)]
 pub(super) struct RestBias<F: Real> {
     pub(super) gyro_lp_rad_s: V3<F>,
@@ -98,18 +109,28 @@ impl<F: Real> RestBias<F> {
         self.still_s
             .add_up_to(dt_s, p.bias.rest_min_s + p.bias.tau_bias_s);
         if p.bias.at_rest && self.at_rest(p) {
-            // The running mean of the rest's gyro (its first sample taken whole: the 0.5 s
-            // low-pass has settled over `rest_min_s`), then the low-pass: a rest of a few
+            // The running mean of the rest's gyro (its first sample weighs at least half: the
+            // 0.5 s low-pass has settled over `rest_min_s`), then the low-pass: a rest of a few
             // seconds, a drone's 3 s on the ground before its motors start, gives the whole
             // bias, where a low-pass from the estimate before the rest kept e^(−t/τ) of its
-            // error (72 % after 1 s).
-            let since = self.still_s.s() - p.bias.rest_min_s;
-            let kb = at_least(lowpass_gain(p.bias.tau_bias_s, dt_s), dt_s / (since + dt_s));
-            lowpass(&mut self.bias_rad_s, self.gyro_lp_rad_s, kb);
+            // error (72 % after 1 s). The target is clipped, not the estimate: a bias within
+            // bounds (every setter checks it) stays there, and an axis at its bound does not
+            // hold the others back at the drift gate.
             let max = p.bias.bias_max_rad_s;
-            for b in self.bias_rad_s.iter_mut() {
-                *b = at_most(at_least(*b, -max), max);
+            let target = self.gyro_lp_rad_s.map(|w| at_most(at_least(w, -max), max));
+            let since = self.still_s.s() - p.bias.rest_min_s;
+            // The drift gate waits one low-pass time constant into the rest: by then the
+            // running mean is the rest's own (the estimate before it weighs dt/(0.5 s + dt)),
+            // so a bias that changed since the last rest is learned before it is guarded.
+            if since * F::from_u32(REST_LOWPASS_PER_S) >= F::ONE {
+                let drift = sub(target, self.bias_rad_s);
+                let d = F::from_u32(REST_DRIFT_DIVISOR);
+                if dot(drift, drift) * (d * d) > th_g2 {
+                    return rate2;
+                }
             }
+            let kb = at_least(lowpass_gain(p.bias.tau_bias_s, dt_s), dt_s / (since + dt_s));
+            lowpass(&mut self.bias_rad_s, target, kb);
         }
         rate2
     }
