@@ -225,6 +225,75 @@ fn a_bias_far_from_the_estimate_is_learned_in_one_rest() {
 }
 
 #[test]
+fn brief_rests_do_not_replace_the_bias_with_their_noise() {
+    // A hand that holds a sensor still for 1.7 s at a time, between short tremors (three
+    // periods of 6 Hz, 15 °/s about x and y): each rest is declared 0.2 s before it ends, and
+    // its first 0.2 s of the 0.5 s gyro low-pass are one noisy measurement of the bias. The
+    // gyro has a small bias (under the 0.25 °/s drift bound) and white noise of 0.3 °/s.
+    let bias = [0.1f64, -0.15, 0.12].map(f64::to_radians);
+    let truth = q([1.0, 0.0, 0.0], 10.0);
+    let (acc, _) = sense(truth, [0.0; 3], MAG_ENU);
+    let mut f = filter::<f32>();
+    f.initialize(cast(acc), None).unwrap();
+    let mut seed = 2024u32;
+    let mut noise = || {
+        // The sum of four uniforms: close to a normal of σ = 0.3 °/s.
+        let mut sum = 0.0;
+        for _ in 0..4 {
+            seed = seed.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            sum += f64::from(seed >> 8) / f64::from(1u32 << 24) - 0.5;
+        }
+        sum * 0.3f64.to_radians() * 3f64.sqrt()
+    };
+    let error_deg = |f: &DecoupledFilter<f32>| {
+        let b = f.gyro_bias_rad_s();
+        (0..3)
+            .map(|k| (f64::from(b[k]) - bias[k]).powi(2))
+            .sum::<f64>()
+            .sqrt()
+            .to_degrees()
+    };
+    let mut att = truth;
+    let mut step =
+        |f: &mut DecoupledFilter<f32>, rate: [f64; 3], noise: &mut dyn FnMut() -> f64| {
+            let angle = (rate[0] * rate[0] + rate[1] * rate[1]).sqrt() * DT;
+            if angle > 0.0 {
+                let axis = [rate[0], rate[1], 0.0];
+                att = att * q(axis, angle.to_degrees());
+            }
+            let (acc, _) = sense(att, [0.0; 3], MAG_ENU);
+            let g = [0, 1, 2].map(|k| rate[k] + bias[k] + noise());
+            f.update(cast(g), cast(acc), None, DT as f32);
+        };
+    // A first rest of 5 s learns the bias from the estimate of zero at once.
+    for _ in 0..(5.0 / DT) as usize {
+        step(&mut f, [0.0; 3], &mut noise);
+    }
+    let first = error_deg(&f);
+    assert!(first < 0.03, "first rest: {first:.3} °/s off");
+    let (mut sum2, mut n) = (0.0, 0);
+    for _ in 0..40 {
+        let tremor = 15f64.to_radians();
+        let burst = (0.5 / DT) as usize;
+        for k in 0..burst {
+            let s = (core::f64::consts::TAU * 6.0 * k as f64 * DT).sin() * tremor;
+            step(&mut f, [s, -s, 0.0], &mut noise);
+        }
+        for _ in 0..(1.7 / DT) as usize {
+            step(&mut f, [0.0; 3], &mut noise);
+        }
+        assert!(f.at_rest(), "each still phase ends at rest");
+        sum2 += error_deg(&f).powi(2);
+        n += 1;
+    }
+    let rms = (sum2 / f64::from(n)).sqrt();
+    eprintln!(
+        "bias error after the first rest {first:.3} °/s, RMS over 40 brief rests {rms:.3} °/s"
+    );
+    assert!(rms < 0.033, "{rms:.3} °/s RMS over the brief rests");
+}
+
+#[test]
 fn the_slow_start_of_a_turn_is_not_learned_as_bias() {
     // After a rest, a yaw turn that starts slowly (a raised cosine to 0.6 rad/s over 30 s, as
     // a hand turns a sensor): the rest detector, which waits for 2 °/s, declares motion only

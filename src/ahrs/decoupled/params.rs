@@ -89,7 +89,10 @@ pub struct BiasParams<F: Real> {
     /// 0.1 °/s per-sample noise, short against a rest phase of a few seconds. For the first
     /// `tau_bias_s` of each rest the estimate is the running mean of the rest's gyro instead
     /// (its best estimate: the gyro reads nothing but the bias there), so a short rest is not
-    /// wasted on a low-pass starting from the estimate before it.
+    /// wasted on a low-pass starting from the estimate before it. An estimate that the rest's
+    /// first 0.5 s low-pass value agrees with (within `rest_gyro_rad_s`/8) enters that mean as
+    /// 0.5 s of samples; from 0.5 s into the rest, samples farther than that from the
+    /// estimate are not learned from (the onset of motion).
     pub tau_bias_s: F,
     /// Largest credible gyro bias per axis (default 2 °/s): the estimate is clipped to it,
     /// and the heading loop learns the vertical bias from no heading error larger than this

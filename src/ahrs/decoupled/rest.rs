@@ -29,14 +29,16 @@ const REST_LOWPASS_PER_S: u32 = 2;
 /// through the whole motion. At rest the low-pass keeps far closer to its mean: its
 /// 99th-percentile deviation was 0.02–0.07 °/s on BROAD's rests and on the simulated hand-held
 /// sensor, so the bound is over 3× the noise and loses no true rest sample; and a bias walks
-/// far less than 0.25 °/s within one rest.
+/// far less than 0.25 °/s within one rest. The same bound tells, at a rest's first sample,
+/// whether the estimate agrees with the rest (then it is kept as a prior) or not.
 const REST_DRIFT_DIVISOR: u32 = 8;
 
 #[derive(Clone, Copy, Debug)]
 pub(super) struct RestBias<F: Real> {
     pub(super) gyro_lp_rad_s: V3<F>,
     pub(super) acc_lp_m_s2: V3<F>,
-    /// Time the rest conditions have held without a break.
+    /// Time the rest conditions have held without a break; moved on by one low-pass time
+    /// constant at a rest's first sample when the estimate agrees with it (see `update`).
     pub(super) still_s: ShortTimer<F>,
     /// The gyro bias estimate, sensor frame.
     pub(super) bias_rad_s: V3<F>,
@@ -109,8 +111,8 @@ impl<F: Real> RestBias<F> {
         self.still_s
             .add_up_to(dt_s, p.bias.rest_min_s + p.bias.tau_bias_s);
         if p.bias.at_rest && self.at_rest(p) {
-            // The running mean of the rest's gyro (its first sample weighs at least half: the
-            // 0.5 s low-pass has settled over `rest_min_s`), then the low-pass: a rest of a few
+            // The running mean of the rest's gyro (from its first sample, which weighs at least
+            // half, or from an estimate that agrees with it), then the low-pass: a rest of a few
             // seconds, a drone's 3 s on the ground before its motors start, gives the whole
             // bias, where a low-pass from the estimate before the rest kept e^(−t/τ) of its
             // error (72 % after 1 s). The target is clipped, not the estimate: a bias within
@@ -118,16 +120,25 @@ impl<F: Real> RestBias<F> {
             // hold the others back at the drift gate.
             let max = p.bias.bias_max_rad_s;
             let target = self.gyro_lp_rad_s.map(|w| at_most(at_least(w, -max), max));
-            let since = self.still_s.s() - p.bias.rest_min_s;
-            // The drift gate waits one low-pass time constant into the rest: by then the
-            // running mean is the rest's own (the estimate before it weighs dt/(0.5 s + dt)),
-            // so a bias that changed since the last rest is learned before it is guarded.
-            if since * F::from_u32(REST_LOWPASS_PER_S) >= F::ONE {
-                let drift = sub(target, self.bias_rad_s);
-                let d = F::from_u32(REST_DRIFT_DIVISOR);
-                if dot(drift, drift) * (d * d) > th_g2 {
-                    return rate2;
+            let mut since = self.still_s.s() - p.bias.rest_min_s;
+            let drift = sub(target, self.bias_rad_s);
+            let d = F::from_u32(REST_DRIFT_DIVISOR);
+            let far = dot(drift, drift) * (d * d) > th_g2;
+            if since < dt_s {
+                // The rest's first sample. An estimate it agrees with is worth one low-pass
+                // time constant of the rest's samples (within one, they are one measurement):
+                // the mean goes on from it, by moving the timer on, and a brief rest no longer
+                // puts its first noisy second in place of the estimate. One it does not agree
+                // with (the bias changed), or one never learned (exactly zero, as `new`,
+                // `initialize` and `reset` leave it), gives way to the rest's own mean.
+                if !far && self.bias_rad_s != [F::ZERO; 3] {
+                    since = F::ONE / F::from_u32(REST_LOWPASS_PER_S);
+                    self.still_s.set(p.bias.rest_min_s + since);
                 }
+            } else if far && since * F::from_u32(REST_LOWPASS_PER_S) >= F::ONE {
+                // Past one time constant the mean is the rest's own: a sample that leaves it
+                // is the onset of motion (`REST_DRIFT_DIVISOR`).
+                return rate2;
             }
             let kb = at_least(lowpass_gain(p.bias.tau_bias_s, dt_s), dt_s / (since + dt_s));
             lowpass(&mut self.bias_rad_s, target, kb);
