@@ -297,9 +297,9 @@ fn brief_rests_do_not_replace_the_bias_with_their_noise() {
 fn the_slow_start_of_a_turn_is_not_learned_as_bias() {
     // After a rest, a yaw turn that starts slowly (a raised cosine to 0.6 rad/s over 30 s, as
     // a hand turns a sensor): the rest detector, which waits for 2 °/s, declares motion only
-    // 1.8 s in. Averaged into the bias, those 1.8 s moved it
-    // by 0.10 °/s, which then stood through the whole turn; learning only from samples within
-    // `rest_gyro_rad_s`/8 of the estimate keeps it within 0.05 °/s (0.03 measured).
+    // 1.8 s in. Averaged into the bias, those 1.8 s moved it by 0.10 °/s, which then stood
+    // through the whole turn; learning only from samples within `rest_gyro_rad_s`/8 of the
+    // estimate keeps it within 0.05 °/s (0.03 measured).
     let truth0 = q([1.0, 0.0, 0.0], 10.0);
     let mut f = at_rest_for(truth0, 10.0, 4242);
     assert!(f.at_rest());
