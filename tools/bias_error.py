@@ -18,7 +18,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from vqf_compare import load  # noqa: E402  (same directory)
+from vqf_compare import load, load_written  # noqa: E402  (same directory)
 from without_bias import true_bias  # noqa: E402
 
 
@@ -31,13 +31,12 @@ def main():
     deg = 180.0 / math.pi
     for path in args.files:
         name, rate, data = load(path)
-        bpath = os.path.join(args.bdir, name + ".csv")
-        if not os.path.exists(bpath):
-            print(f"{name}: no {bpath} (run the broad example with --write-bias {args.bdir})")
+        est, why = load_written(args.bdir, name, "--write-bias", len(data))
+        if est is None:
+            print(why)
             continue
-        est = np.loadtxt(bpath, delimiter=",", ndmin=2)
-        if len(est) != len(data) or not np.all(np.isfinite(data[:, [0, 1, 2, 9, 10, 11, 12]])):
-            print(f"{name}: {len(est)} estimates for {len(data)} rows, or an incomplete truth")
+        if not np.all(np.isfinite(data[:, [0, 1, 2, 9, 10, 11, 12]])):
+            print(f"{name}: an incomplete truth (gyro or attitude cells missing)")
             continue
         err = (est - true_bias(rate, data)) * deg
         t = np.arange(len(data)) / rate

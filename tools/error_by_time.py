@@ -19,7 +19,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from vqf_compare import error_quaternion, load  # noqa: E402  (same directory)
+from vqf_compare import error_quaternion, load, load_written  # noqa: E402  (same directory)
 
 
 def split_deg(est, ref):
@@ -48,13 +48,9 @@ def main():
     sums = {t: [] for t in starts}
     for path in args.files:
         name, rate, data = load(path)
-        qpath = os.path.join(args.qdir, name + ".csv")
-        if not os.path.exists(qpath):
-            print(f"{name}: no {qpath} (run the broad example with --write-quaternions)")
-            continue
-        est = np.loadtxt(qpath, delimiter=",", ndmin=2)
-        if len(est) != len(data):
-            print(f"{name}: {len(est)} quaternions for {len(data)} rows (another start fraction?)")
+        est, why = load_written(args.qdir, name, "--write-quaternions", len(data))
+        if est is None:
+            print(why)
             continue
         ref = data[:, 9:13]
         keep = (data[:, 13] == 1) & np.all(np.isfinite(ref), axis=1)

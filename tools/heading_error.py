@@ -24,17 +24,14 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from vqf_compare import error_quaternion, load  # noqa: E402  (same directory)
+from vqf_compare import error_quaternion, load, load_written  # noqa: E402  (same directory)
 
 
 def analyse(path, qdir):
     name, rate, data = load(path)
-    qpath = os.path.join(qdir, name + ".csv")
-    if not os.path.exists(qpath):
-        return f"{name}: no {qpath} (run the broad example with --write-quaternions {qdir})"
-    est = np.loadtxt(qpath, delimiter=",", ndmin=2)
-    if len(est) != len(data):
-        return f"{name}: {len(est)} quaternions for {len(data)} rows (another start fraction?)"
+    est, why = load_written(qdir, name, "--write-quaternions", len(data))
+    if est is None:
+        return why
     ref = data[:, 9:13]
     keep = (data[:, 13] == 1) & np.all(np.isfinite(ref), axis=1) & np.all(np.isfinite(est), axis=1)
     step = max(1, int(round(rate / 10.0)))

@@ -50,6 +50,25 @@ def load(path):
     return name, rate, np.array(rows, dtype=float)
 
 
+WRITTEN_COLUMNS = {"--write-quaternions": 4, "--write-bias": 3}
+
+
+def load_written(out_dir, name, flag, n_rows):
+    """(array, None) of what the broad example wrote for recording `name` with `flag`
+    (`--write-quaternions` or `--write-bias`) into `out_dir`, or (None, why not): the file is
+    missing, has the other flag's columns, or its rows do not match the recording's `n_rows`
+    (another start fraction?)."""
+    path = os.path.join(out_dir, name + ".csv")
+    if not os.path.exists(path):
+        return None, f"{name}: no {path} (run the broad example with {flag} {out_dir})"
+    est = np.loadtxt(path, delimiter=",", ndmin=2)
+    if est.shape[1] != WRITTEN_COLUMNS[flag]:
+        return None, f"{name}: {est.shape[1]} columns in {path}, not what {flag} writes"
+    if len(est) != n_rows:
+        return None, f"{name}: {len(est)} rows in {path} for {n_rows} (another start fraction?)"
+    return est, None
+
+
 def error_quaternion(est, ref):
     """e = est ⊗ ref⁻¹ (rows scalar first, each normalised first), normalised."""
     a = est / np.linalg.norm(est, axis=1, keepdims=True)
