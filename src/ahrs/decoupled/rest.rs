@@ -26,9 +26,10 @@ const REST_LOWPASS_PER_S: u32 = 2;
 /// detector declares motion only once the low-pass passes `rest_gyro_rad_s`, so the first
 /// second or two of a turn that starts slowly from rest still count as rest; averaged in, they
 /// moved the bias by up to 0.17 °/s on a simulated hand-held sensor, and that error stood
-/// through the whole motion. At rest the low-pass keeps far closer to its mean: its
-/// 99th-percentile deviation was 0.02–0.07 °/s on BROAD's rests and on the simulated hand-held
-/// sensor, so the bound is over 3× the noise and loses no true rest sample; and a bias walks
+/// through the whole motion. At rest the low-pass keeps far closer to its mean (its
+/// 99th-percentile deviation on BROAD and on the simulated hand-held sensor is in
+/// `docs/estimation.md`, from `tools/rest_noise.py`): the bound is over 3× the largest of
+/// them, so it loses no true rest sample; and a bias walks
 /// far less than 0.25 °/s within one rest. The same bound tells, at a rest's first sample,
 /// whether the estimate agrees with the rest (then it is kept as a prior) or not.
 const REST_DRIFT_DIVISOR: u32 = 8;
