@@ -37,10 +37,12 @@
 //!   axes: the bias makes gravity drift in the gyro frame, and the accelerometer low-pass's
 //!   second stage lags the first by (τ/2)·L(P·R·ε) (τ = `tau_acc_s`, L the two stages, P·R the
 //!   horizontal rows of the sensor's rotation), a measurement linear in ε whose regressor
-//!   P·L(R) is kept too; a least-squares step normalized by how much of each axis the turns
-//!   have shown, every 40 ms, skipped while the accelerometer's mean over those 40 ms (which
+//!   P·L(R) is kept too; a least-squares step normalized by how long each axis has been
+//!   shown, over a memory as long as the accelerometer is distrusted (from T_b = 27τ/8 with
+//!   no linear acceleration up to T_b·`tau_acc_max_s`/`tau_acc_s`, which a rest also gives,
+//!   and back to T_b after a lag no bias explains), every 40 ms, skipped while the accelerometer's mean over those 40 ms (which
 //!   takes rotor vibration out) differs from the estimated gravity by more than a bias can
-//!   explain (τ·`bias_max_rad_s`·g). Convergence: critically
+//!   explain (τ·`bias_max_rad_s`·g). Convergence from a start: critically
 //!   damped with a double pole at 1.5·`tau_acc_s` (4.5 s) on an axis seen all the time, about
 //!   20 s on the axes a steady turn shows a third of the time; a steady turn with 0.5 °/s on
 //!   each axis and no rest is within 0.4° after 50 s (0.5 °/s unlearned would leave 2.6° of tilt).

@@ -9,10 +9,26 @@
 //! the linear acceleration is the derivative of a bounded velocity, so that difference holds
 //! almost nothing but the drift. It is linear in ε with the known regressor H = P·L(R), P the
 //! horizontal projection: the bias is learned by the least-squares step
-//! ε̂ ← ε̂ − k·(1 + λ)·(A + λ·I)⁻¹·Hᵀ·y, A the low-passed HᵀH, with H the rotation low-passed by
-//! the same filter, which keeps the lag of the measurement from turning the learned vector (the instantaneous accelerometer error has no lag but carries every linear
-//! acceleration and every gyro/accelerometer timing offset of a fast rotation, which a gradient
-//! integrates into a bias).
+//! ε̂ ← ε̂ − k·(1 + λ)·(A + λ·T_b·I)⁻¹·Hᵀ·y, A the HᵀH the fit remembers (in seconds of
+//! each axis seen), with H the rotation low-passed by the same filter, which keeps the lag of
+//! the measurement from turning the learned vector (the instantaneous accelerometer error has
+//! no lag but carries every linear acceleration and every gyro/accelerometer timing offset of
+//! a fast rotation, which a gradient integrates into a bias).
+//!
+//! The fit is a least-squares fit with forgetting: A sums HᵀH over a memory of
+//! T_b·τ/`tau_acc_s` (τ the time constant the inclination uses now, `AccTrust`), and the step
+//! is as long as A is short. A fit that starts (or an axis newly shown) has seen an axis for
+//! T_b only, the fastest loop without overshoot, and learns at that rate; as it goes on
+//! seeing the axis its step shrinks toward 1/memory. The memory is as long as the
+//! accelerometer is distrusted: a τ lengthened m-fold means accelerations m times the
+//! accepted lag (`trust`), a measurement whose noise the fit must average m times longer,
+//! while a sensor without linear acceleration (a steady turn) keeps τ and the memory of T_b.
+//! A rest measures every axis directly (`rest`), so the fit leaves one as though it had
+//! remembered each axis for the longest memory the motion allows, T_b·`tau_acc_max_s`/`tau_acc_s`:
+//! the bias a rest gave is then moved by the motion after it as little as the most disturbed
+//! accelerometer would move it. A lag larger than any bias within range explains (the clip
+//! below: a fault, a start, an acceleration that just ended) breaks the fit's premise, and the
+//! fit forgets what it remembered: it starts again from the memory of T_b.
 //!
 //! What a sensor that never turns cannot show, the bias along the vertical, is learned by the
 //! heading loop (`learn_vertical_bias`); a sensor that turns shows every axis horizontal in
@@ -57,11 +73,11 @@ pub(super) struct MotionBias<F: Real> {
     acc_sum_gyr_m_s: V3<F>,
     rows_lp1: [V3<F>; 2],
     rows_lp2: [V3<F>; 2],
-    /// HᵀH low-passed with the bias time constant (a, b, c, d, e, f of the symmetric
-    /// [[a, b, c], [b, d, e], [c, e, f]]): how much of each sensor axis the accelerometer has
-    /// shown lately. Its inverse scales the step, so that an axis seen a third of the time
-    /// (turning) converges as fast as one seen all the time (still), as a least-squares or
-    /// Kalman gain would. A NaN `a` marks rows and matrix not seeded yet (see
+    /// HᵀH summed over the fit's memory, in seconds (a, b, c, d, e, f of the symmetric
+    /// [[a, b, c], [b, d, e], [c, e, f]]): how long the accelerometer has shown each sensor
+    /// axis lately. Its inverse scales the step, so that an axis seen a third of the time
+    /// (turning) converges as fast as one seen all the time (still), and one seen for long
+    /// steps less than one just shown, as a least-squares or Kalman gain would. A NaN `a` marks rows and matrix not seeded yet (see
     /// [`seeded`](Self::seeded)): a sum of squares low-passed from finite rows is never NaN,
     /// and the mark is read once a block, where a flag of the filter would cost a byte and
     /// its padding.
@@ -111,7 +127,7 @@ impl<F: Real> MotionBias<F> {
     }
 
     /// The state as plain numbers (for `DecoupledState`): the block time, the two stages of
-    /// both regressor rows, HᵀH (its mark of not seeded as 0), 1 when the rows are seeded,
+    /// both regressor rows, the remembered HᵀH (its mark of not seeded as 0), 1 when the rows are seeded,
     /// and the block's accelerometer integral.
     pub(super) fn parts(&self) -> [F; 23] {
         let seeded = self.seeded();
@@ -149,9 +165,10 @@ impl<F: Real> MotionBias<F> {
     }
 }
 
-/// λ = 1/`INFO_FLOOR_INV`, added to the diagonal of HᵀH before it is inverted: an axis the
-/// accelerometer never shows (the vertical of a sensor that does not turn) gets a bounded gain,
-/// (1 + λ)/λ = 2× that of a fully seen one, rather than an infinite one. λ = ¼ (5×) let a car's
+/// λ = 1/`INFO_FLOOR_INV`: λ·T_b is added to the diagonal of the remembered HᵀH before it is
+/// inverted, so an axis the accelerometer never shows (the vertical of a sensor that does not
+/// turn) gets a bounded gain, (1 + λ)/λ = 2× that of one seen for T_b, rather than an infinite
+/// one. λ = ¼ (5×) let a car's
 /// accelerations move the vertical bias further and was worse on the tuning seeds (9.01° against
 /// 8.63°); an axis seen a third of the time still converges 1.5× faster than without the scaling.
 const INFO_FLOOR_INV: u32 = 1;
@@ -167,6 +184,12 @@ fn normal_matrix<F: Real>(rows: &[V3<F>; 2]) -> [F; 6] {
         r[1] * r[2] + s[1] * s[2],
         r[2] * r[2] + s[2] * s[2],
     ]
+}
+
+/// The remembered HᵀH of a fit that has seen nothing but `rows`, for T_b = `t_bias_s`: the
+/// shortest memory, whose step is the loop's own.
+fn short_memory<F: Real>(rows: &[V3<F>; 2], t_bias_s: F) -> [F; 6] {
+    normal_matrix(rows).map(|n| n * t_bias_s)
 }
 
 /// The first two rows of the rotation matrix of `q` (body to navigation frame).
@@ -260,12 +283,13 @@ impl<F: Real> MotionBias<F> {
         } = input;
         let mb = self;
         let rows = horizontal_rows(&q_6d);
+        let t_bias_s = tau_acc_s * F::from_f64(T_BIAS_PER_TAU_ACC);
         if acc_starting || !mb.seeded() {
             // While the accelerometer is a running mean its two stages are equal and the
             // inclination may be far off: nothing to learn yet, and H starts from here.
             mb.rows_lp1 = rows;
             mb.rows_lp2 = rows;
-            mb.info = normal_matrix(&rows);
+            mb.info = short_memory(&rows, t_bias_s);
             if acc_starting {
                 mb.unseed();
             }
@@ -275,6 +299,14 @@ impl<F: Real> MotionBias<F> {
         for (lp1, (lp2, row)) in mb.rows_lp1.iter_mut().zip(mb.rows_lp2.iter_mut().zip(rows)) {
             lowpass(lp1, row, k_lp);
             lowpass(lp2, *lp1, k_lp);
+        }
+        let tau_min_s = params.inclination.tau_acc_s;
+        if params.bias.at_rest && rest.at_rest(params) {
+            // A rest measures every axis directly: the fit leaves it as though it had
+            // remembered each axis for the longest memory the motion allows.
+            let tau_max_s = at_least(params.inclination.tau_acc_max_s, tau_min_s);
+            let t = t_bias_s * tau_max_s / tau_min_s;
+            mb.info = [t, F::ZERO, F::ZERO, t, F::ZERO, t];
         }
         // Stage 1 − stage 2 in the inclination-corrected frame, where gravity is +z, over g:
         // the lag angle, whose cross product with up is the horizontal rotation vector
@@ -306,24 +338,34 @@ impl<F: Real> MotionBias<F> {
         let limit = limit * F::HALF;
         let clip = |v: F| at_most(at_least(v, -limit), limit);
         let y = [clip(lag_nav[1]), clip(-lag_nav[0])];
+        if y != [lag_nav[1], -lag_nav[0]] {
+            // A lag that no bias within range explains (a fault, a start, an acceleration
+            // that just ended) breaks the fit's premise, and what it remembers from before may
+            // hold the transient: it trusts only what it sees from here. Kept, the memory made
+            // the recovery from a stuck gyro twice as long (`docs/estimation.md`).
+            mb.info = short_memory(&mb.rows_lp2, t_bias_s);
+        }
         let [r0, r1] = mb.rows_lp2;
-        let t_bias_s = tau_acc_s * F::from_f64(T_BIAS_PER_TAU_ACC);
         let hty = [
             r0[0] * y[0] + r1[0] * y[1],
             r0[1] * y[0] + r1[1] * y[1],
             r0[2] * y[0] + r1[2] * y[1],
         ];
-        let k_info = lowpass_gain(t_bias_s, dt_block_s);
+        // The information of the last `memory` seconds, forgotten with that time constant.
+        let memory_s = t_bias_s * tau_acc_s / tau_min_s;
+        let k_info = lowpass_gain(memory_s, dt_block_s);
         let hth = normal_matrix(&mb.rows_lp2);
         for (a, n) in mb.info.iter_mut().zip(hth) {
-            *a += k_info * (n - *a);
+            *a += k_info * (n * memory_s - *a);
         }
-        // (1 + λ)·(A + λ·I)⁻¹·Hᵀ·y: A = HᵀH = I on the horizontal axes of a still sensor,
-        // which the 1 + λ keeps at gain 1; λ bounds the boost of an axis seen rarely to
-        // (1 + λ)/λ, so that noise on it is not amplified without limit.
+        // (1 + λ)·(A + λ·T_b·I)⁻¹·Hᵀ·y: a fit that has seen an axis for only T_b (a start, or
+        // an axis newly shown) steps with the loop's own time constant T_b, one that has seen it
+        // for its whole memory with that memory; λ·T_b bounds the gain of an axis seen rarely
+        // to (1 + λ)/λ that of T_b, so that noise on it is not amplified without limit.
         let lambda = F::ONE / F::from_u32(INFO_FLOOR_INV);
+        let floor_s = lambda * t_bias_s;
         let [a, b, c, d, e, f] = mb.info;
-        let (a, d, f) = (a + lambda, d + lambda, f + lambda);
+        let (a, d, f) = (a + floor_s, d + floor_s, f + floor_s);
         let adj = [
             d * f - e * e,
             c * e - b * f,
@@ -332,11 +374,12 @@ impl<F: Real> MotionBias<F> {
             b * c - a * e,
             a * d - b * b,
         ];
-        // det ≥ λ³ > 0: A is a sum of outer products (positive semi-definite).
+        // det ≥ (λ·T_b)³ > 0: A is a sum of outer products (positive semi-definite).
         let det = a * adj[0] + b * adj[1] + c * adj[2];
-        // k·M⁻¹·Hᵀ·y with y = (τ/2)·H·ε: the step that makes ε decay with T_b, with the 1/g
-        // of the lag angle and the 2/τ of the measurement's scale folded in.
-        let k = dt_block_s * F::TWO * (F::ONE + lambda) / (t_bias_s * tau_acc_s * g * det);
+        // k·(A + λ·T_b·I)⁻¹·Hᵀ·y with y = (τ/2)·H·ε: the step that makes ε decay with the
+        // memory's time constant, with the 1/g of the lag angle and the 2/τ of the
+        // measurement's scale folded in.
+        let k = dt_block_s * F::TWO * (F::ONE + lambda) / (tau_acc_s * g * det);
         let step = [
             k * (adj[0] * hty[0] + adj[1] * hty[1] + adj[2] * hty[2]),
             k * (adj[1] * hty[0] + adj[3] * hty[1] + adj[4] * hty[2]),

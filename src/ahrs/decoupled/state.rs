@@ -103,7 +103,7 @@ const COUNT_MAX: u32 = 1 << 24;
 
 impl<F: Real> DecoupledState<F> {
     /// The layout version this crate writes and reads.
-    pub const FORMAT: u32 = 6;
+    pub const FORMAT: u32 = 7;
 }
 
 fn flag<F: Real>(b: bool) -> F {
