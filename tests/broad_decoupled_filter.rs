@@ -327,6 +327,49 @@ fn the_slow_start_of_a_turn_is_not_learned_as_bias() {
 }
 
 #[test]
+fn a_rest_that_begins_as_a_turn_starts_does_not_replace_the_bias() {
+    // A fast turn ends the rest, the sensor holds still for `still_s`, then a yaw turn starts
+    // quickly (a raised cosine to 0.6 rad/s over 2 s). For some of these holds the rest
+    // detector's 1.5 s are complete just as the turn begins, while its 0.5 s low-pass already
+    // holds the turn's first 0.8 °/s and the detector still counts the sensor as resting: that
+    // first rest sample disagrees with the estimate. Taken as the bias (a changed bias gives
+    // way at once), it moved the estimate by up to 0.41 °/s for the whole turn after it (0.035
+    // now): it is learned only once the rest's low-pass has held for its 0.5 s.
+    let truth0 = q([1.0, 0.0, 0.0], 10.0);
+    let mut worst = 0.0f64;
+    for i in 0..24 {
+        let still_s = 2.4 + 0.05 * f64::from(i);
+        let mut f = at_rest_for(truth0, 10.0, 4242 + i);
+        let mut truth = truth0;
+        let step = |f: &mut DecoupledFilter<f32>, truth: &mut Quaternion<f64>, rate: f64| {
+            *truth = *truth * q([0.0, 0.0, 1.0], (rate * DT).to_degrees());
+            let (acc, _) = sense(*truth, [0.0; 3], MAG_ENU);
+            let g = [0, 1, 2].map(|i| REST_BIAS[i] + if i == 2 { rate } else { 0.0 });
+            f.update(cast(g), cast(acc), None, DT as f32);
+        };
+        for _ in 0..(1.0 / DT) as usize {
+            step(&mut f, &mut truth, 0.5);
+        }
+        for _ in 0..(still_s / DT) as usize {
+            step(&mut f, &mut truth, 0.0);
+        }
+        let (peak, period) = (0.6, 4.0);
+        for k in 0..(period / (2.0 * DT)) as usize {
+            let t = (k as f64 + 0.5) * DT;
+            let rate = peak * 0.5 * (1.0 - (core::f64::consts::TAU * t / period).cos());
+            step(&mut f, &mut truth, rate);
+        }
+        assert!(!f.at_rest());
+        let after = f.gyro_bias_rad_s().map(f64::from);
+        for k in 0..3 {
+            worst = worst.max((after[k] - REST_BIAS[k]).abs().to_degrees());
+        }
+    }
+    eprintln!("largest bias change over the holds: {worst:.3} °/s");
+    assert!(worst < 0.05, "{worst:.3} °/s");
+}
+
+#[test]
 fn rejects_a_magnetic_disturbance() {
     let truth = q([0.0, 1.0, 0.0], 15.0);
     let (acc, mag) = sense(truth, [0.0; 3], MAG_ENU);

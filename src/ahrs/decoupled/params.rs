@@ -91,8 +91,10 @@ pub struct BiasParams<F: Real> {
     /// (its best estimate: the gyro reads nothing but the bias there), so a short rest is not
     /// wasted on a low-pass starting from the estimate before it. An estimate that the rest's
     /// first 0.5 s low-pass value agrees with (within `rest_gyro_rad_s`/8) enters that mean as
-    /// 0.5 s of samples; from 0.5 s into the rest, samples farther than that from the
-    /// estimate are not learned from (the onset of motion).
+    /// 0.5 s of samples; one it disagrees with is replaced by that low-pass once the rest has
+    /// lasted 0.5 s (a turn starting as the rest is declared ends it sooner); from 0.5 s into
+    /// the rest, samples farther than that from the estimate are not learned from (the onset
+    /// of motion).
     pub tau_bias_s: F,
     /// Largest credible gyro bias per axis (default 2 °/s): the estimate is clipped to it,
     /// and the heading loop learns the vertical bias from no heading error larger than this

@@ -31,7 +31,9 @@ const REST_LOWPASS_PER_S: u32 = 2;
 /// `docs/estimation.md`, from `tools/rest_noise.py`): the bound is over 3× the largest of
 /// them, so it loses no true rest sample; and a bias walks
 /// far less than 0.25 °/s within one rest. The same bound tells, at a rest's first sample,
-/// whether the estimate agrees with the rest (then it is kept as a prior) or not.
+/// whether the estimate agrees with the rest (then it is kept as a prior) or not (then the
+/// rest's low-pass replaces it once the rest has lasted 0.5 s, not at that first sample, which
+/// may already hold the onset of a turn).
 const REST_DRIFT_DIVISOR: u32 = 8;
 
 #[derive(Clone, Copy, Debug)]
@@ -112,8 +114,8 @@ impl<F: Real> RestBias<F> {
         self.still_s
             .add_up_to(dt_s, p.bias.rest_min_s + p.bias.tau_bias_s);
         if p.bias.at_rest && self.at_rest(p) {
-            // The running mean of the rest's gyro (from its first sample, which weighs at least
-            // half, or from an estimate that agrees with it), then the low-pass: a rest of a few
+            // The running mean of the rest's gyro (from an estimate that agrees with it, else
+            // from the rest's low-pass once the rest has lasted 0.5 s), then the low-pass: a rest of a few
             // seconds, a drone's 3 s on the ground before its motors start, gives the whole
             // bias, where a low-pass from the estimate before the rest kept e^(−t/τ) of its
             // error (72 % after 1 s). The target is clipped, not the estimate: a bias within
@@ -125,23 +127,34 @@ impl<F: Real> RestBias<F> {
             let drift = sub(target, self.bias_rad_s);
             let d = F::from_u32(REST_DRIFT_DIVISOR);
             let far = dot(drift, drift) * (d * d) > th_g2;
-            if since < dt_s {
-                // The rest's first sample. An estimate it agrees with is worth one low-pass
-                // time constant of the rest's samples (within one, they are one measurement):
-                // the mean goes on from it, by moving the timer on, and a brief rest no longer
-                // puts its first noisy second in place of the estimate. One it does not agree
-                // with (the bias changed), or one never learned (exactly zero, as `new`,
-                // `initialize` and `reset` leave it), gives way to the rest's own mean.
-                if !far && self.bias_rad_s != [F::ZERO; 3] {
-                    since = F::ONE / F::from_u32(REST_LOWPASS_PER_S);
-                    self.still_s.set(p.bias.rest_min_s + since);
-                }
-            } else if far && since * F::from_u32(REST_LOWPASS_PER_S) >= F::ONE {
-                // Past one time constant the mean is the rest's own: a sample that leaves it
-                // is the onset of motion (`REST_DRIFT_DIVISOR`).
-                return rate2;
+            let one_lp_s = F::ONE / F::from_u32(REST_LOWPASS_PER_S);
+            if since < dt_s && !far && self.bias_rad_s != [F::ZERO; 3] {
+                // The rest's first sample, and an estimate it agrees with: the estimate is worth
+                // one low-pass time constant of the rest's samples (within one, they are one
+                // measurement), so the mean goes on from it, by moving the timer on, and a
+                // brief rest no longer puts its first noisy second in place of the estimate.
+                // The timer counts this sample too, so that the next is past the window below,
+                // where a sample that disagrees would replace the estimate.
+                since = one_lp_s;
+                self.still_s.set(p.bias.rest_min_s + since + dt_s);
             }
-            let kb = at_least(lowpass_gain(p.bias.tau_bias_s, dt_s), dt_s / (since + dt_s));
+            let mut kb = at_least(lowpass_gain(p.bias.tau_bias_s, dt_s), dt_s / (since + dt_s));
+            if far {
+                // A rest that disagrees with the estimate (or an estimate never learned,
+                // exactly zero as `new`, `initialize` and `reset` leave it): the bias changed,
+                // or the low-pass holds the onset of a turn that the detector, which waits for
+                // `rest_gyro_rad_s`, still counts as rest. Only time tells them apart: a turn
+                // ends the rest within a low-pass time constant, a changed bias stays. So
+                // nothing is learned for one time constant, the rest's low-pass replaces the
+                // estimate whole at its end (the window is 1.5 samples wide, so that rounding
+                // of the timer cannot skip it; a second sample in it agrees), and after that a
+                // sample that leaves the mean is the onset of motion (`REST_DRIFT_DIVISOR`).
+                let at_end = since >= one_lp_s && since < one_lp_s + dt_s * F::from_f64(1.5);
+                if !at_end {
+                    return rate2;
+                }
+                kb = F::ONE;
+            }
             lowpass(&mut self.bias_rad_s, target, kb);
         }
         rate2
