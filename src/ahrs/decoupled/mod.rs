@@ -29,24 +29,23 @@
 //!
 //! Around them:
 //!
-//! - *Gyro bias*: learned while the sensor rests (gyro and accelerometer steady for
-//!   `rest_min_s`), where the gyro reads nothing but its bias, and while it moves, on all three
-//!   axes. About the vertical: with a bias error ε the heading correction settles at the rate
-//!   −ε, so its integral is the bias (a PI heading loop, integral time 4·`tau_mag_s`, which
-//!   makes it critically damped: a double pole at 2·`tau_mag_s`, 18 s). On the horizontal
-//!   axes: the bias makes gravity drift in the gyro frame, and the accelerometer low-pass's
-//!   second stage lags the first by (τ/2)·L(P·R·ε) (τ = `tau_acc_s`, L the two stages, P·R the
-//!   horizontal rows of the sensor's rotation), a measurement linear in ε whose regressor
-//!   P·L(R) is kept too; a least-squares step normalized by how long each axis has been
-//!   shown, over a memory as long as the accelerometer is distrusted (from T_b = 27τ/8 with
-//!   no linear acceleration up to T_b·`tau_acc_max_s`/`tau_acc_s`, which a rest also gives,
-//!   and back to T_b after a lag no bias explains), every 40 ms, skipped while the accelerometer's mean over those 40 ms (which
-//!   takes rotor vibration out) differs from the estimated gravity by more than a bias can
-//!   explain (τ·`bias_max_rad_s`·g). Convergence from a start: critically
-//!   damped with a double pole at 1.5·`tau_acc_s` (4.5 s) on an axis seen all the time, about
-//!   20 s on the axes a steady turn shows a third of the time; a steady turn with 0.5 °/s on
-//!   each axis and no rest is within 0.4° after 50 s (0.5 °/s unlearned would leave 2.6° of tilt).
-//!   Subtracted before integration, clipped to `bias_max_rad_s`.
+//! - *Gyro bias*: learned while the sensor rests (gyro and accelerometer steady for `rest_min_s`),
+//!   where the gyro reads nothing but its bias, and while it moves, on all three axes. About the
+//!   vertical: with a bias error ε the heading correction settles at the rate −ε, so its integral
+//!   is the bias (a PI heading loop, integral time 4·`tau_mag_s`, which makes it critically damped:
+//!   a double pole at 2·`tau_mag_s`, 18 s). On the horizontal axes: the bias makes gravity drift in
+//!   the gyro frame, and the accelerometer low-pass's second stage lags the first by (τ/2)·L(P·R·ε)
+//!   (τ = `tau_acc_s`, L the two stages, P·R the horizontal rows of the sensor's rotation), a
+//!   measurement linear in ε whose regressor P·L(R) is kept too; a least-squares step normalized by
+//!   how long each axis has been shown, over a memory as long as the accelerometer is distrusted
+//!   (from T_b = 27τ/8 with no linear acceleration up to T_b·`tau_acc_max_s`/`tau_acc_s`, which a
+//!   rest also gives, and back to T_b after a lag no bias explains), every 40 ms, skipped while the
+//!   accelerometer's mean over those 40 ms (which takes rotor vibration out) differs from the
+//!   estimated gravity by more than a bias can explain (τ·`bias_max_rad_s`·g). Convergence from a
+//!   start: critically damped with a double pole at 1.5·`tau_acc_s` (4.5 s) on an axis seen all the
+//!   time, about 20 s on the axes a steady turn shows a third of the time; a steady turn with
+//!   0.5 °/s on each axis and no rest is within 0.4° after 50 s (0.5 °/s unlearned would leave
+//!   2.6° of tilt). Subtracted before integration, clipped to `bias_max_rad_s`.
 //! - *Magnetic gate* (`mag_gate`): the field's norm and dip angle are compared with a
 //!   reference; the sample corrects the heading at full gain only after it has matched for
 //!   `mag_min_undisturbed_s`, because a disturbance that turns with the sensor sweeps through

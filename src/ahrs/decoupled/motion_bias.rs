@@ -74,13 +74,12 @@ pub(super) struct MotionBias<F: Real> {
     rows_lp1: [V3<F>; 2],
     rows_lp2: [V3<F>; 2],
     /// HᵀH summed over the fit's memory, in seconds (a, b, c, d, e, f of the symmetric
-    /// [[a, b, c], [b, d, e], [c, e, f]]): how long the accelerometer has shown each sensor
-    /// axis lately. Its inverse scales the step, so that an axis seen a third of the time
-    /// (turning) converges as fast as one seen all the time (still), and one seen for long
-    /// steps less than one just shown, as a least-squares or Kalman gain would. A NaN `a` marks rows and matrix not seeded yet (see
-    /// [`seeded`](Self::seeded)): a sum of squares low-passed from finite rows is never NaN,
-    /// and the mark is read once a block, where a flag of the filter would cost a byte and
-    /// its padding.
+    /// [[a, b, c], [b, d, e], [c, e, f]]): how long the accelerometer has shown each sensor axis
+    /// lately. Its inverse scales the step, so that an axis seen a third of the time (turning)
+    /// converges as fast as one seen all the time (still), and one seen for long steps less than
+    /// one just shown, as a least-squares or Kalman gain would. A NaN `a` marks rows and matrix not seeded yet (see
+    /// [`seeded`](Self::seeded)): a sum of squares low-passed from finite rows is never NaN, and
+    /// the mark is read once a block, where a flag of the filter would cost a byte and its padding.
     info: [F; 6],
 }
 
@@ -126,9 +125,9 @@ impl<F: Real> MotionBias<F> {
         self.info[0] = nan();
     }
 
-    /// The state as plain numbers (for `DecoupledState`): the block time, the two stages of
-    /// both regressor rows, the remembered HᵀH (its mark of not seeded as 0), 1 when the rows are seeded,
-    /// and the block's accelerometer integral.
+    /// The state as plain numbers (for `DecoupledState`): the block time, the two stages of both
+    /// regressor rows, the remembered HᵀH (its mark of not seeded as 0), 1 when the rows are
+    /// seeded, and the block's accelerometer integral.
     pub(super) fn parts(&self) -> [F; 23] {
         let seeded = self.seeded();
         let mut p = [F::ZERO; 23];

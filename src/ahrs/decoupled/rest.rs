@@ -114,13 +114,13 @@ impl<F: Real> RestBias<F> {
         self.still_s
             .add_up_to(dt_s, p.bias.rest_min_s + p.bias.tau_bias_s);
         if p.bias.at_rest && self.at_rest(p) {
-            // The running mean of the rest's gyro (from an estimate that agrees with it, else
-            // from the rest's low-pass once the rest has lasted 0.5 s), then the low-pass: a rest of a few
-            // seconds, a drone's 3 s on the ground before its motors start, gives the whole
-            // bias, where a low-pass from the estimate before the rest kept e^(−t/τ) of its
-            // error (72 % after 1 s). The target is clipped, not the estimate: a bias within
-            // bounds (every setter checks it) stays there, and an axis at its bound does not
-            // hold the others back at the drift gate.
+            // The running mean of the rest's gyro (from an estimate that agrees with it, else from
+            // the rest's low-pass once the rest has lasted 0.5 s), then the low-pass: a rest of a
+            // few seconds, a drone's 3 s on the ground before its motors start, gives the whole
+            // bias, where a low-pass from the estimate before the rest kept e^(−t/τ) of its error
+            // (72 % after 1 s). The target is clipped, not the estimate: a bias within bounds
+            // (every setter checks it) stays there, and an axis at its bound does not hold the
+            // others back at the drift gate.
             let max = p.bias.bias_max_rad_s;
             let target = self.gyro_lp_rad_s.map(|w| at_most(at_least(w, -max), max));
             let mut since = self.still_s.s() - p.bias.rest_min_s;
