@@ -24,11 +24,12 @@
 //! accepted lag (`trust`), a measurement whose noise the fit must average m times longer,
 //! while a sensor without linear acceleration (a steady turn) keeps τ and the memory of T_b.
 //! A rest measures every axis directly (`rest`), so the fit leaves one as though it had
-//! remembered each axis for the longest memory the motion allows, T_b·`tau_acc_max_s`/`tau_acc_s`:
-//! the bias a rest gave is then moved by the motion after it as little as the most disturbed
-//! accelerometer would move it. A lag larger than any bias within range explains (the clip
-//! below: a fault, a start, an acceleration that just ended) breaks the fit's premise, and the
-//! fit forgets what it remembered: it starts again from the memory of T_b.
+//! remembered each axis for the longest memory the motion allows,
+//! T_b·`tau_acc_max_s`/`tau_acc_s`: the bias a rest gave is then moved by the motion after it
+//! as little as the most disturbed accelerometer would move it. A lag larger than any bias
+//! within range explains (the clip below: a fault, a start, an acceleration that just ended)
+//! breaks the fit's premise, and the fit forgets what it remembered: it starts again from the
+//! memory of T_b.
 //!
 //! What a sensor that never turns cannot show, the bias along the vertical, is learned by the
 //! heading loop (`learn_vertical_bias`); a sensor that turns shows every axis horizontal in
@@ -77,9 +78,10 @@ pub(super) struct MotionBias<F: Real> {
     /// [[a, b, c], [b, d, e], [c, e, f]]): how long the accelerometer has shown each sensor axis
     /// lately. Its inverse scales the step, so that an axis seen a third of the time (turning)
     /// converges as fast as one seen all the time (still), and one seen for long steps less than
-    /// one just shown, as a least-squares or Kalman gain would. A NaN `a` marks rows and matrix not seeded yet (see
-    /// [`seeded`](Self::seeded)): a sum of squares low-passed from finite rows is never NaN, and
-    /// the mark is read once a block, where a flag of the filter would cost a byte and its padding.
+    /// one just shown, as a least-squares or Kalman gain would. A NaN `a` marks rows and matrix
+    /// not seeded yet (see [`seeded`](Self::seeded)): a sum of squares low-passed from finite
+    /// rows is never NaN, and the mark is read once a block, where a flag of the filter would
+    /// cost a byte and its padding.
     info: [F; 6],
 }
 
@@ -167,9 +169,9 @@ impl<F: Real> MotionBias<F> {
 /// λ = 1/`INFO_FLOOR_INV`: λ·T_b is added to the diagonal of the remembered HᵀH before it is
 /// inverted, so an axis the accelerometer never shows (the vertical of a sensor that does not
 /// turn) gets a bounded gain, (1 + λ)/λ = 2× that of one seen for T_b, rather than an infinite
-/// one. λ = ¼ (5×) let a car's
-/// accelerations move the vertical bias further and was worse on the tuning seeds (9.01° against
-/// 8.63°); an axis seen a third of the time still converges 1.5× faster than without the scaling.
+/// one. λ = ¼ (5×) let a car's accelerations move the vertical bias further and was worse on
+/// the tuning seeds (9.01° against 8.63°); an axis seen a third of the time still converges
+/// 1.5× faster than without the scaling.
 const INFO_FLOOR_INV: u32 = 1;
 
 /// HᵀH of the rows of H, as (a, b, c, d, e, f) of the symmetric [[a, b, c], [b, d, e], [c, e, f]].
@@ -189,6 +191,12 @@ fn normal_matrix<F: Real>(rows: &[V3<F>; 2]) -> [F; 6] {
 /// shortest memory, whose step is the loop's own.
 fn short_memory<F: Real>(rows: &[V3<F>; 2], t_bias_s: F) -> [F; 6] {
     normal_matrix(rows).map(|n| n * t_bias_s)
+}
+
+/// The fit's memory (s) while the inclination uses the time constant `tau_s`: T_b·`tau_s`/
+/// `tau_min_s`, T_b = `t_bias_s` (see the module documentation).
+fn memory_s<F: Real>(t_bias_s: F, tau_s: F, tau_min_s: F) -> F {
+    t_bias_s * tau_s / tau_min_s
 }
 
 /// The first two rows of the rotation matrix of `q` (body to navigation frame).
@@ -304,7 +312,7 @@ impl<F: Real> MotionBias<F> {
             // A rest measures every axis directly: the fit leaves it as though it had
             // remembered each axis for the longest memory the motion allows.
             let tau_max_s = at_least(params.inclination.tau_acc_max_s, tau_min_s);
-            let t = t_bias_s * tau_max_s / tau_min_s;
+            let t = memory_s(t_bias_s, tau_max_s, tau_min_s);
             mb.info = [t, F::ZERO, F::ZERO, t, F::ZERO, t];
         }
         // Stage 1 − stage 2 in the inclination-corrected frame, where gravity is +z, over g:
@@ -351,11 +359,11 @@ impl<F: Real> MotionBias<F> {
             r0[2] * y[0] + r1[2] * y[1],
         ];
         // The information of the last `memory` seconds, forgotten with that time constant.
-        let memory_s = t_bias_s * tau_acc_s / tau_min_s;
-        let k_info = lowpass_gain(memory_s, dt_block_s);
+        let memory_now_s = memory_s(t_bias_s, tau_acc_s, tau_min_s);
+        let k_info = lowpass_gain(memory_now_s, dt_block_s);
         let hth = normal_matrix(&mb.rows_lp2);
         for (a, n) in mb.info.iter_mut().zip(hth) {
-            *a += k_info * (n * memory_s - *a);
+            *a += k_info * (n * memory_now_s - *a);
         }
         // (1 + λ)·(A + λ·T_b·I)⁻¹·Hᵀ·y: a fit that has seen an axis for only T_b (a start, or
         // an axis newly shown) steps with the loop's own time constant T_b, one that has seen it
