@@ -16,6 +16,15 @@ With `--fit-earth`, for recordings whose Earth field is not known (BROAD trials)
 third of the file, the field e (ENU) and the sensor-fixed offset b of m = Cᵀ·e + b fitted
 jointly by least squares from the truth C, with the RMS residual per axis (what neither
 explains: a field that does not turn with the sensor, or one that changes).
+
+With `--by-time 5,10,30`, how soon the readings place the offset: at each time t, the error
+(µT, per sensor axis, against the mean interference from the truth) of the sphere centre of the
+readings over [0, t] (what an attitude-free fit can reach at best), of the joint least squares
+with the true rotation over [0, t], and of an interval estimate that a filter could run online:
+every `--interval` seconds of turning, the change of the reading seen in a frame that the
+rotation does not move, (R₁ − R₀)·b = R₁·m₁ − R₀·m₀, solved for the part of b across the
+rotation and averaged over the intervals. `--drift-deg-s` turns that frame about the vertical at
+a constant rate, as a gyro frame drifts with the error of the vertical bias.
 """
 import argparse
 import os
@@ -46,6 +55,47 @@ def earth_and_offset(q, m):
     return sol[:3], sol[3:], np.sqrt((residual**2).mean(axis=0))
 
 
+def interval_offsets(rot, m, dt, interval_s, drift_rad_s, times):
+    """The interval estimate of the offset (see `--by-time`) at each of `times`, seconds."""
+    t = np.arange(len(m)) * dt
+    turn = Rotation.from_rotvec(np.c_[0 * t, 0 * t, drift_rad_s * t])
+    r = (turn * rot).as_matrix()
+    step = max(1, int(round(interval_s / dt)))
+    b, count, out, k0 = np.zeros(3), 0, {}, 0
+    pending = sorted(times)
+    for k in range(step, len(m), step):
+        a = r[k] - r[k0]
+        change = r[k] @ (m[k] - b) - r[k0] @ (m[k0] - b)
+        # The part across the rotation: a rotation by less than ~3° leaves it unresolved.
+        b = b + np.linalg.pinv(a, rcond=0.05) @ change / (count + 1)
+        count += 1
+        k0 = k
+        while pending and t[k] >= pending[0]:
+            out[pending.pop(0)] = b.copy()
+    return out
+
+
+def by_time(name, rate, d, times, every, interval_s, drift_deg_s, earth, fmt):
+    d = d[::every]
+    dt = every / rate
+    ok = np.all(np.isfinite(d[:, 9:13]), axis=1)
+    d = d[ok]
+    rot = Rotation.from_quat(np.c_[d[:, 10:13], d[:, 9]])
+    extra = (d[:, 6:9] - rot.inv().apply(earth)).mean(axis=0)
+    online = interval_offsets(rot, d[:, 6:9], dt, interval_s, np.radians(drift_deg_s), times)
+    print(f"{name} interference mean {fmt(extra)}; errors in µT, sensor axes")
+    for t in times:
+        n = int(t / dt)
+        if n >= len(d):
+            break
+        sphere = sphere_centre(d[:n, 6:9]) - extra
+        _, joint, _ = earth_and_offset(d[:n, 9:13], d[:n, 6:9])
+        print(
+            f"  {t:5.0f} s  sphere {fmt(sphere)}  joint {fmt(joint - extra)}  "
+            f"interval {fmt(online.get(t, np.full(3, np.nan)) - extra)}"
+        )
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("files", nargs="+")
@@ -55,11 +105,21 @@ def main():
         action="store_true",
         help="fit Earth's field and the offset jointly, per third of the file",
     )
+    ap.add_argument("--by-time", help="comma-separated times, s: how soon the offset is placed")
+    ap.add_argument("--interval", type=float, default=2.0, help="interval estimate's span, s")
+    ap.add_argument(
+        "--drift-deg-s", type=float, default=0.0, help="the interval frame's drift, °/s"
+    )
     args = ap.parse_args()
     earth = np.array([0.0, EARTH_UT * np.cos(DIP_RAD), -EARTH_UT * np.sin(DIP_RAD)])
     fmt = lambda v: "[" + ", ".join(f"{x:6.2f}" for x in v) + "]"
     for path in args.files:
         name, rate, d = load(path)
+        if args.by_time:
+            times = [float(x) for x in args.by_time.split(",")]
+            every = max(1, int(round(rate / 50.0)))
+            by_time(name, rate, d, times, every, args.interval, args.drift_deg_s, earth, fmt)
+            continue
         d = d[:: args.every]
         ok = np.all(np.isfinite(d[:, 9:13]), axis=1)
         if args.fit_earth:
