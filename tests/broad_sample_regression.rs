@@ -56,3 +56,39 @@ fn f32_and_f64_agree() {
     let b = total::<f64>(&t, "decoupled");
     assert!((a - b).abs() < 0.05, "f32 {a:.3}° vs f64 {b:.3}°");
 }
+
+/// The sample at a lower rate: every `n`th row, each reading an instant (as
+/// `tools/decimate_trial.py --every n` writes it).
+fn every(t: &trial::Trial, n: usize) -> trial::Trial {
+    trial::Trial {
+        name: format!("{} every {n}", t.name),
+        rate_hz: t.rate_hz / n as f64,
+        samples: t.samples.iter().step_by(n).cloned().collect(),
+    }
+}
+
+#[test]
+fn fast_rotation_at_a_low_rate_keeps_its_heading() {
+    // At 71 and 57 Hz the estimate is up to half a sample's rotation (up to 6° here) from the
+    // reading's instant. Fields the gate refused for that were tried without a 1 µT learned
+    // offset, and those the timing bent toward the reference corrected the heading: 4.58° and
+    // 5.31° of heading RMSE, against 0.65° at 95 Hz. Measured when written: 1.04° and 1.55°.
+    let t = sample();
+    for (n, bound_deg) in [(4, 1.6), (5, 2.2)] {
+        let slow = every(&t, n);
+        let spec = FilterSpec {
+            name: "decoupled".into(),
+            params: vec![],
+        };
+        let r = run::run::<f32, <f32 as attitude::Real>::DefaultMath>(&spec, &slow).expect("runs");
+        let heading = r.rmse.heading_deg;
+        eprintln!(
+            "every {n}th sample ({:.1} Hz): heading {heading:.2}°",
+            slow.rate_hz
+        );
+        assert!(
+            heading <= bound_deg,
+            "every {n}: heading {heading:.2}° > {bound_deg}°"
+        );
+    }
+}

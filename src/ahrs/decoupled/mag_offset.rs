@@ -78,6 +78,17 @@ const PROVEN_MIN_INV: u32 = 100;
 /// this; vibration and spikes leave a few).
 const OFF_SPHERE_WEIGHT: u32 = 10;
 
+/// How far, in offsets, half a sample's rotation may move the field before a refused field is
+/// no longer tried without the offset. The gyro's rate integrated over a sample period puts the
+/// estimate up to half that rotation from the reading's instant; once that moves the field
+/// several times more than the offset does, it is the timing, not the offset, that decides
+/// which fields match, and the fields the offset lets through are the ones the timing bent
+/// toward the reference. Chosen among 1, 2, 4 and 8 on BROAD's fast rotation (07) and
+/// stationary magnet (29) kept at every 3rd and 5th sample (95 and 57 Hz), where 1 and 2 also
+/// refused fields that corrected 29's heading and 8 let 07's bent ones through; checked at
+/// every 2nd and 4th (`docs/estimation.md`).
+const TIMING_OFFSETS: u32 = 4;
+
 #[derive(Clone, Copy, Debug)]
 pub(super) struct MagOffset<F: Real> {
     /// The estimate of b, sensor frame, in the magnetometer's unit.
@@ -238,9 +249,20 @@ impl<F: Real> MagOffset<F> {
     }
 
     /// The reading without the estimated offset, once [`learned`](Self::learned), whatever
-    /// the offset's size: what a refused field is tried as, a second time.
-    pub(super) fn learned_field(&self, mag: V3<F>, p: &DecoupledParams<F>) -> Option<V3<F>> {
-        self.learned(p).then(|| sub(mag, self.offset))
+    /// the offset's size: what a refused field is tried as, a second time. Not while the
+    /// sensor turns so fast that half of this sample's rotation (`turn2_rad2`, the square of
+    /// its angle) moves the field by `TIMING_OFFSETS` offsets or more (see there).
+    pub(super) fn learned_field(
+        &self,
+        mag: V3<F>,
+        turn2_rad2: F,
+        p: &DecoupledParams<F>,
+    ) -> Option<V3<F>> {
+        // (θ/2·r)² < (n·|b|)², squared through: θ²·r² < 4n²·|b|².
+        let moved2 = turn2_rad2 * self.radius * self.radius;
+        let n = F::from_u32(TIMING_OFFSETS);
+        let limit2 = F::from_u32(4) * n * n * dot(self.offset, self.offset);
+        (self.learned(p) && moved2 < limit2).then(|| sub(mag, self.offset))
     }
 
     /// Whether the fit explains the readings: `tau_mag_s` of rotation learned (see
@@ -364,6 +386,45 @@ mod tests {
             (o[0] - b[0]).abs() < 0.5 && (o[1] - b[1]).abs() < 0.5,
             "{o:?}"
         );
+    }
+
+    #[test]
+    fn a_refused_field_is_tried_without_the_offset_only_while_the_timing_moves_it_less() {
+        // A 1 µT offset on Earth's 49 µT: half a sample's rotation may move the field by up
+        // to 4 µT, θ = 2·4/49 rad, before the fields it lets through are the timing's.
+        let p = DecoupledParams::<f32>::default();
+        let b = [0.6, -0.8, 0.0];
+        let fit = run(b, 1.0, 180.0);
+        assert!(fit.learned(&p));
+        let o = fit.offset();
+        let limit_rad = 2.0 * TIMING_OFFSETS as f32 * dot(o, o).sqrt() / fit.radius;
+        let m = [10.0, 20.0, -40.0];
+        for (theta, tried) in [
+            (0.0, true),
+            (0.9 * limit_rad, true),
+            (1.1 * limit_rad, false),
+        ] {
+            let field = fit.learned_field(m, theta * theta, &p);
+            assert_eq!(
+                field.is_some(),
+                tried,
+                "θ = {theta} rad, limit {limit_rad} rad"
+            );
+            if let Some(c) = field {
+                assert_eq!(c, sub(m, o));
+            }
+        }
+        // At 57 Hz: a sensor turning at 1 rad/s (1° a sample) is tried, one turning at 12 rad/s
+        // (12° a sample, BROAD's fast rotation) is not.
+        for (rate_rad_s, tried) in [(1.0f32, true), (12.0, false)] {
+            let theta = rate_rad_s / 57.0;
+            let field = fit.learned_field(m, theta * theta, &p);
+            assert_eq!(
+                field.is_some(),
+                tried,
+                "{rate_rad_s} rad/s, limit {limit_rad} rad"
+            );
+        }
     }
 
     #[test]

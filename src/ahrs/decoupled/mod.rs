@@ -403,8 +403,16 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// in the inclination-corrected frame, must turn about the vertical to point north (+y),
     /// applied with the gain the disturbance gate allows.
     /// `q_6d` is `q_inc ⊗ q_gyr`, shared with [`Self::refresh_estimate`]; `rate2` is
-    /// |`rest.gyro_lp_rad_s()`|², which `RestBias::update` returns.
-    fn feed_magnetometer(&mut self, mag: V3<F>, q_6d: &Quaternion<F>, rate2: F, dt_s: F) -> MagUse {
+    /// |`rest.gyro_lp_rad_s()`|², which `RestBias::update` returns; `turn2_rad2` is the square
+    /// of this sample's angle of rotation (0 for `initialize`'s field, which has none).
+    fn feed_magnetometer(
+        &mut self,
+        mag: V3<F>,
+        q_6d: &Quaternion<F>,
+        rate2: F,
+        turn2_rad2: F,
+        dt_s: F,
+    ) -> MagUse {
         let q_6d = *q_6d;
         let (judged, offset_used) = self.without_sensor_offset(mag, rate2, dt_s);
         let mut mag_nav = q_6d.rotate_body_to_nav(judged);
@@ -420,7 +428,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             // proven, still decides the samples that noise takes just outside (a phone's
             // magnetised parts beside its vibration motor, `docs/estimation.md`): a refused
             // field is tried without it.
-            if let Some(c) = self.mag_offset.learned_field(mag, &self.params) {
+            if let Some(c) = self.mag_offset.learned_field(mag, turn2_rad2, &self.params) {
                 let c_nav = q_6d.rotate_body_to_nav(c);
                 if self.mag_gate.matches::<M>(c_nav, &self.params) {
                     mag_nav = c_nav;

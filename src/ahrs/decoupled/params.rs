@@ -114,7 +114,8 @@ pub struct HeadingParams<F: Real> {
     /// sensor turns, and judge the field without it once it is learned and either larger than
     /// `mag_norm_rel` of the field or explaining more than half of how the raw field's
     /// strength varies (the raw field is judged at rest); a smaller unproven one is taken from
-    /// a refused field that then matches the reference (default on).
+    /// a refused field that then matches the reference, unless half the sample's rotation
+    /// moves the field by four times the offset or more (default on).
     pub learn_sensor_offset: bool,
     /// Time constant of the heading correction (default 9 s): slower than inclination because
     /// indoor magnetic fields are less trustworthy than gravity.
