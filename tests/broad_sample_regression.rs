@@ -14,7 +14,9 @@ fn sample() -> trial::Trial {
     trial::load(&path).expect("committed sample loads")
 }
 
-fn total<F: attitude::Real>(t: &trial::Trial, name: &str) -> f64 {
+/// The filter `name` at its defaults on `t`, as the `broad` example runs it; every estimate
+/// checked to be a unit quaternion.
+fn rmse<F: attitude::Real>(t: &trial::Trial, name: &str) -> attitude_eval::metric::Rmse {
     let spec = FilterSpec {
         name: name.into(),
         params: vec![],
@@ -25,7 +27,11 @@ fn total<F: attitude::Real>(t: &trial::Trial, name: &str) -> f64 {
         let n2: f64 = q.iter().map(|x| x * x).sum();
         assert!((n2 - 1.0).abs() < 1e-5, "non-unit estimate {q:?}");
     }
-    r.rmse.total_deg
+    r.rmse
+}
+
+fn total<F: attitude::Real>(t: &trial::Trial, name: &str) -> f64 {
+    rmse::<F>(t, name).total_deg
 }
 
 #[test]
@@ -69,19 +75,14 @@ fn every(t: &trial::Trial, n: usize) -> trial::Trial {
 
 #[test]
 fn fast_rotation_at_a_low_rate_keeps_its_heading() {
-    // At 71 and 57 Hz the estimate is up to half a sample's rotation (up to 6° here) from the
-    // reading's instant. Fields the gate refused for that were tried without a 1 µT learned
-    // offset, and those the timing bent toward the reference corrected the heading: 4.58° and
+    // At 71 and 57 Hz the estimate is up to half a sample's rotation (about 5° on this trial
+    // at 71 Hz) from the reading's instant. Fields the gate refused for that were tried
+    // without a sub-µT learned offset, and those the timing bent toward the reference corrected the heading: 4.58° and
     // 5.31° of heading RMSE, against 0.65° at 95 Hz. Measured when written: 1.04° and 1.55°.
     let t = sample();
     for (n, bound_deg) in [(4, 1.6), (5, 2.2)] {
         let slow = every(&t, n);
-        let spec = FilterSpec {
-            name: "decoupled".into(),
-            params: vec![],
-        };
-        let r = run::run::<f32, <f32 as attitude::Real>::DefaultMath>(&spec, &slow).expect("runs");
-        let heading = r.rmse.heading_deg;
+        let heading = rmse::<f32>(&slow, "decoupled").heading_deg;
         eprintln!(
             "every {n}th sample ({:.1} Hz): heading {heading:.2}°",
             slow.rate_hz

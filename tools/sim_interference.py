@@ -46,9 +46,19 @@ def sphere_centre(m):
     return sol[:3]
 
 
+def truth_rotation(q):
+    """The sensor-to-ENU rotations of rows of truth quaternions q (scalar first)."""
+    return Rotation.from_quat(np.c_[q[:, 1:], q[:, 0]])
+
+
+def beyond_earth(q, m, earth):
+    """Per row, the reading m minus Earth's field turned into the sensor by the truth q."""
+    return m - truth_rotation(q).inv().apply(earth)
+
+
 def earth_and_offset(q, m):
     """Least squares of m = Cᵀ·e + b over rows of truth q (scalar first) and readings m."""
-    to_sensor = Rotation.from_quat(np.c_[q[:, 1:], q[:, 0]]).inv().as_matrix()
+    to_sensor = truth_rotation(q).inv().as_matrix()
     a = np.concatenate([to_sensor, np.broadcast_to(np.eye(3), to_sensor.shape)], axis=2)
     sol, *_ = np.linalg.lstsq(a.reshape(-1, 6), m.reshape(-1), rcond=None)
     residual = (a.reshape(-1, 6) @ sol - m.reshape(-1)).reshape(-1, 3)
@@ -80,8 +90,8 @@ def by_time(name, rate, d, times, every, interval_s, drift_deg_s, earth, fmt):
     dt = every / rate
     ok = np.all(np.isfinite(d[:, 9:13]), axis=1)
     d = d[ok]
-    rot = Rotation.from_quat(np.c_[d[:, 10:13], d[:, 9]])
-    extra = (d[:, 6:9] - rot.inv().apply(earth)).mean(axis=0)
+    rot = truth_rotation(d[:, 9:13])
+    extra = beyond_earth(d[:, 9:13], d[:, 6:9], earth).mean(axis=0)
     online = interval_offsets(rot, d[:, 6:9], dt, interval_s, np.radians(drift_deg_s), times)
     print(f"{name} interference mean {fmt(extra)}; errors in µT, sensor axes")
     for t in times:
@@ -130,8 +140,7 @@ def main():
                 print(f"{name} third {i + 1} earth {fmt(e)} offset {fmt(b)} residual rms {fmt(r)}")
             continue
         q = d[ok, 9:13]
-        seen = Rotation.from_quat(np.c_[q[:, 1:], q[:, 0]]).inv().apply(earth)
-        extra = d[ok, 6:9] - seen
+        extra = beyond_earth(q, d[ok, 6:9], earth)
         first = d[: max(4, int(60.0 * rate / args.every)), 6:9]
         print(
             f"{name} interference mean {fmt(extra.mean(axis=0))} std {fmt(extra.std(axis=0))} "
