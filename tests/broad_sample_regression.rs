@@ -63,16 +63,6 @@ fn f32_and_f64_agree() {
     assert!((a - b).abs() < 0.05, "f32 {a:.3}° vs f64 {b:.3}°");
 }
 
-/// The sample at a lower rate: every `n`th row, each reading an instant (as
-/// `tools/decimate_trial.py --every n` writes it).
-fn every(t: &trial::Trial, n: usize) -> trial::Trial {
-    trial::Trial {
-        name: format!("{} every {n}", t.name),
-        rate_hz: t.rate_hz / n as f64,
-        samples: t.samples.iter().step_by(n).cloned().collect(),
-    }
-}
-
 #[test]
 fn fast_rotation_at_a_low_rate_keeps_its_heading() {
     // At 71 and 57 Hz the estimate is up to half a sample's rotation (about 5° on this trial
@@ -81,7 +71,7 @@ fn fast_rotation_at_a_low_rate_keeps_its_heading() {
     // 5.31° of heading RMSE, against 0.65° at 95 Hz. Measured when written: 1.04° and 1.55°.
     let t = sample();
     for (n, bound_deg) in [(4, 1.6), (5, 2.2)] {
-        let slow = every(&t, n);
+        let slow = run::keep_every(t.clone(), n);
         let heading = rmse::<f32>(&slow, "decoupled").heading_deg;
         eprintln!(
             "every {n}th sample ({:.1} Hz): heading {heading:.2}°",
@@ -91,5 +81,22 @@ fn fast_rotation_at_a_low_rate_keeps_its_heading() {
             heading <= bound_deg,
             "every {n}: heading {heading:.2}° > {bound_deg}°"
         );
+    }
+}
+
+#[test]
+fn keep_every_takes_every_nth_row_from_the_first() {
+    let t = sample();
+    let n = t.samples.len();
+    let third = run::keep_every(t.clone(), 3);
+    assert_eq!(third.samples.len(), n.div_ceil(3));
+    assert_eq!(third.samples[0], t.samples[0]);
+    assert_eq!(third.samples[1], t.samples[3]);
+    assert!((third.rate_hz * 3.0 - t.rate_hz).abs() < 1e-9);
+    // 0 and 1 keep the trial as it is.
+    for k in [0, 1] {
+        let same = run::keep_every(t.clone(), k);
+        assert_eq!(same.samples, t.samples);
+        assert_eq!(same.rate_hz, t.rate_hz);
     }
 }

@@ -1,7 +1,8 @@
 //! Running one filter over one trial, the way BROAD's own evaluation does: start from the
 //! accelerometer and magnetometer of the first sample, then update with every sample (the
 //! first one included) at the trial's fixed rate, and keep the estimate after each update.
-//! [`skip_start`] makes a cold start: the same run from a sample in the middle of the trial.
+//! [`skip_start`] makes a cold start: the same run from a sample in the middle of the trial;
+//! [`keep_every`] the same motion at a lower rate.
 //! [`run_framed`] reads a file of another frame convention or a mounted sensor: the filter is
 //! built [`framed`](AttitudeFilter::framed), so the crate does the relabelling and the rotation.
 
@@ -112,5 +113,14 @@ pub fn skip_start(mut trial: Trial, fraction: f64) -> Trial {
     let n = trial.samples.len();
     let skip = ((n as f64 * fraction.clamp(0.0, 1.0)).floor() as usize).min(n.saturating_sub(1));
     trial.samples.drain(..skip);
+    trial
+}
+
+/// The trial at 1/`n` of its rate: every `n`th row from the first (`n` = 0 acts as 1), each
+/// reading an instant, as `tools/decimate_trial.py --every n` writes it.
+pub fn keep_every(mut trial: Trial, n: usize) -> Trial {
+    let n = n.max(1);
+    trial.rate_hz /= n as f64;
+    trial.samples = trial.samples.into_iter().step_by(n).collect();
     trial
 }
