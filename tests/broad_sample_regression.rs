@@ -67,8 +67,9 @@ fn f32_and_f64_agree() {
 fn fast_rotation_at_a_low_rate_keeps_its_heading() {
     // At 71 and 57 Hz the estimate is up to half a sample's rotation (about 5° on this trial
     // at 71 Hz) from the reading's instant. Fields the gate refused for that were tried
-    // without a sub-µT learned offset, and those the timing bent toward the reference corrected the heading: 4.58° and
-    // 5.31° of heading RMSE, against 0.65° at 95 Hz. Measured when written: 1.04° and 1.55°.
+    // without a sub-µT learned offset, and those the timing bent toward the reference
+    // corrected the heading: 4.58° and 5.31° of heading RMSE, against 0.65° at 95 Hz.
+    // Measured when written: 1.04° and 1.55°.
     let t = sample();
     for (n, bound_deg) in [(4, 1.6), (5, 2.2)] {
         let slow = run::keep_every(t.clone(), n);

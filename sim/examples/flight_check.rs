@@ -127,12 +127,9 @@ fn main() -> ExitCode {
             if ok { "ok    " } else { "MISSED" }
         );
     }
-    let mean = |x: &mut dyn Iterator<Item = f64>| {
-        let v: Vec<f64> = x.collect();
-        v.iter().sum::<f64>() / v.len() as f64
-    };
-    let ours = mean(&mut scores.iter().copied());
-    let theirs = mean(&mut FLIGHTS.iter().map(|f| f.2));
+    let n = FLIGHTS.len() as f64;
+    let ours = scores.iter().sum::<f64>() / n;
+    let theirs = FLIGHTS.iter().map(|f| f.2).sum::<f64>() / n;
     let ok = ours <= theirs && ours <= MEAN_MAX_DEG;
     missed += usize::from(!ok);
     println!(
