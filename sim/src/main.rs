@@ -1,7 +1,8 @@
 //! `attitude-sim`: writes simulated recordings in the BROAD CSV format.
 //!
 //! ```text
-//! cargo run --release -p attitude-sim -- --profile flight|flight-air|car|handheld|turning \
+//! cargo run --release -p attitude-sim -- \
+//!     --profile flight|flight-air|car|handheld|handheld-lab|turning \
 //!     --seed N [--rate-hz R] [--seconds S] [--without PARTS] --out DIR
 //! cargo run --release -p attitude-sim -- --suite tune|check|all|small [--without PARTS] --out DIR
 //! ```
@@ -14,7 +15,7 @@ use attitude_sim::suite;
 use attitude_sim::write::write_gz;
 
 const USAGE: &str =
-    "usage: attitude-sim --profile flight|flight-air|car|handheld|turning --seed N \
+    "usage: attitude-sim --profile flight|flight-air|car|handheld|handheld-lab|turning --seed N \
 [--rate-hz R] [--seconds S] [--without PARTS] --out DIR
        attitude-sim --suite tune|check|all|small [--without PARTS] --out DIR
 rates 50–2000 Hz; defaults: flight 1000 Hz 600 s, car 100 Hz 600 s, handheld 100 Hz 300 s,

@@ -2,6 +2,7 @@
 
 use crate::magnetic::MotorInterference;
 use crate::motion::{car::Car, flight::Flight, handheld::Handheld, turning::Turning};
+use crate::residuals::Residuals;
 use crate::rng::Rng;
 use crate::sensors::{record, Recording, SensorSpec, Vibration, RATE_RANGE_HZ};
 use crate::truth::Motion;
@@ -11,6 +12,7 @@ const DEG: f64 = core::f64::consts::PI / 180.0;
 /// The streams of one seed: the motion and the sensors draw from separate generators.
 const MOTION_STREAM: u64 = 1;
 const SENSOR_STREAM: u64 = 2;
+const RESIDUAL_STREAM: u64 = 3;
 
 /// A motion profile.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -22,20 +24,26 @@ pub enum Profile {
     },
     /// A car.
     Car,
-    /// A hand-held sensor.
-    Handheld,
+    /// A hand-held sensor (`lab`: with a calibrated sensor's residuals, see
+    /// [`residuals`](crate::residuals), as another lab's recordings carry them).
+    Handheld {
+        /// The sensors carry calibration residuals.
+        lab: bool,
+    },
     /// 30 °/s about a tilted axis with 0.5 °/s of gyro bias per axis.
     Turning,
 }
 
 impl Profile {
-    /// The profile of a CLI name: `flight`, `flight-air`, `car`, `handheld`, `turning`.
+    /// The profile of a CLI name: `flight`, `flight-air`, `car`, `handheld`, `handheld-lab`,
+    /// `turning`.
     pub fn parse(name: &str) -> Option<Self> {
         Some(match name {
             "flight" => Profile::Flight { in_air: false },
             "flight-air" => Profile::Flight { in_air: true },
             "car" => Profile::Car,
-            "handheld" => Profile::Handheld,
+            "handheld" => Profile::Handheld { lab: false },
+            "handheld-lab" => Profile::Handheld { lab: true },
             "turning" => Profile::Turning,
             _ => return None,
         })
@@ -47,7 +55,8 @@ impl Profile {
             Profile::Flight { in_air: false } => "flight",
             Profile::Flight { in_air: true } => "flight-air",
             Profile::Car => "car",
-            Profile::Handheld => "handheld",
+            Profile::Handheld { lab: false } => "handheld",
+            Profile::Handheld { lab: true } => "handheld-lab",
             Profile::Turning => "turning",
         }
     }
@@ -56,7 +65,7 @@ impl Profile {
     pub fn default_rate_hz(self) -> f64 {
         match self {
             Profile::Flight { .. } => 1000.0,
-            Profile::Car | Profile::Handheld => 100.0,
+            Profile::Car | Profile::Handheld { .. } => 100.0,
             Profile::Turning => 500.0,
         }
     }
@@ -65,7 +74,7 @@ impl Profile {
     pub fn default_seconds(self) -> f64 {
         match self {
             Profile::Flight { .. } | Profile::Car => 600.0,
-            Profile::Handheld | Profile::Turning => 300.0,
+            Profile::Handheld { .. } | Profile::Turning => 300.0,
         }
     }
 
@@ -75,7 +84,7 @@ impl Profile {
         match self {
             Profile::Flight { in_air } => Box::new(Flight::new(&mut rng, in_air)),
             Profile::Car => Box::new(Car::new(&mut rng, seconds)),
-            Profile::Handheld => Box::new(Handheld::new(&mut rng, seconds)),
+            Profile::Handheld { .. } => Box::new(Handheld::new(&mut rng, seconds)),
             Profile::Turning => Box::new(Turning::new(&mut rng)),
         }
     }
@@ -97,6 +106,7 @@ impl Profile {
             mag_noise_ut: 0.3,
             vibration: None,
             interference: None,
+            residuals: None,
         };
         match self {
             Profile::Flight { .. } => {
@@ -109,7 +119,13 @@ impl Profile {
                 s.interference = Some(MotorInterference::random(rng, (5.0, 15.0)));
             }
             Profile::Car => s.acc_range_m_s2 = 8.0 * 9.806_65,
-            Profile::Handheld => {}
+            Profile::Handheld { lab: false } => {}
+            Profile::Handheld { lab: true } => {
+                // From a generator of their own, seeded off the sensor stream without advancing
+                // it: the same seed without them has the same bias and noise.
+                let mut r = Rng::new(rng.clone().next_u64(), RESIDUAL_STREAM);
+                s.residuals = Some(Residuals::random(&mut r));
+            }
             Profile::Turning => {
                 s.gyro_bias_fixed_rad_s = Some([0, 1, 2].map(|_| rng.sign() * 0.5 * DEG));
                 s.gyro_bias_walk_rad_s_sqrt_s = 0.0;
@@ -167,6 +183,19 @@ impl Scenario {
         )
     }
 
+    /// The sensors [`simulate`](Self::simulate) records with (their random parts drawn for
+    /// this seed).
+    pub fn sensors(&self) -> SensorSpec {
+        self.sensors_and_stream().0
+    }
+
+    /// The sensors, and the sensor stream after their draws (the recording draws on from it).
+    fn sensors_and_stream(&self) -> (SensorSpec, Rng) {
+        let mut rng = Rng::new(self.seed, SENSOR_STREAM);
+        let spec = self.profile.sensors(self.rate_hz, &mut rng);
+        (spec, rng)
+    }
+
     /// Generates the recording.
     pub fn simulate(&self) -> Recording {
         self.simulate_without(Without::NOTHING)
@@ -180,8 +209,7 @@ impl Scenario {
     /// stream they share with it).
     pub fn simulate_without(&self, without: Without) -> Recording {
         let motion = self.profile.motion(self.seed, self.seconds);
-        let mut rng = Rng::new(self.seed, SENSOR_STREAM);
-        let mut spec = self.profile.sensors(self.rate_hz, &mut rng);
+        let (mut spec, mut rng) = self.sensors_and_stream();
         if without.interference {
             spec.interference = None;
         }

@@ -12,6 +12,7 @@
 use attitude::UnitQuaternion;
 
 use crate::magnetic::{earth_enu_ut, MotorInterference};
+use crate::residuals::Residuals;
 use crate::rng::Rng;
 use crate::truth::Motion;
 use crate::v3;
@@ -75,6 +76,8 @@ pub struct SensorSpec {
     pub vibration: Option<Vibration>,
     /// Magnetic interference following the throttle.
     pub interference: Option<MotorInterference>,
+    /// What calibration left of the sensors' scale, cross-axis and offset errors.
+    pub residuals: Option<Residuals>,
 }
 
 impl SensorSpec {
@@ -93,6 +96,7 @@ impl SensorSpec {
             mag_noise_ut: 0.0,
             vibration: None,
             interference: None,
+            residuals: None,
         }
     }
 }
@@ -182,17 +186,20 @@ pub fn record(motion: &dyn Motion, spec: &SensorSpec, seconds: f64, rng: &mut Rn
         if walk > 0.0 {
             bias = v3::add(bias, rng.normal3(walk));
         }
-        let gyro = v3::add(
-            v3::add(ideal_gyro, vib_gyro),
-            v3::add(bias, rng.normal3(gyro_sigma)),
-        );
-        let acc = v3::add(
-            v3::add(kin.specific_force_sensor_m_s2(), vib_acc),
-            rng.normal3(acc_sigma),
-        );
+        let mut sensed_rate = v3::add(ideal_gyro, vib_gyro);
+        let mut sensed_force = v3::add(kin.specific_force_sensor_m_s2(), vib_acc);
+        if let Some(r) = &spec.residuals {
+            sensed_rate = r.gyro(sensed_rate);
+            sensed_force = r.acc(sensed_force);
+        }
+        let gyro = v3::add(sensed_rate, v3::add(bias, rng.normal3(gyro_sigma)));
+        let acc = v3::add(sensed_force, rng.normal3(acc_sigma));
         let mut mag = kin.q_enu.rotate_nav_to_body(m_enu);
         if let Some(i) = &spec.interference {
             mag = v3::add(mag, i.at(kin.throttle));
+        }
+        if let Some(r) = &spec.residuals {
+            mag = r.mag(mag);
         }
         mag = v3::add(mag, rng.normal3(spec.mag_noise_ut));
         let q = kin.q_enu.canonical();

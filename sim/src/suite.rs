@@ -21,7 +21,7 @@ fn set(seeds: &[u64; 6]) -> Vec<Scenario> {
         v.push(Scenario::new(Profile::Car, seed));
     }
     for &seed in &seeds[..3] {
-        v.push(Scenario::new(Profile::Handheld, seed));
+        v.push(Scenario::new(Profile::Handheld { lab: false }, seed));
     }
     for (&seed, rate_hz) in seeds[..3].iter().zip([500.0, 50.0, 2000.0]) {
         v.push(Scenario {
@@ -47,7 +47,7 @@ pub fn suite(name: &str) -> Option<Vec<Scenario>> {
             Profile::Flight { in_air: false },
             Profile::Flight { in_air: true },
             Profile::Car,
-            Profile::Handheld,
+            Profile::Handheld { lab: false },
             Profile::Turning,
         ]
         .into_iter()

@@ -74,7 +74,7 @@ fn cars_are_bounded() {
 #[test]
 fn handheld_turns_no_faster_than_7_rad_s_and_rests() {
     for seed in [1, 2, 3, 101] {
-        let (w, moving) = rate_norms(Profile::Handheld, seed, 100.0, 300.0);
+        let (w, moving) = rate_norms(Profile::Handheld { lab: false }, seed, 100.0, 300.0);
         let fastest = w.iter().cloned().fold(0.0, f64::max);
         assert!(fastest <= handheld::MAX_RATE_RAD_S + 1e-6);
         // At least one rest of ≥ 2 s inside the movement phase.
@@ -93,7 +93,7 @@ fn handheld_turns_no_faster_than_7_rad_s_and_rests() {
 
 #[test]
 fn handheld_shaking_is_4_to_8_m_s2_rms() {
-    let m = Profile::Handheld.motion(4, 300.0);
+    let m = Profile::Handheld { lab: false }.motion(4, 300.0);
     // Group contiguous samples with nonzero acceleration into bouts.
     let (mut sum, mut n, mut bouts) = (0.0, 0usize, Vec::new());
     for k in 0..300_000 {
@@ -129,7 +129,7 @@ fn a_seed_names_one_recording() {
     for p in [
         Profile::Flight { in_air: true },
         Profile::Car,
-        Profile::Handheld,
+        Profile::Handheld { lab: false },
         Profile::Turning,
     ] {
         let s = Scenario {

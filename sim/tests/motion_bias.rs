@@ -75,7 +75,7 @@ const SAME_ACCURACY_DEG: f64 = 0.15;
 
 #[test]
 fn the_same_motion_gives_the_same_accuracy_at_every_rate_from_50_hz_to_2_khz() {
-    for profile in [Profile::Turning, Profile::Handheld] {
+    for profile in [Profile::Turning, Profile::Handheld { lab: false }] {
         let mut totals = Vec::new();
         for rate_hz in [50.0, 100.0, 500.0, 1000.0, 2000.0] {
             let rec = Scenario {

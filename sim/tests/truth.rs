@@ -13,7 +13,7 @@ const PROFILES: [Profile; 5] = [
     Profile::Flight { in_air: false },
     Profile::Flight { in_air: true },
     Profile::Car,
-    Profile::Handheld,
+    Profile::Handheld { lab: false },
     Profile::Turning,
 ];
 
