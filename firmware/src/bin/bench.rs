@@ -420,6 +420,7 @@ fn bench_backend<M: Math<f32> + Clone>(bench: &mut Bench, name: &str, inputs: &I
                 &inputs.marg,
                 hot::decoupled_update::<f32, M>,
             );
+            bench_tracked(bench, name, &f);
             bench.report_mut(
                 name,
                 "decoupled_marg_ned",
@@ -536,6 +537,68 @@ fn warmed_up_decoupled<S, O>(
         let _ = step(&mut f, &s);
     }
     f
+}
+
+/// The state a flight or a hand-held sensor spends its updates in: moving, the field agreeing
+/// with the gyro, so that the heading loop and its bias integral run on every update (the
+/// other MARG rows refuse the field, or carry a heading error too large to integrate). Its own
+/// function, so that its filter and samples are on the stack only while it runs (the
+/// micro:bit has 16 KiB).
+#[inline(never)]
+fn bench_tracked<M: Math<f32> + Clone>(
+    bench: &mut Bench,
+    name: &str,
+    fresh: &DecoupledFilter<f32, M>,
+) {
+    let marg = tracked_samples();
+    let mut f = fresh.clone();
+    let _ = hot::decoupled_update::<f32, M>(&mut f, &marg[0]);
+    // Confirmed from the start (a drone's is within seconds of moving; this yaw is too small
+    // to confirm one in the bench's time).
+    let _ = f.set_mag_reference_enu([0.0, 20.0, -34.6]);
+    for i in 0..30_000 {
+        let _ = hot::decoupled_update::<f32, M>(&mut f, &marg[i % TRACKED_INPUTS]);
+    }
+    bench.report_mut(
+        name,
+        "decoupled_marg_tracked",
+        &f,
+        &marg,
+        hot::decoupled_update::<f32, M>,
+    );
+}
+
+/// The samples of one to-and-fro of `tracked_samples` (few: the micro:bit's stack holds them).
+const TRACKED_INPUTS: usize = 8;
+
+/// A level sensor yawing to and fro by ±`TRACKED_YAW_RAD` once over `TRACKED_INPUTS` samples
+/// (a peak rate of 1 rad/s at 1 kHz, above the rest detector's threshold), its gyro the mean rate over each
+/// interval plus a bias of 0.5 °/s about the vertical, and its field Earth's turned back by the
+/// yaw: the same every time round, so that the gyro and the field agree however long the bench
+/// runs, and the heading loop has a bias to learn.
+fn tracked_samples() -> [hot::ImuSample<f32>; TRACKED_INPUTS] {
+    const TRACKED_YAW_RAD: f32 = 0.00125;
+    let dt_s = 0.001;
+    let n = TRACKED_INPUTS;
+    let yaw = |i: usize| {
+        let phase = core::f32::consts::TAU * (i % n) as f32 / n as f32;
+        TRACKED_YAW_RAD * libm::sinf(phase)
+    };
+    let mut out = [hot::ImuSample {
+        gyro_rad_s: [0.0; 3],
+        accel_m_s2: [0.0; 3],
+        mag: None,
+        dt_s,
+    }; TRACKED_INPUTS];
+    for (i, s) in out.iter_mut().enumerate() {
+        let (theta, before) = (yaw(i), yaw(i + n - 1));
+        let (sin, cos) = (libm::sinf(theta), libm::cosf(theta));
+        s.gyro_rad_s = [0.0, 0.0, (theta - before) / dt_s + 0.5f32.to_radians()];
+        s.accel_m_s2 = [0.0, 0.0, 9.81];
+        // Earth's field (20, 0, −34.6) µT seen by a sensor yawed by θ: turned by −θ.
+        s.mag = Some([20.0 * cos, -20.0 * sin, -34.6]);
+    }
+    out
 }
 
 fn samples(with_mag: bool) -> [hot::ImuSample<f32>; INPUTS] {
