@@ -219,18 +219,19 @@ fn horizontal_rows<F: Real>(q: &Quaternion<F>) -> [V3<F>; 2] {
 
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// One sample's part of the motion bias estimate; `q_6d` is `q_inc ⊗ q_gyr` after this
-    /// sample's accelerometer update.
+    /// sample's accelerometer update. Returns the length (s) of the block this sample ended,
+    /// `None` while the block goes on (the heading loop learns its bias once a block too).
     #[inline]
     pub(super) fn learn_tilt_bias(
         &mut self,
         acc_m_s2: Option<V3<F>>,
         q_6d: &Quaternion<F>,
         dt_s: F,
-    ) {
+    ) -> Option<F> {
         let mb = &mut self.motion_bias;
         mb.block_s += dt_s;
         if mb.block_s * F::from_u32(BLOCK_PER_S) < F::ONE {
-            return;
+            return None;
         }
         let dt_block_s = mb.block_s;
         mb.block_s = F::ZERO;
@@ -252,6 +253,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         self.acc_trust
             .update(self.phase.flags.acc_starting, dt_block_s, &self.params);
+        Some(dt_block_s)
     }
 }
 
