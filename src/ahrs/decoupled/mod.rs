@@ -651,6 +651,17 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// steady error (13.5° as 1.0°), so the loop walks out of it, faster as it shrinks, and is
     /// linear again below c; a transient counts for the few seconds it takes to decay, the
     /// less the larger it is.
+    ///
+    /// The heading is not the only witness of the bias along the vertical: once the sensor
+    /// has tilted that axis into the horizontal, or rested, the accelerometer's fit
+    /// (`motion_bias`) has measured it too, and remembers it for as long as it has seen it
+    /// (`MotionBias::seen_s`). The integral time grows by that memory, so the heading moves a
+    /// bias the fit already knows as little as the fit's own memory would, and a sensor whose
+    /// vertical the fit never saw (a drone that only yaws, long after its rest) keeps the
+    /// critically damped loop. Heading errors that are not a bias are then not learned as one
+    /// where the fit knows better: the scale error of a fast turn (1% of a 6 rad yaw is 3.4°,
+    /// which the loop would integrate into 0.1 °/s) or soft iron, which turns the field with
+    /// the sensor.
     fn learn_vertical_bias(&mut self, k: F, error_rad: F, q_6d: &Quaternion<F>) {
         let magnitude = error_rad.abs();
         // (NaN fails the comparison: nothing is learned from it.)
@@ -661,8 +672,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             } else {
                 error_rad
             };
-            let tau_i = self.params.heading.tau_mag_s * F::TWO * F::TWO;
             let up = up_in_sensor(q_6d);
+            let tau_i =
+                self.params.heading.tau_mag_s * F::TWO * F::TWO + self.motion_bias.seen_s(up);
             let z = k * counted / tau_i;
             self.rest
                 .learn_in_motion([up[0] * z, up[1] * z, up[2] * z], &self.params);

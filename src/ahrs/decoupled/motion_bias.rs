@@ -116,6 +116,21 @@ impl<F: Real> MotionBias<F> {
         self.acc_sum_gyr_m_s = q_inc.rotate_body_to_nav(self.acc_sum_gyr_m_s);
     }
 
+    /// vᵀ·A·v, A the remembered HᵀH: how long (s) the fit has lately seen the sensor
+    /// direction `v` (unit) horizontal, or a rest has measured it; 0 before the fit is seeded.
+    pub(super) fn seen_s(&self, v: V3<F>) -> F {
+        let [a, b, c, d, e, f] = self.info;
+        let seen = v[0] * (a * v[0] + F::TWO * (b * v[1] + c * v[2]))
+            + v[1] * (d * v[1] + F::TWO * e * v[2])
+            + f * v[2] * v[2];
+        // (NaN while not seeded, which fails the comparison.)
+        if seen > F::ZERO {
+            seen
+        } else {
+            F::ZERO
+        }
+    }
+
     /// Whether the rows hold a low-pass (else the next block seeds them).
     pub(super) fn seeded(&self) -> bool {
         !self.info[0].is_nan()
@@ -401,6 +416,25 @@ impl<F: Real> MotionBias<F> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn seen_is_the_fits_memory_along_a_direction() {
+        let mut mb = MotionBias::<f64>::new();
+        // Not seeded: nothing seen.
+        assert_eq!(mb.seen_s([0.0, 0.0, 1.0]), 0.0);
+        // A rest measures every axis: 40 s along any direction.
+        mb.info = [40.0, 0.0, 0.0, 40.0, 0.0, 40.0];
+        for v in [[1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.6, 0.0, 0.8]] {
+            assert!((mb.seen_s(v) - 40.0).abs() < 1e-12, "{v:?}");
+        }
+        // A level sensor shows its x and y axes, never its vertical: 10 s of x, none of z,
+        // half of that along the diagonal between them.
+        mb.info = short_memory(&horizontal_rows(&Quaternion::new(1.0, 0.0, 0.0, 0.0)), 10.0);
+        let h = core::f64::consts::FRAC_1_SQRT_2;
+        assert!((mb.seen_s([1.0, 0.0, 0.0]) - 10.0).abs() < 1e-12);
+        assert_eq!(mb.seen_s([0.0, 0.0, 1.0]), 0.0);
+        assert!((mb.seen_s([h, 0.0, h]) - 5.0).abs() < 1e-12);
+    }
 
     #[test]
     fn the_rows_are_those_of_the_rotation() {
