@@ -95,11 +95,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
             self.feed_accelerometer(a, dt_s);
         }
         let q_6d = self.q_6d();
-        let block_s = self.learn_tilt_bias(acc, &q_6d, dt_s);
         if let (MagStatus::Used, Some(m)) = (report.mag, mag) {
             // This sample's squared angle of rotation: how far the estimate may be from the
             // reading's instant (see `MagOffset::learned_field`).
-            match self.feed_magnetometer(m, &q_6d, rate2, dot(theta, theta), dt_s, block_s) {
+            match self.feed_magnetometer(m, &q_6d, rate2, dot(theta, theta), dt_s) {
                 MagUse::Disturbed => {
                     report.mag = MagStatus::Disturbed;
                     self.mag_disturbed_s.add(dt_s);
@@ -109,6 +108,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
                 _ => self.mag_disturbed_s = Elapsed::zero(),
             }
         }
+        // After the magnetometer: its heading loop learns over the block this sample may end
+        // (`MotionBias::block_ending`), without the block's length carried through.
+        self.learn_tilt_bias(acc, &q_6d, dt_s);
         self.refresh_estimate(&q_6d);
         report
     }
@@ -129,7 +131,7 @@ impl<F: Real, M: Math<F>> AttitudeFilter<F> for DecoupledFilter<F, M> {
         if let Some(m) = mag {
             // The raw field: its norm becomes the disturbance gate's first reference.
             let rate = self.rest.gyro_lp_rad_s();
-            self.feed_magnetometer(m, &self.q_6d(), dot(rate, rate), F::ZERO, F::ONE, None);
+            self.feed_magnetometer(m, &self.q_6d(), dot(rate, rate), F::ZERO, F::ONE);
         }
         self.refresh_estimate(&self.q_6d());
         self.phase.start();

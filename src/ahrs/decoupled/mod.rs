@@ -404,8 +404,7 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// applied with the gain the disturbance gate allows.
     /// `q_6d` is `q_inc ⊗ q_gyr`, shared with [`Self::refresh_estimate`]; `rate2` is
     /// |`rest.gyro_lp_rad_s()`|², which `RestBias::update` returns; `turn2_rad2` is the square
-    /// of this sample's angle of rotation (0 for `initialize`'s field, which has none);
-    /// `block_s` the length of the motion-bias block this sample ended, if it ended one.
+    /// of this sample's angle of rotation (0 for `initialize`'s field, which has none).
     fn feed_magnetometer(
         &mut self,
         mag: V3<F>,
@@ -413,7 +412,6 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         rate2: F,
         turn2_rad2: F,
         dt_s: F,
-        block_s: Option<F>,
     ) -> MagUse {
         let q_6d = *q_6d;
         let (judged, offset_used) = self.without_sensor_offset(mag, rate2, dt_s);
@@ -503,8 +501,10 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         // the block's: the integral's time (36 s) is a thousand blocks, and at 1 kHz the
         // heading loop pays for it once in 40 samples instead of on every one.
         let tracked = matches!(verdict, MagUse::Used | MagUse::Offset);
-        if let (true, true, Some(block_s)) = (tracked, k < F::ONE, block_s) {
-            self.learn_vertical_bias(k * block_s / dt_s, error_rad, &q_6d);
+        if tracked && k < F::ONE {
+            if let Some(block_s) = self.motion_bias.block_ending(dt_s) {
+                self.learn_vertical_bias(k * block_s / dt_s, error_rad, &q_6d);
+            }
         }
         // δ += k·error, as the half-angle pair: (c, s) ⊗ (cos φ, sin φ), φ = k·error/2.
         let (sp, cp) = small_sin_cos::<F, M>(k * error_rad * F::HALF);

@@ -110,6 +110,14 @@ impl<F: Real> MotionBias<F> {
         (self.block_s + dt_s) * F::from_u32(BLOCK_PER_S) >= F::ONE
     }
 
+    /// The length (s) of the block that the sample of `dt_s` about to be counted ends, `None`
+    /// while the block goes on.
+    #[inline]
+    pub(super) fn block_ending(&self, dt_s: F) -> Option<F> {
+        let s = self.block_s + dt_s;
+        (s * F::from_u32(BLOCK_PER_S) >= F::ONE).then_some(s)
+    }
+
     /// The gyro frame was re-anchored by `q_inc` (`fold_inclination`): the block's integral
     /// turns with it.
     pub(super) fn turn(&mut self, q_inc: &Quaternion<F>) {
@@ -234,19 +242,19 @@ fn horizontal_rows<F: Real>(q: &Quaternion<F>) -> [V3<F>; 2] {
 
 impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
     /// One sample's part of the motion bias estimate; `q_6d` is `q_inc ⊗ q_gyr` after this
-    /// sample's accelerometer update. Returns the length (s) of the block this sample ended,
-    /// `None` while the block goes on (the heading loop learns its bias once a block too).
+    /// sample's accelerometer update (and after the magnetometer's, whose heading loop learns
+    /// its bias once a block too, over the block that `block_ending` gives it).
     #[inline]
     pub(super) fn learn_tilt_bias(
         &mut self,
         acc_m_s2: Option<V3<F>>,
         q_6d: &Quaternion<F>,
         dt_s: F,
-    ) -> Option<F> {
+    ) {
         let mb = &mut self.motion_bias;
         mb.block_s += dt_s;
         if mb.block_s * F::from_u32(BLOCK_PER_S) < F::ONE {
-            return None;
+            return;
         }
         let dt_block_s = mb.block_s;
         mb.block_s = F::ZERO;
@@ -268,7 +276,6 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         }
         self.acc_trust
             .update(self.phase.flags.acc_starting, dt_block_s, &self.params);
-        Some(dt_block_s)
     }
 }
 
