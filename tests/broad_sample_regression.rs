@@ -101,3 +101,36 @@ fn keep_every_takes_every_nth_row_from_the_first() {
         assert_eq!(same.rate_hz, t.rate_hz);
     }
 }
+
+/// Each filter with each math backend: the backends differ in their last bits (Fast, Libm) or
+/// in their approximations (Micromath: atan2 within 0.002 rad), so a result may differ by a few
+/// hundredths of a degree, not more. With Micromath's own square root (up to 5 % off) the
+/// decoupled filter's magnetic gate saw the norm and the horizontal part of one field disagree
+/// and refused fields equal to its reference (heading 1.15° here against 0.96°), and the classic
+/// filters' reference field took a wrong dip.
+#[test]
+fn every_backend_gives_each_filter_the_same_result() {
+    let t = sample();
+    for name in ["decoupled", "mahony", "madgwick"] {
+        let spec = FilterSpec {
+            name: name.into(),
+            params: vec![],
+        };
+        let r = |r: Result<run::Run, String>| {
+            let r = r.expect("runs").rmse;
+            (r.heading_deg, r.inclination_deg)
+        };
+        let fast = r(run::run::<f32, attitude::Fast>(&spec, &t));
+        let libm = r(run::run::<f32, attitude::Libm>(&spec, &t));
+        let micromath = r(run::run::<f32, attitude::Micromath>(&spec, &t));
+        eprintln!(
+            "{name} (heading, inclination): fast {fast:.3?}, libm {libm:.3?}, micromath {micromath:.3?}"
+        );
+        for (backend, got, bound) in [("libm", libm, 0.05), ("micromath", micromath, 0.1)] {
+            assert!(
+                (got.0 - fast.0).abs() < bound && (got.1 - fast.1).abs() < bound,
+                "{name} with {backend}: {got:?} against fast {fast:?}"
+            );
+        }
+    }
+}

@@ -47,7 +47,7 @@ use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::AttitudeFilter;
 use crate::error::AttitudeError;
 use crate::frames::nav_turn;
-use crate::math::Math;
+use crate::math::{refined_sqrt, Math};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
@@ -248,7 +248,7 @@ fn field_gradient<F: Real, M: Math<F>>(q: &Quaternion<F>, m: [F; 3], halve: bool
     let (q0, q1, q2, q3) = (q.q0, q.q1, q.q2, q.q3);
     let two = F::TWO;
     let h_n = q.rotate_body_to_nav(m);
-    let b_x = M::sqrt(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
+    let b_x = refined_sqrt::<F, M>(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
     let b_z = h_n[2];
     // The report's 2·b_x, 2·b_z; the x-io code's variables of that name hold b itself.
     let (x2, z2) = if halve {

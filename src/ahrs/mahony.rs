@@ -39,7 +39,7 @@ use crate::ahrs::report::{GyroStatus, UpdateReport};
 use crate::ahrs::sample_gate::SampleGate;
 use crate::ahrs::AttitudeFilter;
 use crate::error::AttitudeError;
-use crate::math::Math;
+use crate::math::{refined_sqrt, Math};
 use crate::quaternion::Quaternion;
 use crate::real::Real;
 use crate::unit_quaternion::UnitQuaternion;
@@ -271,7 +271,7 @@ fn error_vector<F: Real, M: Math<F>>(
         let h_n = q.rotate_body_to_nav(m_b);
         // The measured field turned about the vertical onto magnetic north (+y in ENU): only
         // its horizontal direction carries heading, its dip is taken as measured.
-        let north = M::sqrt(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
+        let north = refined_sqrt::<F, M>(h_n[0] * h_n[0] + h_n[1] * h_n[1]);
         let w_b = q.rotate_nav_to_body([F::ZERO, north, h_n[2]]);
         let e_mag = vec3::cross(m_b, w_b);
         let e_mag = if mag_heading_only {

@@ -130,6 +130,21 @@ pub trait Math<F>: hooks::Hooks<F> {
     fn sin_cos(x: F) -> (F, F);
 }
 
+/// √`x2` through the backend's inverse square root, which every backend refines to 1e-7
+/// relative (the normalization's bound), where `M::sqrt` is the backend's own: Micromath's is
+/// up to 5 % off. For the lengths that are compared with each other (a field's norm and its
+/// horizontal part, whose ratio is the dip): computed apart with Micromath's square root they
+/// disagreed by more than the magnetic gate's dip tolerance. `x2` is a sum of squares: 0 gives
+/// 0 and NaN gives NaN (a negative `x2` gives −0, not `sqrt`'s NaN).
+#[inline(always)]
+pub(crate) fn refined_sqrt<F: crate::real::Real, M: Math<F>>(x2: F) -> F {
+    if x2 > F::ZERO {
+        x2 * M::inv_sqrt(x2)
+    } else {
+        x2 * F::ZERO
+    }
+}
+
 /// Maps −π (what atan2 returns for a −0 or tiny negative numerator and a negative
 /// denominator) to π, so that angles lie in (−π, π].
 #[inline(always)]

@@ -32,6 +32,8 @@
 use super::kernels::{at_least, lowpass_gain, nan};
 use super::params::DecoupledParams;
 use crate::ahrs::elapsed::{Elapsed, ShortTimer};
+#[cfg(doc)]
+use crate::math::refined_sqrt;
 use crate::math::Math;
 use crate::real::{positive_finite, Real};
 
@@ -78,11 +80,18 @@ impl<F: Real> NormDip<F> {
         [F::ZERO, self.horizontal, self.vertical]
     }
 
+    /// The dip test compares h·h_r + v·v_r with |m|·|m_r|, so the norm and the horizontal part
+    /// must agree far better than `mag_dip_rad` tolerates: both are roots through the refined
+    /// inverse square root, as `math::refined_sqrt` takes them. With Micromath's own square root
+    /// a field equal to the reference failed the test (cos Δdip 0.964, as for 15°). Without
+    /// `refined_sqrt`'s test for zero, which cost the update 42 instructions on the M4F here:
+    /// every caller has `horizontal2` > 0 (`judge` and `set_reference` check it; for `matches`
+    /// a zero gives NaN, which matches nothing).
     fn of<M: Math<F>>(mag_nav: [F; 3], horizontal2: F) -> Self {
-        let horizontal = M::sqrt(horizontal2);
+        let norm2 = horizontal2 + mag_nav[2] * mag_nav[2];
         Self {
-            norm: M::sqrt(horizontal2 + mag_nav[2] * mag_nav[2]),
-            horizontal,
+            norm: norm2 * M::inv_sqrt(norm2),
+            horizontal: horizontal2 * M::inv_sqrt(horizontal2),
             vertical: mag_nav[2],
         }
     }
