@@ -32,8 +32,6 @@
 use super::kernels::{at_least, lowpass_gain, nan};
 use super::params::DecoupledParams;
 use crate::ahrs::elapsed::{Elapsed, ShortTimer};
-#[cfg(doc)]
-use crate::math::refined_sqrt;
 use crate::math::Math;
 use crate::real::{positive_finite, Real};
 

@@ -496,10 +496,9 @@ impl<F: Real, M: Math<F>> DecoupledFilter<F, M> {
         let error_rad = small_atan2::<F, M>(east, north);
         // A field without the learned sensor offset tracks as steadily as an undisturbed one:
         // on a drone, whose motors' field is never gone, it is the only heading the vertical
-        // bias can be learned from.
-        // Once a motion-bias block (40 ms), with this sample's gain and error standing for
-        // the block's: the integral's time (36 s) is a thousand blocks, and at 1 kHz the
-        // heading loop pays for it once in 40 samples instead of on every one.
+        // bias can be learned from. Learned once a motion-bias block (40 ms), this sample's
+        // gain and error standing for the block's: the integral's time (36 s) is a thousand
+        // blocks, and at 1 kHz the heading loop pays for it once in 40 samples.
         let tracked = matches!(verdict, MagUse::Used | MagUse::Offset);
         if tracked && k < F::ONE {
             if let Some(block_s) = self.motion_bias.block_ending(dt_s) {
