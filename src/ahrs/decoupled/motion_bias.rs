@@ -107,7 +107,7 @@ impl<F: Real> MotionBias<F> {
     /// Whether the sample of `dt_s` about to be counted ends a block.
     #[inline]
     pub(super) fn block_due(&self, dt_s: F) -> bool {
-        (self.block_s + dt_s) * F::from_u32(BLOCK_PER_S) >= F::ONE
+        self.block_ending(dt_s).is_some()
     }
 
     /// The length (s) of the block that the sample of `dt_s` about to be counted ends, `None`
