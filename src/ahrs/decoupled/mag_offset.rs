@@ -17,7 +17,11 @@
 //! vary. A sensor turning about one axis sees u sweep a cone about it, so the centre's part
 //! along the axis and the radius cannot be told apart; stepping along u − ū leaves that pair
 //! to the radius and fits the rest at the rate of any rotation (1 − |ū|², the spread of u,
-//! normalises the step).
+//! normalises the step). The spread is the sum of u's variances along the directions it
+//! varies in, so the step is shared among them: a yaw (two directions) places the offset with
+//! a time constant of 4·`tau_mag_s`, readings spread over the whole sphere with 6·`tau_mag_s`.
+//! Each variance's own inverse would place it within `tau_mag_s`; on the simulated flights
+//! that was worse (`docs/estimation.md`, "What limits the flights and the cars").
 //!
 //! What the rotation has not shown (the vertical part, for a drone that only yaws) comes from
 //! the confirmed reference instead, and only while the gate refuses the field: then the heading
@@ -55,8 +59,8 @@ use crate::vec3::{dot, sub};
 const MIN_SPREAD_INV: u32 = 100;
 
 /// The fit's rate. Magnetometers sample at 10–200 Hz, so a 1 kHz loop mostly sees the same
-/// reading again, and the fit is a low-pass over `tau_mag_s` (9 s), which fifty readings a
-/// second resolve as well as a thousand. A loop slower than this fits every reading.
+/// reading again, and the fit low-passes over `tau_mag_s` (9 s) and longer, which fifty
+/// readings a second resolve as well as a thousand. A loop slower than this fits every reading.
 const FIT_RATE_HZ: u32 = 50;
 
 /// The share of the raw field's strength variation the offset must explain to prove itself:
@@ -367,6 +371,40 @@ mod tests {
             wrong.learn::<Libm>(m, None, 0.02, &p);
         }
         assert!(!wrong.proven(), "{}", wrong.fitness);
+    }
+
+    #[test]
+    fn a_yaw_places_the_offset_with_four_times_the_headings_time_constant() {
+        // The step along u − ū moves the error along each direction the readings vary in by
+        // k·(their variance there)/(2·spread). Those variances sum to the spread, and a yaw
+        // splits it between the two horizontal axes: each converges at k/4 a second, a time
+        // constant of 4·`tau_mag_s` (36 s), whatever the rate of the yaw.
+        let p = DecoupledParams::<f32>::default();
+        let b = [9.0, -4.0, 2.0];
+        let horizontal_error = |o: &MagOffset<f32>| {
+            let (x, y) = (o.offset[0] - b[0], o.offset[1] - b[1]);
+            (x * x + y * y).sqrt()
+        };
+        for rate_deg_s in [5.0f32, 20.0] {
+            let mut o = MagOffset::<f32>::new();
+            let dt = 0.01;
+            let mut at_30_s = 0.0;
+            for i in 0..(100.0 / dt) as u32 {
+                let m = reading(i as f32 * dt, rate_deg_s.to_radians(), b, 1.0);
+                if let Some(fit_dt) = o.due(dt) {
+                    o.learn::<Libm>(m, None, fit_dt, &p);
+                }
+                if i == (30.0 / dt) as u32 {
+                    at_30_s = horizontal_error(&o);
+                }
+            }
+            let tau_s = 70.0 / (at_30_s / horizontal_error(&o)).ln();
+            let per_tau_mag = tau_s / p.heading.tau_mag_s;
+            assert!(
+                (3.0..5.0).contains(&per_tau_mag),
+                "{rate_deg_s} °/s: {tau_s} s ({at_30_s} µT at 30 s)"
+            );
+        }
     }
 
     #[test]
