@@ -11,6 +11,11 @@ filters from the first remaining sample; the score covers the remaining movement
 have an optical reference (the same rows for both filters). The crate's figures come from
 `cargo run --release --example broad -- --start-fraction F` (f32, its default backend),
 so the two columns always see the same data in one run.
+
+A trial with nothing left to score from a start (no movement sample with a reference, as
+BROAD's 07 and 16 from 0.8 on) is "-" in both columns and left out of that start's means,
+whose counts the mean line gives. A file the broad example skips costs only its own row: its
+reason is passed on to stderr, every other row is printed, and the run ends with status 1.
 """
 
 import argparse
@@ -106,7 +111,15 @@ def skip(data, fraction):
     return data[k:]
 
 
+def scored_rows(data):
+    """How many rows BROAD's metric scores: movement samples with a finite reference."""
+    return int(np.sum((data[:, 13] == 1) & np.all(np.isfinite(data[:, 9:13]), axis=1)))
+
+
 def vqf_rmse(data, rate):
+    """VQF's [total, heading, inclination], or None where no row is scored."""
+    if scored_rows(data) == 0:
+        return None
     from vqf import VQF
 
     f = VQF(1.0 / rate)
@@ -116,19 +129,22 @@ def vqf_rmse(data, rate):
 
 
 def crate_rmse(files, fraction, filt):
-    """{trial name: [total, heading, inclination]} from the broad example."""
+    """({trial name: [total, heading, inclination]}, ok) from the broad example. A file it
+    skips (it says why on stderr, passed on here) costs only its own row; ok is False then, or
+    when the example could not run at all, so that the caller can exit with 1 at the end."""
     cmd = ["cargo", "run", "-q", "--release", "--example", "broad", "--",
            "--filter", filt, "--start-fraction", repr(fraction)] + files
     out = subprocess.run(cmd, cwd=REPO, capture_output=True, text=True)
-    if out.returncode != 0:
-        sys.exit(f"vqf_compare: {' '.join(cmd)} failed:\n{out.stderr}")
     res = {}
     pat = re.compile(r"^(\S+) \S+ total=([0-9.]+) heading=([0-9.]+) inclination=([0-9.]+)")
     for line in out.stdout.splitlines():
         m = pat.match(line)
         if m and m.group(1) != "mean":
             res[m.group(1)] = [float(m.group(i)) for i in (2, 3, 4)]
-    return res
+    if out.returncode != 0:
+        print(f"vqf_compare: start {fraction}: {' '.join(cmd[:6])} ... exited with "
+              f"{out.returncode}:\n{out.stderr.rstrip()}", file=sys.stderr)
+    return res, out.returncode == 0
 
 
 def main():
@@ -148,21 +164,33 @@ def main():
     trials = [load(p) for p in files]
 
     print(f"{'start':>6} {'trial':<36} {'VQF tot/head/incl':>20} {a.filter + ' tot/head/incl':>22}")
+    all_ok = True
     for s in starts:
-        ours = {} if a.vqf_only else crate_rmse(files, s, a.filter)
+        ours, ok = ({}, True) if a.vqf_only else crate_rmse(files, s, a.filter)
+        all_ok &= ok
         v_tot, o_tot = [], []
         for name, rate, data in trials:
             d = skip(data, s)
             v = vqf_rmse(d, rate)
-            v_tot.append(v[0])
+            v_txt = "{:6.2f} {:6.2f} {:6.2f}".format(*v) if v else f"{'-':>20}"
+            if v is not None:
+                v_tot.append(v[0])
+            else:
+                print(f"vqf_compare: {name} from {s}: no movement sample with a reference "
+                      "left to score", file=sys.stderr)
             o = ours.get(name)
             o_txt = "-" if o is None else "{:6.2f} {:6.2f} {:6.2f}".format(*o)
             if o is not None:
                 o_tot.append(o[0])
-            print(f"{s:6.3f} {name:<36} {v[0]:6.2f} {v[1]:6.2f} {v[2]:6.2f} {o_txt:>22}")
+            print(f"{s:6.3f} {name:<36} {v_txt} {o_txt:>22}")
+        v_mean = f"{sum(v_tot) / len(v_tot):6.2f}" if v_tot else f"{'-':>6}"
         o_mean = f"{sum(o_tot) / len(o_tot):6.2f}" if o_tot else "-"
-        print(f"{s:6.3f} {'mean total':<36} {sum(v_tot) / len(v_tot):6.2f} {'':13} {o_mean:>8}")
+        counts = f"(of {len(v_tot)} / {len(o_tot)} scored)"
+        print(f"{s:6.3f} {'mean total ' + counts:<36} {v_mean} {'':13} {o_mean:>8}")
+    # Every row that could be scored is printed; a skipped one still fails the run, as it
+    # fails the broad example.
+    return 0 if all_ok else 1
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
