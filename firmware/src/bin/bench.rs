@@ -572,9 +572,9 @@ fn bench_tracked<M: Math<f32> + Clone>(
 const TRACKED_INPUTS: usize = 8;
 
 /// A level sensor yawing to and fro by ±`TRACKED_YAW_RAD` once over `TRACKED_INPUTS` samples
-/// (a peak rate of 1 rad/s at 1 kHz, above the rest detector's threshold), its gyro the mean rate over each
-/// interval plus a bias of 0.5 °/s about the vertical, and its field Earth's turned back by the
-/// yaw: the same every time round, so that the gyro and the field agree however long the bench
+/// (a peak rate of 1 rad/s at 1 kHz, above the rest detector's threshold), its gyro the mean
+/// rate over each interval plus a bias of 0.5 °/s about the vertical, and its field Earth's
+/// turned back by the yaw: the same every time round, so that the gyro and the field agree however long the bench
 /// runs, and the heading loop has a bias to learn.
 fn tracked_samples() -> [hot::ImuSample<f32>; TRACKED_INPUTS] {
     const TRACKED_YAW_RAD: f32 = 0.00125;

@@ -315,10 +315,21 @@ mod tests {
 
     /// Samples at 1/`dt` Hz, each offered to the fit through `due` as the filter does.
     fn run_at(b: V3<f32>, earth_scale: f32, seconds: f32, dt: f32) -> MagOffset<f32> {
+        run_yawing(b, 5f32.to_radians(), earth_scale, seconds, dt)
+    }
+
+    /// `run_at` with the yaw at `rate` (rad/s).
+    fn run_yawing(
+        b: V3<f32>,
+        rate: f32,
+        earth_scale: f32,
+        seconds: f32,
+        dt: f32,
+    ) -> MagOffset<f32> {
         let p = DecoupledParams::<f32>::default();
         let mut o = MagOffset::<f32>::new();
         for i in 0..(seconds / dt) as u32 {
-            let m = reading(i as f32 * dt, 5f32.to_radians(), b, earth_scale);
+            let m = reading(i as f32 * dt, rate, b, earth_scale);
             if let Some(fit_dt) = o.due(dt) {
                 o.learn::<Libm>(m, None, fit_dt, &p);
             }
@@ -381,24 +392,14 @@ mod tests {
         // constant of 4·`tau_mag_s` (36 s), whatever the rate of the yaw.
         let p = DecoupledParams::<f32>::default();
         let b = [9.0, -4.0, 2.0];
-        let horizontal_error = |o: &MagOffset<f32>| {
-            let (x, y) = (o.offset[0] - b[0], o.offset[1] - b[1]);
-            (x * x + y * y).sqrt()
-        };
         for rate_deg_s in [5.0f32, 20.0] {
-            let mut o = MagOffset::<f32>::new();
-            let dt = 0.01;
-            let mut at_30_s = 0.0;
-            for i in 0..(100.0 / dt) as u32 {
-                let m = reading(i as f32 * dt, rate_deg_s.to_radians(), b, 1.0);
-                if let Some(fit_dt) = o.due(dt) {
-                    o.learn::<Libm>(m, None, fit_dt, &p);
-                }
-                if i == (30.0 / dt) as u32 {
-                    at_30_s = horizontal_error(&o);
-                }
-            }
-            let tau_s = 70.0 / (at_30_s / horizontal_error(&o)).ln();
+            let horizontal_error_after = |seconds: f32| {
+                let o = run_yawing(b, rate_deg_s.to_radians(), 1.0, seconds, 0.01);
+                let (x, y) = (o.offset[0] - b[0], o.offset[1] - b[1]);
+                (x * x + y * y).sqrt()
+            };
+            let at_30_s = horizontal_error_after(30.0);
+            let tau_s = 70.0 / (at_30_s / horizontal_error_after(100.0)).ln();
             let per_tau_mag = tau_s / p.heading.tau_mag_s;
             assert!(
                 (3.0..5.0).contains(&per_tau_mag),
